@@ -1,0 +1,1 @@
+//! LunarLander (being written).

@@ -1,0 +1,64 @@
+//! `cargo xtask <command>`: the project's entry points.
+//!
+//! Each command lives in its own module with a clap `Args` struct and a `run` function.
+//! Commands that report results accept `--json` and then print exactly one JSON object
+//! as the last line of stdout (progress bars and logs go to stderr).
+
+use clap::{Parser, Subcommand};
+
+mod env_throughput;
+mod eval_executor;
+mod lunar;
+mod mazes;
+mod pretrain;
+mod replay;
+mod reproduce;
+mod train;
+mod util;
+
+/// Project commands of xlvin-rs.
+#[derive(Debug, Parser)]
+#[command(name = "cargo xtask", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Train an agent (XLVIN or PPO) on an environment; with no arguments, XLVIN-R on
+    /// CartPole-v0 from 10 trajectories.
+    Train(train::Args),
+    /// Pretrain the GNN executor to perform value iteration on synthetic MDPs.
+    PretrainExecutor(pretrain::Args),
+    /// Evaluate a pretrained executor against exact value iteration on MDPs from a file.
+    EvalExecutor(eval_executor::Args),
+    /// Reproduce a table of the paper (e.g. `classic-control`).
+    Reproduce(reproduce::Args),
+    /// Replay Gymnasium reference trajectories and report the largest deviations.
+    ReplayReference(replay::Args),
+    /// Measure environment steps per second with random actions.
+    EnvThroughput(env_throughput::Args),
+    /// Run Gymnasium's LunarLander heuristic controller and report its returns.
+    LunarHeuristic(lunar::Args),
+    /// Generate a maze dataset, print its difficulty histogram and render a maze.
+    Mazes(mazes::Args),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Train(args) => train::run(args),
+        Command::PretrainExecutor(args) => pretrain::run(args),
+        Command::EvalExecutor(args) => eval_executor::run(args),
+        Command::Reproduce(args) => reproduce::run(args),
+        Command::ReplayReference(args) => replay::run(args),
+        Command::EnvThroughput(args) => env_throughput::run(args),
+        Command::LunarHeuristic(args) => lunar::run(args),
+        Command::Mazes(args) => mazes::run(args),
+    };
+    if let Err(err) = result {
+        eprintln!("error: {err:#}");
+        std::process::exit(1);
+    }
+}
