@@ -1,1 +1,31 @@
-//! placeholder
+//! Synthetic MDP graphs, exact value iteration and the XLVIN tree index (plain Rust,
+//! no tensors).
+//!
+//! This crate is the ground truth the GNN executor (`xlvin-executor`) learns from and
+//! is checked against:
+//!
+//! - [`Mdp`]: a finite MDP as compact CSR arrays (for each `(s, a)` its successors with
+//!   probabilities, and `R(s, a)`), validated on construction (indices in range,
+//!   probabilities summing to 1); [`Mdp::union`] joins many graphs into one
+//!   [`MdpBatch`] with state offsets, which is how the executor batches graphs.
+//! - Seeded generators ([`generate`]): random deterministic graphs (seed appendix E,
+//!   eqs. 8-10: |S| = 20, |A| = 8, uniform successor, `R ~ N(0, 1)`), Erdős–Rényi
+//!   stochastic graphs, and CartPole-style binary trees (seed Figure 8, right).
+//! - [`value_iteration`]: exact VI from `v_0 = 0` keeping every iterate (each one is a
+//!   supervised step of executor pretraining), with the greedy policy.
+//! - [`TreeIndex`]: the BFS-numbered complete `A`-ary tree the XLVIN agent expands, laid
+//!   out so that the children of all internal nodes are one contiguous slice.
+//! - [`GraphFile`]: the JSON exchange format read by `cargo xtask eval-executor`.
+//!
+//! Values are `f64` here (exact reference); the executor converts to `f32`.
+#![deny(missing_docs)]
+
+pub mod generate;
+pub mod mdp;
+pub mod tree;
+pub mod vi;
+
+pub use generate::{CartPoleTree, ErdosRenyi, GraphKind, RandomDeterministic};
+pub use mdp::{GraphFile, GraphRecord, Mdp, MdpBatch, MdpError, argmax};
+pub use tree::{TreeError, TreeIndex};
+pub use vi::{ViConfig, ViTrace, bellman_update, value_iteration};
