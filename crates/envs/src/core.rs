@@ -29,6 +29,24 @@ impl<'a> From<&'a [f32]> for Action<'a> {
     }
 }
 
+impl Action<'_> {
+    /// The discrete index if it is in `0..n`, else [`EnvError::InvalidAction`] (a
+    /// continuous action is invalid for a discrete space).
+    #[inline]
+    pub fn discrete_in(self, n: usize) -> Result<usize, EnvError> {
+        match self {
+            Action::Discrete(a) if a < n => Ok(a),
+            Action::Discrete(a) => Err(EnvError::InvalidAction(format!(
+                "discrete action {a} is not in Discrete({n})"
+            ))),
+            Action::Continuous(v) => Err(EnvError::InvalidAction(format!(
+                "continuous action of length {} given to a Discrete({n}) action space",
+                v.len()
+            ))),
+        }
+    }
+}
+
 /// An action or observation space.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Space {
@@ -55,6 +73,41 @@ impl Space {
         match self {
             Space::Discrete { .. } => 1,
             Space::Box { low, .. } => low.len(),
+        }
+    }
+
+    /// A box with the same bounds for every element of a flat vector.
+    pub fn uniform_box(low: f32, high: f32, dim: usize) -> Self {
+        Space::Box {
+            low: vec![low; dim],
+            high: vec![high; dim],
+            shape: vec![dim],
+        }
+    }
+
+    /// A flat box with per-element bounds (`low.len()` must equal `high.len()`).
+    pub fn flat_box(low: &[f32], high: &[f32]) -> Self {
+        debug_assert_eq!(low.len(), high.len());
+        Space::Box {
+            low: low.to_vec(),
+            high: high.to_vec(),
+            shape: vec![low.len()],
+        }
+    }
+
+    /// Whether `x` lies in the space: an index below `n`, or a vector of the right length
+    /// inside the bounds (inclusive, as Gymnasium's `Box.contains`).
+    pub fn contains(&self, x: &[f32]) -> bool {
+        match self {
+            Space::Discrete { n } => {
+                x.len() == 1 && x[0] >= 0.0 && x[0].fract() == 0.0 && (x[0] as usize) < *n
+            }
+            Space::Box { low, high, .. } => {
+                x.len() == low.len()
+                    && x.iter()
+                        .zip(low.iter().zip(high))
+                        .all(|(v, (lo, hi))| *v >= *lo && *v <= *hi)
+            }
         }
     }
 
@@ -88,7 +141,7 @@ impl Step<'_> {
 }
 
 /// Errors of environments. Misuse never panics: it returns one of these.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum EnvError {
     /// The action is not in the action space.
     InvalidAction(String),
@@ -112,7 +165,10 @@ impl fmt::Display for EnvError {
             EnvError::InvalidAction(s) => write!(f, "invalid action: {s}"),
             EnvError::NotReset => write!(f, "step() called before reset()"),
             EnvError::EpisodeOver => {
-                write!(f, "step() called after the episode ended; call reset() first")
+                write!(
+                    f,
+                    "step() called after the episode ended; call reset() first"
+                )
             }
             EnvError::NonFiniteState(s) => write!(f, "state is not finite: {s}"),
             EnvError::InvalidState(s) => write!(f, "invalid state: {s}"),
@@ -147,7 +203,10 @@ pub trait Env {
     /// The internal physical state (e.g. CartPole's `[x, x_dot, theta, theta_dot]`), as
     /// float64, in Gymnasium's order. Environments without one return `Unsupported`.
     fn state(&self) -> Result<Vec<f64>, EnvError> {
-        Err(EnvError::Unsupported(format!("{} has no settable state", self.id())))
+        Err(EnvError::Unsupported(format!(
+            "{} has no settable state",
+            self.id()
+        )))
     }
 
     /// Sets the internal state (as Gymnasium's `env.unwrapped.state = ...`) and marks the
@@ -155,11 +214,85 @@ pub trait Env {
     /// state reproduces a recorded episode.
     fn set_state(&mut self, state: &[f64]) -> Result<(), EnvError> {
         let _ = state;
-        Err(EnvError::Unsupported(format!("{} has no settable state", self.id())))
+        Err(EnvError::Unsupported(format!(
+            "{} has no settable state",
+            self.id()
+        )))
     }
 
     /// The step limit after which `truncated` is set, if any.
     fn max_episode_steps(&self) -> Option<usize> {
         None
     }
+}
+
+/// A boxed environment is an environment (so wrappers such as
+/// [`TimeLimit`](crate::TimeLimit) can wrap `Box<dyn Env + Send>`).
+impl<E: Env + ?Sized> Env for Box<E> {
+    fn id(&self) -> &str {
+        (**self).id()
+    }
+    fn action_space(&self) -> &Space {
+        (**self).action_space()
+    }
+    fn observation_space(&self) -> &Space {
+        (**self).observation_space()
+    }
+    fn reset(&mut self, seed: Option<u64>) -> Result<&[f32], EnvError> {
+        (**self).reset(seed)
+    }
+    fn step(&mut self, action: Action<'_>) -> Result<Step<'_>, EnvError> {
+        (**self).step(action)
+    }
+    fn state(&self) -> Result<Vec<f64>, EnvError> {
+        (**self).state()
+    }
+    fn set_state(&mut self, state: &[f64]) -> Result<(), EnvError> {
+        (**self).set_state(state)
+    }
+    fn max_episode_steps(&self) -> Option<usize> {
+        (**self).max_episode_steps()
+    }
+}
+
+/// Where an environment is in its episode; shared by the environments of this crate to
+/// turn misuse into [`EnvError`]s.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum EpisodeStatus {
+    /// Never reset.
+    #[default]
+    NotReset,
+    /// An episode is running: `step` is allowed.
+    Running,
+    /// The episode ended (terminated, truncated, or its state became non-finite).
+    Over,
+}
+
+impl EpisodeStatus {
+    /// `Ok` while running, else the matching error.
+    #[inline]
+    pub fn check_running(self) -> Result<(), EnvError> {
+        match self {
+            EpisodeStatus::Running => Ok(()),
+            EpisodeStatus::NotReset => Err(EnvError::NotReset),
+            EpisodeStatus::Over => Err(EnvError::EpisodeOver),
+        }
+    }
+}
+
+/// Checks that a state handed to `set_state` has `expected` finite elements.
+pub fn check_state(env_id: &str, state: &[f64], expected: usize) -> Result<(), EnvError> {
+    if state.len() != expected {
+        return Err(EnvError::InvalidState(format!(
+            "{env_id} expects a state of {expected} values, got {}",
+            state.len()
+        )));
+    }
+    if let Some(i) = state.iter().position(|v| !v.is_finite()) {
+        return Err(EnvError::InvalidState(format!(
+            "{env_id} state element {i} is {} (not finite)",
+            state[i]
+        )));
+    }
+    Ok(())
 }

@@ -1,6 +1,48 @@
-//! Gymnasium-faithful environments in pure Rust (placeholder, being written).
+//! Gymnasium-faithful environments in pure Rust: CartPole-v0/v1, Acrobot-v1,
+//! MountainCar-v0 (and LunarLander, in [`lunar_lander`]).
+//!
+//! Purpose: XLVIN's classic-control experiments need environments that behave exactly as
+//! the Gymnasium ones the paper used, and that are fast enough that the agent, not the
+//! environment, dominates training time.
+//!
+//! Design choices:
+//! - **One small trait, Gymnasium's shape.** [`Env`] has `reset(seed)` and `step(action)`
+//!   returning a [`Step`] with separate `terminated` and `truncated` flags, the action and
+//!   observation [`Space`]s, and `state`/`set_state` for replaying reference data. It is
+//!   object safe; the trainer picks environments at run time with [`make`].
+//! - **Misuse is an error, never a panic.** Invalid actions, `step` before `reset` or after
+//!   the episode ended, and non-finite states return an [`EnvError`].
+//! - **Bit-exact physics.** Each environment evaluates Gymnasium's float64 expressions in
+//!   the same order, integrates with the same scheme (Euler for CartPole, one RK4 step for
+//!   Acrobot), and casts observations to float32 as Gymnasium does. The [`reference`]
+//!   module replays Gymnasium 1.4.0 recordings and measures the deviation (zero so far).
+//! - **Bit-exact seeding.** [`rng::NumpyRng`] ports numpy's `SeedSequence` + `PCG64` +
+//!   `Generator.random/uniform/integers`, so `reset(Some(seed))` draws Gymnasium's initial
+//!   state for that seed.
+//! - **Time limits are a wrapper.** [`TimeLimit`] sets `truncated`, like Gymnasium's
+//!   wrapper; [`make`] adds the registered limit.
+//! - **No allocation per step.** Observations are borrowed from a buffer inside the
+//!   environment; [`VecEnv`] steps N copies into flat preallocated buffers, auto-resets
+//!   finished copies, and keeps each finished episode's final observation for
+//!   bootstrapping; it can step on rayon's thread pool.
 #![deny(missing_docs)]
 
+pub mod acrobot;
+pub mod cartpole;
 pub mod core;
-pub use crate::core::{Action, Env, EnvError, Space, Step};
 pub mod lunar_lander;
+pub mod mountain_car;
+pub mod reference;
+pub mod registry;
+pub mod rng;
+pub mod time_limit;
+pub mod vec_env;
+
+pub use crate::acrobot::Acrobot;
+pub use crate::cartpole::CartPole;
+pub use crate::core::{Action, Env, EnvError, EpisodeStatus, Space, Step};
+pub use crate::mountain_car::MountainCar;
+pub use crate::registry::{EnvSpec, make, make_unwrapped, spec};
+pub use crate::rng::NumpyRng;
+pub use crate::time_limit::TimeLimit;
+pub use crate::vec_env::{Stepping, VecEnv, VecEnvError};

@@ -1,0 +1,387 @@
+//! Replaying Gymnasium reference recordings, to prove fidelity.
+//!
+//! The recordings (`trajectories/<EnvId>.json`, made with Gymnasium 1.4.0; format in
+//! `crates/envs/tests/fixtures/README.md`) hold episodes with their seed, the initial
+//! internal state, the actions taken, and every step's observation, reward, flags and
+//! state. [`replay`] runs each episode through our environment:
+//!
+//! 1. `reset(Some(seed))`, comparing the observation and `state()` with the recording
+//!    (this checks the numpy RNG port: [`ReplayStats::max_reset_obs_dev`]);
+//! 2. `set_state(initial_state)` (when recorded), so the physics check does not depend on
+//!    the RNG;
+//! 3. every recorded action, comparing observation, state and reward (largest absolute
+//!    deviations) and the `terminated`/`truncated` flags (count of mismatching steps).
+//!
+//! Any number of episodes and seeds is accepted, from both `episodes` and
+//! `policy_episodes`. Environments come from a factory (by default [`crate::make`]), so
+//! an id that is not registered gives an error naming it.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::core::{Action, Env, EnvError};
+
+/// Errors of reading or replaying a recording.
+#[derive(Debug, thiserror::Error)]
+pub enum ReferenceError {
+    /// The file could not be read.
+    #[error("cannot read reference file {path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The file is not a recording in the expected format.
+    #[error("cannot parse reference file {path}: {source}")]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        #[source]
+        source: serde_json::Error,
+    },
+    /// The recording is inconsistent (e.g. more steps than actions).
+    #[error("malformed recording of {env_id}: {what}")]
+    Malformed {
+        /// The recording's env id.
+        env_id: String,
+        /// What is wrong.
+        what: String,
+    },
+    /// The environment could not be made or used.
+    #[error("environment {env_id}: {source}")]
+    Env {
+        /// The recording's env id.
+        env_id: String,
+        /// The cause.
+        #[source]
+        source: EnvError,
+    },
+}
+
+/// A recording file (fields this module does not use are ignored).
+#[derive(Debug, Clone, Deserialize)]
+pub struct ReferenceFile {
+    /// Gymnasium id of the recorded environment.
+    pub env_id: String,
+    /// Episodes driven by seeded random actions.
+    #[serde(default)]
+    pub episodes: Vec<Episode>,
+    /// Episodes driven by a feedback policy.
+    #[serde(default)]
+    pub policy_episodes: Vec<Episode>,
+}
+
+/// One recorded action.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum RecordedAction {
+    /// A discrete action index.
+    Discrete(usize),
+    /// A continuous action vector.
+    Continuous(Vec<f32>),
+}
+
+impl RecordedAction {
+    /// As an [`Action`].
+    pub fn as_action(&self) -> Action<'_> {
+        match self {
+            RecordedAction::Discrete(a) => Action::Discrete(*a),
+            RecordedAction::Continuous(v) => Action::Continuous(v),
+        }
+    }
+}
+
+/// One recorded episode.
+#[derive(Debug, Clone, Deserialize)]
+pub struct Episode {
+    /// The seed given to `reset`.
+    #[serde(default)]
+    pub seed: Option<u64>,
+    /// The observation `reset` returned.
+    #[serde(default)]
+    pub initial_observation: Option<Vec<f64>>,
+    /// `env.unwrapped.state` after `reset` (classic-control environments).
+    #[serde(default)]
+    pub initial_state: Option<Vec<f64>>,
+    /// The actions, one per step.
+    pub actions: Vec<RecordedAction>,
+    /// What each step returned.
+    pub steps: Vec<RecordedStep>,
+}
+
+/// What one recorded step returned.
+#[derive(Debug, Clone, Deserialize)]
+pub struct RecordedStep {
+    /// The observation (float32 values, widened exactly to float64).
+    pub obs: Vec<f64>,
+    /// The reward.
+    pub reward: f64,
+    /// The `terminated` flag.
+    pub terminated: bool,
+    /// The `truncated` flag.
+    pub truncated: bool,
+    /// `env.unwrapped.state` after the step (classic-control environments).
+    #[serde(default)]
+    pub state: Option<Vec<f64>>,
+}
+
+/// Deviations found by replaying recordings of one environment.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReplayStats {
+    /// Episodes replayed.
+    pub episodes: usize,
+    /// Steps compared.
+    pub steps: usize,
+    /// Largest absolute deviation of an observation element.
+    pub max_obs_dev: f64,
+    /// Largest absolute deviation of a state element (0 if no state was recorded).
+    pub max_state_dev: f64,
+    /// Largest absolute deviation of a reward.
+    pub max_reward_dev: f64,
+    /// Steps whose `terminated` or `truncated` flag differs (or where our environment
+    /// refused to continue an episode the recording continued).
+    pub flag_mismatches: usize,
+    /// Largest deviation of `reset(Some(seed))`'s observation from the recorded one.
+    pub max_reset_obs_dev: f64,
+    /// Largest deviation of the state after `reset(Some(seed))` from the recorded one.
+    pub max_reset_state_dev: f64,
+    /// The first few mismatches, described.
+    pub notes: Vec<String>,
+}
+
+/// Notes kept per [`ReplayStats`].
+const MAX_NOTES: usize = 8;
+
+impl Default for ReplayStats {
+    fn default() -> Self {
+        Self {
+            episodes: 0,
+            steps: 0,
+            max_obs_dev: 0.0,
+            max_state_dev: 0.0,
+            max_reward_dev: 0.0,
+            flag_mismatches: 0,
+            max_reset_obs_dev: 0.0,
+            max_reset_state_dev: 0.0,
+            notes: Vec::new(),
+        }
+    }
+}
+
+impl ReplayStats {
+    /// Combines the statistics of two replays of the same environment.
+    pub fn merge(&mut self, other: &ReplayStats) {
+        self.episodes += other.episodes;
+        self.steps += other.steps;
+        self.max_obs_dev = self.max_obs_dev.max(other.max_obs_dev);
+        self.max_state_dev = self.max_state_dev.max(other.max_state_dev);
+        self.max_reward_dev = self.max_reward_dev.max(other.max_reward_dev);
+        self.flag_mismatches += other.flag_mismatches;
+        self.max_reset_obs_dev = self.max_reset_obs_dev.max(other.max_reset_obs_dev);
+        self.max_reset_state_dev = self.max_reset_state_dev.max(other.max_reset_state_dev);
+        for n in &other.notes {
+            self.note(n.clone());
+        }
+    }
+
+    /// Largest of all deviations (NaN counts as infinite).
+    pub fn max_dev(&self) -> f64 {
+        [
+            self.max_obs_dev,
+            self.max_state_dev,
+            self.max_reward_dev,
+            self.max_reset_obs_dev,
+            self.max_reset_state_dev,
+        ]
+        .into_iter()
+        .fold(
+            0.0,
+            |m, d| if d.is_nan() { f64::INFINITY } else { m.max(d) },
+        )
+    }
+
+    /// No flag mismatch and every deviation within `tolerance`.
+    pub fn passes(&self, tolerance: f64) -> bool {
+        self.flag_mismatches == 0 && self.max_dev() <= tolerance
+    }
+
+    fn note(&mut self, s: String) {
+        if self.notes.len() < MAX_NOTES {
+            self.notes.push(s);
+        }
+    }
+}
+
+/// The deviation tolerance for an environment's replay: 1e-9 for classic control (which
+/// in fact replays exactly), `None` for ids this module has no tolerance for.
+pub fn tolerance(env_id: &str) -> Option<f64> {
+    match env_id {
+        "CartPole-v0" | "CartPole-v1" | "Acrobot-v1" | "MountainCar-v0" => Some(1e-9),
+        _ => None,
+    }
+}
+
+/// Reads a recording.
+pub fn load(path: impl AsRef<Path>) -> Result<ReferenceFile, ReferenceError> {
+    let path = path.as_ref();
+    let text = std::fs::read_to_string(path).map_err(|source| ReferenceError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    serde_json::from_str(&text).map_err(|source| ReferenceError::Parse {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// Largest absolute elementwise deviation; infinite on a length mismatch or where exactly
+/// one side is non-finite (equal infinities count as 0).
+fn max_abs_dev(ours: impl ExactSizeIterator<Item = f64>, theirs: &[f64]) -> f64 {
+    if ours.len() != theirs.len() {
+        return f64::INFINITY;
+    }
+    ours.zip(theirs)
+        .map(|(a, &b)| {
+            if a == b {
+                0.0
+            } else {
+                let d = (a - b).abs();
+                if d.is_nan() { f64::INFINITY } else { d }
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Replays every episode of `file` in an environment made by `make_env(file.env_id)`.
+pub fn replay_with<F>(file: &ReferenceFile, mut make_env: F) -> Result<ReplayStats, ReferenceError>
+where
+    F: FnMut(&str) -> Result<Box<dyn Env + Send>, EnvError>,
+{
+    let env_id = file.env_id.as_str();
+    let env_err = |source| ReferenceError::Env {
+        env_id: env_id.to_string(),
+        source,
+    };
+    let mut env = make_env(env_id).map_err(env_err)?;
+    let mut stats = ReplayStats::default();
+    let all = file
+        .episodes
+        .iter()
+        .map(|e| ("episodes", e))
+        .chain(file.policy_episodes.iter().map(|e| ("policy_episodes", e)));
+    for (idx, (group, ep)) in all.enumerate() {
+        let label = format!("{group} seed {:?} (#{idx})", ep.seed);
+        if ep.actions.len() != ep.steps.len() {
+            return Err(ReferenceError::Malformed {
+                env_id: env_id.to_string(),
+                what: format!(
+                    "{label}: {} actions but {} steps",
+                    ep.actions.len(),
+                    ep.steps.len()
+                ),
+            });
+        }
+        stats.episodes += 1;
+
+        let obs = env.reset(ep.seed).map_err(env_err)?;
+        if ep.seed.is_some() {
+            if let Some(init_obs) = &ep.initial_observation {
+                let d = max_abs_dev(obs.iter().map(|&v| f64::from(v)), init_obs);
+                if d > 0.0 {
+                    stats.note(format!("{label}: reset observation deviates by {d:e}"));
+                }
+                stats.max_reset_obs_dev = stats.max_reset_obs_dev.max(d);
+            }
+            if let (Some(init_state), Ok(state)) = (&ep.initial_state, env.state()) {
+                let d = max_abs_dev(state.into_iter(), init_state);
+                stats.max_reset_state_dev = stats.max_reset_state_dev.max(d);
+            }
+        }
+        if let Some(init_state) = &ep.initial_state {
+            env.set_state(init_state).map_err(env_err)?;
+        }
+
+        for (t, (action, rec)) in ep.actions.iter().zip(&ep.steps).enumerate() {
+            let step = match env.step(action.as_action()) {
+                Ok(step) => step,
+                Err(e) => {
+                    stats.flag_mismatches += 1;
+                    stats.note(format!("{label} step {t}: our env refused the step: {e}"));
+                    break;
+                }
+            };
+            stats.steps += 1;
+            let d = max_abs_dev(step.observation.iter().map(|&v| f64::from(v)), &rec.obs);
+            stats.max_obs_dev = stats.max_obs_dev.max(d);
+            let rd = max_abs_dev(std::iter::once(step.reward), &[rec.reward]);
+            stats.max_reward_dev = stats.max_reward_dev.max(rd);
+            let flags_differ = step.terminated != rec.terminated || step.truncated != rec.truncated;
+            if flags_differ {
+                stats.flag_mismatches += 1;
+                stats.note(format!(
+                    "{label} step {t}: (terminated, truncated) = ({}, {}), recorded ({}, {})",
+                    step.terminated, step.truncated, rec.terminated, rec.truncated
+                ));
+            }
+            if let Some(rec_state) = &rec.state {
+                let state = env.state().map_err(env_err)?;
+                let sd = max_abs_dev(state.into_iter(), rec_state);
+                stats.max_state_dev = stats.max_state_dev.max(sd);
+            }
+        }
+    }
+    Ok(stats)
+}
+
+/// Replays `file` with the registered environments ([`crate::make`]).
+pub fn replay(file: &ReferenceFile) -> Result<ReplayStats, ReferenceError> {
+    replay_with(file, crate::make)
+}
+
+/// Reads and replays a recording with the registered environments; returns its env id
+/// and the statistics.
+pub fn replay_file(path: impl AsRef<Path>) -> Result<(String, ReplayStats), ReferenceError> {
+    let file = load(path)?;
+    let stats = replay(&file)?;
+    Ok((file.env_id, stats))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn deviation_treats_equal_infinities_as_zero_and_nan_as_infinite() {
+        assert_eq!(
+            max_abs_dev([f64::INFINITY].into_iter(), &[f64::INFINITY]),
+            0.0
+        );
+        assert_eq!(max_abs_dev([f64::NAN].into_iter(), &[1.0]), f64::INFINITY);
+        assert_eq!(max_abs_dev([1.0, 2.0].into_iter(), &[1.0]), f64::INFINITY);
+        assert_eq!(max_abs_dev([1.0, 2.5].into_iter(), &[1.0, 2.0]), 0.5);
+    }
+
+    #[test]
+    fn unknown_env_id_is_an_error_naming_it() {
+        let file: ReferenceFile =
+            serde_json::from_str(r#"{"env_id": "Nope-v9", "episodes": []}"#).unwrap();
+        let err = replay(&file).unwrap_err().to_string();
+        assert!(err.contains("Nope-v9"), "{err}");
+    }
+
+    #[test]
+    fn mismatched_action_and_step_counts_are_malformed() {
+        let file: ReferenceFile = serde_json::from_str(
+            r#"{"env_id": "CartPole-v1", "episodes": [{"seed": 0, "actions": [0, 1], "steps": []}]}"#,
+        )
+        .unwrap();
+        assert!(matches!(
+            replay(&file),
+            Err(ReferenceError::Malformed { .. })
+        ));
+    }
+}
