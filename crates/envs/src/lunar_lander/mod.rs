@@ -1,1 +1,672 @@
-//! LunarLander (being written).
+//! `LunarLander-v3` (and its alias `-v2`): Gymnasium's rocket-landing task, discrete or
+//! continuous, on the pure-Rust Box2D port `box2d-rs`.
+//!
+//! DOCS_PLACEHOLDER
+
+pub mod consts;
+pub mod heuristic;
+mod physics;
+pub mod reference;
+pub mod render;
+
+use crate::rng::NumpyRng;
+
+use crate::core::{Action, Env, EnvError, Space, Step};
+use consts::*;
+use physics::{Body, Physics};
+
+pub use physics::BodyState;
+
+/// Gymnasium's `LunarLander` keyword arguments.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct LunarLanderConfig {
+    /// Continuous actions `Box(-1, 1, (2,))` instead of `Discrete(4)`.
+    pub continuous: bool,
+    /// Gravity, m/s², in `(-12, 0)`; default -10.
+    pub gravity: f64,
+    /// Apply wind and turbulence while no leg touches the ground.
+    pub enable_wind: bool,
+    /// Maximum linear wind force, N (recommended 0..20; default 15).
+    pub wind_power: f64,
+    /// Maximum turbulence torque, N·m (recommended 0..2; default 1.5).
+    pub turbulence_power: f64,
+}
+
+impl Default for LunarLanderConfig {
+    fn default() -> Self {
+        Self {
+            continuous: false,
+            gravity: -10.0,
+            enable_wind: false,
+            wind_power: 15.0,
+            turbulence_power: 1.5,
+        }
+    }
+}
+
+impl LunarLanderConfig {
+    /// The continuous variant with Gymnasium's other defaults.
+    pub fn continuous() -> Self {
+        Self {
+            continuous: true,
+            ..Self::default()
+        }
+    }
+
+    /// Checks the arguments as Gymnasium's constructor does (gravity strictly inside
+    /// `(-12, 0)`; wind and turbulence powers finite).
+    pub fn validate(&self) -> Result<(), EnvError> {
+        if !(self.gravity > -12.0 && self.gravity < 0.0) {
+            return Err(EnvError::InvalidState(format!(
+                "gravity (current value: {}) must be between -12 and 0",
+                self.gravity
+            )));
+        }
+        if !self.wind_power.is_finite() || !self.turbulence_power.is_finite() {
+            return Err(EnvError::InvalidState(format!(
+                "wind_power ({}) and turbulence_power ({}) must be finite",
+                self.wind_power, self.turbulence_power
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Everything `reset` draws at random: with these, an episode's world is fixed. Gymnasium
+/// draws them in this order from `np_random`: 12 terrain heights `uniform(0, H/2)`, the
+/// force `uniform(-1000, 1000)` twice, and, with wind, `integers(-9999, 9999)` twice.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EpisodeSetup {
+    /// The 12 raw terrain heights, metres, before the helipad is flattened.
+    pub terrain_heights_raw: [f64; CHUNKS + 1],
+    /// The initial force applied to the lander's centre of mass during the first step, N.
+    pub initial_force: [f64; 2],
+    /// Wind and turbulence phase offsets (`wind_idx`, `torque_idx`), with wind only.
+    pub wind_torque_idx: Option<[i64; 2]>,
+    /// Engine dispersion draws `uniform(-1, 1)` (before the division by `SCALE`) to use
+    /// instead of the RNG's, one pair per step, the first for the step inside `reset`;
+    /// when exhausted (or empty) the RNG supplies them.
+    pub dispersions: Vec<[f64; 2]>,
+}
+
+impl EpisodeSetup {
+    /// Draws a setup from numpy's generator exactly as Gymnasium's `reset` does.
+    fn draw(rng: &mut NumpyRng, enable_wind: bool) -> Self {
+        let h = VIEWPORT_H / SCALE;
+        let mut heights = [0.0; CHUNKS + 1];
+        for v in heights.iter_mut() {
+            *v = rng.uniform(0.0, h / 2.0);
+        }
+        let fx = rng.uniform(-INITIAL_RANDOM, INITIAL_RANDOM);
+        let fy = rng.uniform(-INITIAL_RANDOM, INITIAL_RANDOM);
+        let wind_torque_idx = if enable_wind {
+            let a = rng.integers(19_998).unwrap_or(0) as i64 - 9_999;
+            let b = rng.integers(19_998).unwrap_or(0) as i64 - 9_999;
+            Some([a, b])
+        } else {
+            None
+        };
+        Self {
+            terrain_heights_raw: heights,
+            initial_force: [fx, fy],
+            wind_torque_idx,
+            dispersions: Vec::new(),
+        }
+    }
+}
+
+/// The terrain of an episode, as Gymnasium computes it (float64).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Terrain {
+    /// x of the 11 chunk boundaries, metres (0, 2, ..., 20).
+    pub chunk_x: [f64; CHUNKS],
+    /// Smoothed heights `0.33 * (h[i-1] + h[i] + h[i+1])` (with Python's `h[-1]`).
+    pub smooth_y: [f64; CHUNKS],
+    /// Left and right x of the helipad, metres (8 and 12).
+    pub helipad_x: [f64; 2],
+    /// Helipad height `H / 4`, metres.
+    pub helipad_y: f64,
+}
+
+impl Terrain {
+    fn from_heights(raw: &[f64; CHUNKS + 1]) -> Self {
+        let w = VIEWPORT_W / SCALE;
+        let h = VIEWPORT_H / SCALE;
+        let mut height = *raw;
+        let mut chunk_x = [0.0; CHUNKS];
+        for (i, x) in chunk_x.iter_mut().enumerate() {
+            *x = w / (CHUNKS as f64 - 1.0) * i as f64;
+        }
+        let helipad_y = h / 4.0;
+        for v in &mut height[CHUNKS / 2 - 2..=CHUNKS / 2 + 2] {
+            *v = helipad_y;
+        }
+        let mut smooth_y = [0.0; CHUNKS];
+        for (i, y) in smooth_y.iter_mut().enumerate() {
+            let prev = if i == 0 {
+                height[CHUNKS]
+            } else {
+                height[i - 1]
+            };
+            *y = 0.33 * (prev + height[i] + height[i + 1]);
+        }
+        Terrain {
+            chunk_x,
+            smooth_y,
+            helipad_x: [chunk_x[CHUNKS / 2 - 1], chunk_x[CHUNKS / 2 + 1]],
+            helipad_y,
+        }
+    }
+}
+
+/// A leg: its body and joint state and ground contact.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct LegState {
+    /// The leg's body.
+    pub body: BodyState,
+    /// The revolute joint angle (leg angle minus lander angle), radians.
+    pub joint_angle: f32,
+    /// Gymnasium's `leg.ground_contact`.
+    pub ground_contact: bool,
+}
+
+/// The bodies after a step, in the shape of the reference file's `bodies`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Bodies {
+    /// The lander's body.
+    pub lander: BodyState,
+    /// `legs[0]` (right of the origin, `i = -1`) and `legs[1]`.
+    pub legs: [LegState; 2],
+    /// Gymnasium's `game_over` (the hull touched the ground).
+    pub game_over: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Status {
+    NotReset,
+    Running,
+    Over,
+}
+
+/// `LunarLander-v3`.
+///
+/// Holds the Box2D world of the current episode (rebuilt by every reset, as Gymnasium
+/// 1.x rebuilds its `b2World`). See the [module docs](self) for the task.
+#[derive(Debug)]
+pub struct LunarLander {
+    id: String,
+    config: LunarLanderConfig,
+    action_space: Space,
+    observation_space: Space,
+    rng: NumpyRng,
+    seeded: bool,
+    setup: EpisodeSetup,
+    terrain: Terrain,
+    physics: Option<Physics>,
+    wind_idx: i64,
+    torque_idx: i64,
+    steps_in_episode: usize,
+    prev_shaping: Option<f64>,
+    obs: [f32; 8],
+    status: Status,
+    last_powers: [f64; 2],
+    last_draws: [f64; 2],
+    reset_draws: [f64; 2],
+}
+
+/// Observation bounds of Gymnasium 1.x.
+const OBS_LOW: [f32; 8] = [
+    -2.5,
+    -2.5,
+    -10.0,
+    -10.0,
+    -2.0 * std::f32::consts::PI,
+    -10.0,
+    -0.0,
+    -0.0,
+];
+const OBS_HIGH: [f32; 8] = [
+    2.5,
+    2.5,
+    10.0,
+    10.0,
+    2.0 * std::f32::consts::PI,
+    10.0,
+    1.0,
+    1.0,
+];
+
+/// An engine command, decoded from either action kind.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Command {
+    Discrete(usize),
+    Continuous([f64; 2]),
+}
+
+impl LunarLander {
+    /// Builds the environment with Gymnasium's id `LunarLander-v3`.
+    pub fn new(config: LunarLanderConfig) -> Result<Self, EnvError> {
+        Self::with_id("LunarLander-v3", config)
+    }
+
+    /// Builds the environment under `id` (`LunarLander-v3` or the alias
+    /// `LunarLander-v2`, same dynamics); other ids are [`EnvError::UnknownEnv`].
+    pub fn with_id(id: &str, config: LunarLanderConfig) -> Result<Self, EnvError> {
+        if id != "LunarLander-v3" && id != "LunarLander-v2" {
+            return Err(EnvError::UnknownEnv(id.to_string()));
+        }
+        config.validate()?;
+        let action_space = if config.continuous {
+            Space::Box {
+                low: vec![-1.0; 2],
+                high: vec![1.0; 2],
+                shape: vec![2],
+            }
+        } else {
+            Space::Discrete { n: 4 }
+        };
+        let observation_space = Space::Box {
+            low: OBS_LOW.to_vec(),
+            high: OBS_HIGH.to_vec(),
+            shape: vec![8],
+        };
+        let setup = EpisodeSetup {
+            terrain_heights_raw: [VIEWPORT_H / SCALE / 4.0; CHUNKS + 1],
+            initial_force: [0.0; 2],
+            wind_torque_idx: None,
+            dispersions: Vec::new(),
+        };
+        let terrain = Terrain::from_heights(&setup.terrain_heights_raw);
+        Ok(Self {
+            id: id.to_string(),
+            config,
+            action_space,
+            observation_space,
+            rng: NumpyRng::from_seed(0),
+            seeded: false,
+            setup,
+            terrain,
+            physics: None,
+            wind_idx: 0,
+            torque_idx: 0,
+            steps_in_episode: 0,
+            prev_shaping: None,
+            obs: [0.0; 8],
+            status: Status::NotReset,
+            last_powers: [0.0; 2],
+            last_draws: [0.0; 2],
+            reset_draws: [0.0; 2],
+        })
+    }
+
+    /// The options this environment was built with.
+    pub fn config(&self) -> &LunarLanderConfig {
+        &self.config
+    }
+
+    /// The random draws of the current episode.
+    pub fn setup(&self) -> &EpisodeSetup {
+        &self.setup
+    }
+
+    /// The current episode's terrain.
+    pub fn terrain(&self) -> &Terrain {
+        &self.terrain
+    }
+
+    /// The current observation (after the last reset or step).
+    pub fn observation(&self) -> &[f32; 8] {
+        &self.obs
+    }
+
+    /// Steps taken since the last reset (not counting the step inside `reset`).
+    pub fn elapsed_steps(&self) -> usize {
+        self.steps_in_episode
+    }
+
+    /// Main and side engine powers of the last step (`m_power`, `s_power`, in `0..=1`).
+    pub fn last_engine_powers(&self) -> [f64; 2] {
+        self.last_powers
+    }
+
+    /// The dispersion draws `uniform(-1, 1)` (before the division by `SCALE`) of the
+    /// step inside the last `reset`.
+    pub fn reset_dispersion(&self) -> [f64; 2] {
+        self.reset_draws
+    }
+
+    /// The dispersion draws of the last step.
+    pub fn last_dispersion(&self) -> [f64; 2] {
+        self.last_draws
+    }
+
+    /// The bodies' state, `None` before the first reset.
+    pub fn bodies(&self) -> Option<Bodies> {
+        let p = self.physics.as_ref()?;
+        let c = p.contacts();
+        let leg = |i: usize| LegState {
+            body: p.body_state(Body::Leg(i)),
+            joint_angle: p.joint_angle(i),
+            ground_contact: c.leg_contact[i],
+        };
+        Some(Bodies {
+            lander: p.body_state(Body::Lander),
+            legs: [leg(0), leg(1)],
+            game_over: c.game_over,
+        })
+    }
+
+    /// Lander mass (kg), lander inertia (kg·m²), leg mass and leg inertia, `None` before
+    /// the first reset.
+    pub fn masses(&self) -> Option<[f32; 4]> {
+        self.physics.as_ref().map(Physics::masses)
+    }
+
+    /// Starts an episode from given random draws instead of the RNG's (a recorded
+    /// Gymnasium episode's terrain, force and dispersions), then takes the no-op step
+    /// that Gymnasium's `reset` takes. Returns the first observation.
+    pub fn reset_with_setup(&mut self, setup: EpisodeSetup) -> Result<&[f32], EnvError> {
+        if let Some(i) = setup
+            .terrain_heights_raw
+            .iter()
+            .chain(setup.initial_force.iter())
+            .chain(setup.dispersions.iter().flatten())
+            .position(|v| !v.is_finite())
+        {
+            return Err(EnvError::InvalidState(format!(
+                "episode setup value {i} is not finite"
+            )));
+        }
+        if self.config.enable_wind && setup.wind_torque_idx.is_none() {
+            return Err(EnvError::InvalidState(
+                "wind is enabled but the episode setup has no wind_torque_idx".into(),
+            ));
+        }
+        if !self.seeded {
+            self.rng = NumpyRng::from_entropy();
+            self.seeded = true;
+        }
+        self.start(setup)
+    }
+
+    fn start(&mut self, setup: EpisodeSetup) -> Result<&[f32], EnvError> {
+        self.terrain = Terrain::from_heights(&setup.terrain_heights_raw);
+        self.physics = None; // drop the old world first
+        self.physics = Some(Physics::new(
+            self.config.gravity,
+            &self.terrain.chunk_x,
+            &self.terrain.smooth_y,
+            setup.initial_force,
+        ));
+        if let Some([w, t]) = setup.wind_torque_idx {
+            self.wind_idx = w;
+            self.torque_idx = t;
+        }
+        self.setup = setup;
+        self.prev_shaping = None;
+        self.steps_in_episode = 0;
+        self.status = Status::Running;
+        let noop = if self.config.continuous {
+            Command::Continuous([0.0, 0.0])
+        } else {
+            Command::Discrete(0)
+        };
+        let (_, terminated) = self.advance(noop, 0)?;
+        // Gymnasium ignores the flags of the reset step; an episode that ends in it ends at
+        // the first real step.
+        let _ = terminated;
+        self.reset_draws = self.last_draws;
+        Ok(&self.obs)
+    }
+
+    fn decode(&self, action: Action<'_>) -> Result<Command, EnvError> {
+        if self.config.continuous {
+            match action {
+                Action::Continuous(v) if v.len() == 2 => {
+                    if v.iter().any(|x| x.is_nan()) {
+                        return Err(EnvError::InvalidAction(format!(
+                            "continuous action {v:?} contains NaN"
+                        )));
+                    }
+                    // np.clip(action, -1, +1).astype(np.float64)
+                    Ok(Command::Continuous([
+                        f64::from(v[0].clamp(-1.0, 1.0)),
+                        f64::from(v[1].clamp(-1.0, 1.0)),
+                    ]))
+                }
+                Action::Continuous(v) => Err(EnvError::InvalidAction(format!(
+                    "continuous action of length {} given to Box(-1, 1, (2,))",
+                    v.len()
+                ))),
+                Action::Discrete(a) => Err(EnvError::InvalidAction(format!(
+                    "discrete action {a} given to the continuous Box(-1, 1, (2,)) action space"
+                ))),
+            }
+        } else {
+            match action {
+                Action::Discrete(a) if a < 4 => Ok(Command::Discrete(a)),
+                Action::Discrete(a) => Err(EnvError::InvalidAction(format!(
+                    "discrete action {a} is not in Discrete(4)"
+                ))),
+                Action::Continuous(v) => Err(EnvError::InvalidAction(format!(
+                    "continuous action of length {} given to a Discrete(4) action space",
+                    v.len()
+                ))),
+            }
+        }
+    }
+
+    /// One Gymnasium `step` (wind, engines, world step, observation, reward); `k` is the
+    /// index of this step's dispersion pair (0 for the step inside `reset`).
+    fn advance(&mut self, cmd: Command, k: usize) -> Result<(f64, bool), EnvError> {
+        let physics = self.physics.as_ref().ok_or(EnvError::NotReset)?;
+        let contacts = physics.contacts();
+
+        // Wind, only while no leg touches the ground.
+        if self.config.enable_wind && !(contacts.leg_contact[0] || contacts.leg_contact[1]) {
+            let wind = |idx: i64| {
+                let x = idx as f64;
+                ((0.02 * x).sin() + (std::f64::consts::PI * 0.01 * x).sin()).tanh()
+            };
+            let wind_mag = wind(self.wind_idx) * self.config.wind_power;
+            self.wind_idx += 1;
+            physics.apply_force([wind_mag, 0.0]);
+            let torque_mag = wind(self.torque_idx) * self.config.turbulence_power;
+            self.torque_idx += 1;
+            physics.apply_torque(torque_mag);
+        }
+
+        let lander = physics.body_state(Body::Lander);
+        let angle = f64::from(lander.angle);
+        let tip = (angle.sin(), angle.cos());
+        let side = (-tip.1, tip.0);
+        // Two draws every step, whatever the action.
+        let draws = match self.setup.dispersions.get(k) {
+            Some(&d) => d,
+            None => [self.rng.uniform(-1.0, 1.0), self.rng.uniform(-1.0, 1.0)],
+        };
+        self.last_draws = draws;
+        let dispersion = [draws[0] / SCALE, draws[1] / SCALE];
+        let pos = (f64::from(lander.pos[0]), f64::from(lander.pos[1]));
+
+        let mut m_power = 0.0;
+        let fire_main = match cmd {
+            Command::Continuous(a) => a[0] > 0.0,
+            Command::Discrete(a) => a == 2,
+        };
+        if fire_main {
+            m_power = match cmd {
+                Command::Continuous(a) => (a[0].clamp(0.0, 1.0) + 1.0) * 0.5,
+                Command::Discrete(_) => 1.0,
+            };
+            let ox = tip.0 * (MAIN_ENGINE_Y_LOCATION / SCALE + 2.0 * dispersion[0])
+                + side.0 * dispersion[1];
+            let oy = -tip.1 * (MAIN_ENGINE_Y_LOCATION / SCALE + 2.0 * dispersion[0])
+                - side.1 * dispersion[1];
+            let impulse_pos = [pos.0 + ox, pos.1 + oy];
+            physics.apply_impulse(
+                [
+                    -ox * MAIN_ENGINE_POWER * m_power,
+                    -oy * MAIN_ENGINE_POWER * m_power,
+                ],
+                impulse_pos,
+            );
+        }
+
+        let mut s_power = 0.0;
+        let side_dir = match cmd {
+            Command::Continuous(a) if a[1].abs() > 0.5 => {
+                Some((a[1].signum(), a[1].abs().clamp(0.5, 1.0)))
+            }
+            Command::Discrete(a) if a == 1 || a == 3 => Some((a as f64 - 2.0, 1.0)),
+            _ => None,
+        };
+        if let Some((direction, power)) = side_dir {
+            s_power = power;
+            let ox = tip.0 * dispersion[0]
+                + side.0 * (3.0 * dispersion[1] + direction * SIDE_ENGINE_AWAY / SCALE);
+            let oy = -tip.1 * dispersion[0]
+                - side.1 * (3.0 * dispersion[1] + direction * SIDE_ENGINE_AWAY / SCALE);
+            // Gymnasium's thrust point: 17 px along `tip` horizontally, SIDE_ENGINE_HEIGHT
+            // vertically (an orientation-dependent lever arm, kept for fidelity).
+            let impulse_pos = [
+                pos.0 + ox - tip.0 * 17.0 / SCALE,
+                pos.1 + oy + tip.1 * SIDE_ENGINE_HEIGHT / SCALE,
+            ];
+            physics.apply_impulse(
+                [
+                    -ox * SIDE_ENGINE_POWER * s_power,
+                    -oy * SIDE_ENGINE_POWER * s_power,
+                ],
+                impulse_pos,
+            );
+        }
+
+        physics.step();
+
+        let lander = physics.body_state(Body::Lander);
+        let contacts = physics.contacts();
+        let (px, py) = (f64::from(lander.pos[0]), f64::from(lander.pos[1]));
+        let (vx, vy) = (f64::from(lander.linvel[0]), f64::from(lander.linvel[1]));
+        let state = [
+            (px - VIEWPORT_W / SCALE / 2.0) / (VIEWPORT_W / SCALE / 2.0),
+            (py - (self.terrain.helipad_y + LEG_DOWN / SCALE)) / (VIEWPORT_H / SCALE / 2.0),
+            vx * (VIEWPORT_W / SCALE / 2.0) / FPS,
+            vy * (VIEWPORT_H / SCALE / 2.0) / FPS,
+            f64::from(lander.angle),
+            20.0 * f64::from(lander.angvel) / FPS,
+            if contacts.leg_contact[0] { 1.0 } else { 0.0 },
+            if contacts.leg_contact[1] { 1.0 } else { 0.0 },
+        ];
+        for (o, s) in self.obs.iter_mut().zip(state) {
+            *o = s as f32;
+        }
+        if let Some(i) = state.iter().position(|v| !v.is_finite()) {
+            self.status = Status::Over;
+            return Err(EnvError::NonFiniteState(format!(
+                "observation element {i} is {}",
+                state[i]
+            )));
+        }
+
+        let shaping = -100.0 * (state[0] * state[0] + state[1] * state[1]).sqrt()
+            - 100.0 * (state[2] * state[2] + state[3] * state[3]).sqrt()
+            - 100.0 * state[4].abs()
+            + 10.0 * state[6]
+            + 10.0 * state[7];
+        let mut reward = match self.prev_shaping {
+            Some(prev) => shaping - prev,
+            None => 0.0,
+        };
+        self.prev_shaping = Some(shaping);
+        reward -= m_power * 0.30;
+        reward -= s_power * 0.03;
+        self.last_powers = [m_power, s_power];
+
+        let mut terminated = false;
+        if contacts.game_over || state[0].abs() >= 1.0 {
+            terminated = true;
+            reward = -100.0;
+        }
+        if !lander.awake {
+            terminated = true;
+            reward = 100.0;
+        }
+        Ok((reward, terminated))
+    }
+}
+
+impl Env for LunarLander {
+    fn id(&self) -> &str {
+        &self.id
+    }
+
+    fn action_space(&self) -> &Space {
+        &self.action_space
+    }
+
+    fn observation_space(&self) -> &Space {
+        &self.observation_space
+    }
+
+    fn reset(&mut self, seed: Option<u64>) -> Result<&[f32], EnvError> {
+        match seed {
+            Some(s) => {
+                self.rng = NumpyRng::from_seed(s);
+                self.seeded = true;
+            }
+            None if !self.seeded => {
+                self.rng = NumpyRng::from_entropy();
+                self.seeded = true;
+            }
+            None => {}
+        }
+        let setup = EpisodeSetup::draw(&mut self.rng, self.config.enable_wind);
+        self.start(setup)
+    }
+
+    fn step(&mut self, action: Action<'_>) -> Result<Step<'_>, EnvError> {
+        match self.status {
+            Status::NotReset => return Err(EnvError::NotReset),
+            Status::Over => return Err(EnvError::EpisodeOver),
+            Status::Running => {}
+        }
+        let cmd = self.decode(action)?;
+        self.steps_in_episode += 1;
+        let (reward, terminated) = self.advance(cmd, self.steps_in_episode)?;
+        if terminated {
+            self.status = Status::Over;
+        }
+        Ok(Step {
+            observation: &self.obs,
+            reward,
+            terminated,
+            truncated: false,
+        })
+    }
+
+    /// The three bodies' `[x, y, angle, vx, vy, angular velocity]` (lander, `legs[0]`,
+    /// `legs[1]`), float32 values widened; read-only (Box2D's state cannot be set).
+    fn state(&self) -> Result<Vec<f64>, EnvError> {
+        let b = self.bodies().ok_or(EnvError::NotReset)?;
+        let mut out = Vec::with_capacity(18);
+        for s in [b.lander, b.legs[0].body, b.legs[1].body] {
+            out.extend(
+                [
+                    s.pos[0],
+                    s.pos[1],
+                    s.angle,
+                    s.linvel[0],
+                    s.linvel[1],
+                    s.angvel,
+                ]
+                .map(f64::from),
+            );
+        }
+        Ok(out)
+    }
+
+    fn max_episode_steps(&self) -> Option<usize> {
+        Some(MAX_EPISODE_STEPS)
+    }
+}
