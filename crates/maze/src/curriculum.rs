@@ -1,0 +1,580 @@
+//! The continual-maze protocol (seed appendix F), independent of any agent.
+//!
+//! Train on difficulty 1; once the success rate over the last `window` (1,000)
+//! episodes of level `d` reaches `threshold` (95 %), advance to `d + 1`, never returning
+//! to `d`; if a level is not passed within `max_trajectories_per_level` (1,000,000)
+//! episodes, stop there (the agent may not progress). After each passed level, evaluate
+//! the agent on held-out test mazes and record the success rate.
+//!
+//! Two ways in:
+//! - [`run_curriculum`] drives an agent that implements [`ContinualAgent`] (one episode
+//!   at a time, on an env the driver has reset onto a random train maze of the level);
+//! - [`Curriculum`] is the bookkeeping alone, for trainers that run their own (e.g.
+//!   vectorised) episode loop: call [`Curriculum::record`] with each finished episode's
+//!   outcome and switch levels when it says so.
+//!
+//! An episode succeeds iff the agent stands on the goal when it ends: the driver reads
+//! this from the environment, not from the agent.
+
+use crate::dataset::{Dataset, Split};
+use crate::env::{MazeEnv, MazeEnvConfig};
+use crate::error::{MazeError, Result};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+use xlvin_envs::Env;
+
+/// Errors an agent may return; the driver wraps them in [`MazeError::Agent`].
+pub type AgentError = Box<dyn std::error::Error + Send + Sync>;
+
+/// An agent that can be taken through the continual-maze protocol.
+pub trait ContinualAgent {
+    /// Plays one training episode. `env` has just been reset onto a random train maze of
+    /// the current level (`env.observation()`, `env.difficulty()`); step it until the
+    /// episode ends. The agent may learn from the episode.
+    fn run_episode(&mut self, env: &mut MazeEnv) -> Result<(), AgentError>;
+
+    /// Plays one evaluation episode on a held-out maze (`env` already reset onto it),
+    /// without learning.
+    fn run_eval_episode(&mut self, env: &mut MazeEnv) -> Result<(), AgentError>;
+
+    /// Called after each passed level, once its evaluation is recorded.
+    fn on_level_passed(&mut self, record: &LevelRecord) -> Result<(), AgentError> {
+        let _ = record;
+        Ok(())
+    }
+}
+
+/// Which held-out levels are evaluated after passing level `d`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EvalLevels {
+    /// Only `d` (the paper's curve: success on held-out mazes of the passed level).
+    #[default]
+    Passed,
+    /// Every level from the first one up to `d`.
+    UpToPassed,
+    /// Every level of the curriculum.
+    All,
+}
+
+/// Parameters of the protocol.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CurriculumConfig {
+    /// First level (default 1).
+    pub first_level: u32,
+    /// Last level; `None`: the highest difficulty among the dataset's train mazes.
+    pub last_level: Option<u32>,
+    /// Episodes in the success window (default 1,000).
+    pub window: usize,
+    /// Success rate over a full window needed to pass (default 0.95).
+    pub threshold: f64,
+    /// Training episodes after which a level is given up (default 1,000,000).
+    pub max_trajectories_per_level: u64,
+    /// Which held-out levels to evaluate after a pass.
+    pub eval_levels: EvalLevels,
+    /// At most this many held-out mazes per evaluated level (`None`: all of them).
+    pub max_eval_mazes: Option<usize>,
+    /// Seed of the draw of train mazes.
+    pub seed: u64,
+    /// Rewards and step limit of the environments.
+    pub env: MazeEnvConfig,
+}
+
+impl Default for CurriculumConfig {
+    fn default() -> Self {
+        CurriculumConfig {
+            first_level: 1,
+            last_level: None,
+            window: 1000,
+            threshold: 0.95,
+            max_trajectories_per_level: 1_000_000,
+            eval_levels: EvalLevels::Passed,
+            max_eval_mazes: None,
+            seed: 0,
+            env: MazeEnvConfig::default(),
+        }
+    }
+}
+
+/// Statistics of a level when it ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct LevelStats {
+    /// The level.
+    pub level: u32,
+    /// Training episodes spent on it.
+    pub episodes: u64,
+    /// Of which reached the goal.
+    pub successes: u64,
+    /// Successes in the final window.
+    pub window_successes: usize,
+    /// Episodes in the final window (the window length, unless the cap is smaller).
+    pub window_filled: usize,
+}
+
+impl LevelStats {
+    /// Success rate over the final window.
+    pub fn window_success_rate(&self) -> f64 {
+        if self.window_filled == 0 {
+            0.0
+        } else {
+            self.window_successes as f64 / self.window_filled as f64
+        }
+    }
+}
+
+/// What [`Curriculum::record`] says after an episode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Event {
+    /// Keep training on the current level.
+    Continue,
+    /// The level was passed; the curriculum moved on to the next level with a fresh
+    /// window (or finished, if it was the last).
+    Passed(LevelStats),
+    /// The level hit the trajectory cap; the curriculum is over.
+    GaveUp(LevelStats),
+}
+
+/// Outcome of one level.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LevelOutcome {
+    /// Reached the threshold.
+    Passed,
+    /// Hit the trajectory cap.
+    GaveUp,
+}
+
+/// Success of an evaluation on held-out mazes of one level.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EvalRecord {
+    /// The evaluated level.
+    pub level: u32,
+    /// Held-out mazes played (one episode each).
+    pub episodes: usize,
+    /// Episodes that reached the goal.
+    pub successes: usize,
+    /// `successes / episodes`.
+    pub success_rate: f64,
+}
+
+/// The record of one level.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LevelRecord {
+    /// The level (difficulty).
+    pub level: u32,
+    /// Passed or given up.
+    pub outcome: LevelOutcome,
+    /// Training episodes on it.
+    pub train_episodes: u64,
+    /// Training episodes that reached the goal.
+    pub train_successes: u64,
+    /// Success rate over the last window when the level ended.
+    pub window_success_rate: f64,
+    /// Evaluations after passing (empty if given up).
+    pub eval: Vec<EvalRecord>,
+}
+
+/// The result of a curriculum run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CurriculumReport {
+    /// One record per level attempted, in order.
+    pub levels: Vec<LevelRecord>,
+    /// The highest passed level, if any.
+    pub highest_passed: Option<u32>,
+    /// Whether every level was passed.
+    pub completed: bool,
+    /// Training episodes over all levels.
+    pub total_train_episodes: u64,
+}
+
+impl CurriculumReport {
+    /// `(level, success rate on its own held-out mazes)` for every passed level that was
+    /// evaluated (the paper's Figure 9 curve).
+    pub fn held_out_success_by_level(&self) -> Vec<(u32, f64)> {
+        self.levels
+            .iter()
+            .filter_map(|l| {
+                l.eval
+                    .iter()
+                    .find(|e| e.level == l.level)
+                    .map(|e| (l.level, e.success_rate))
+            })
+            .collect()
+    }
+}
+
+/// The protocol's bookkeeping: current level, success window, caps.
+#[derive(Debug, Clone)]
+pub struct Curriculum {
+    last_level: u32,
+    window: usize,
+    threshold: f64,
+    cap: u64,
+    level: Option<u32>,
+    ring: Vec<bool>,
+    pos: usize,
+    filled: usize,
+    window_successes: usize,
+    episodes: u64,
+    successes: u64,
+}
+
+impl Curriculum {
+    /// Levels `first..=last`, window, threshold and cap as in [`CurriculumConfig`].
+    pub fn new(first: u32, last: u32, window: usize, threshold: f64, cap: u64) -> Result<Self> {
+        if first > last {
+            return Err(MazeError::InvalidConfig(format!(
+                "first level {first} > last level {last}"
+            )));
+        }
+        if window == 0 || cap == 0 {
+            return Err(MazeError::InvalidConfig(
+                "window and trajectory cap must be at least 1".into(),
+            ));
+        }
+        if !(0.0..=1.0).contains(&threshold) {
+            return Err(MazeError::InvalidConfig(format!(
+                "threshold must be in [0, 1], got {threshold}"
+            )));
+        }
+        Ok(Curriculum {
+            last_level: last,
+            window,
+            threshold,
+            cap,
+            level: Some(first),
+            ring: vec![false; window],
+            pos: 0,
+            filled: 0,
+            window_successes: 0,
+            episodes: 0,
+            successes: 0,
+        })
+    }
+
+    /// The level to train on, or `None` once the curriculum is over.
+    pub fn level(&self) -> Option<u32> {
+        self.level
+    }
+
+    /// Training episodes on the current level so far.
+    pub fn episodes_on_level(&self) -> u64 {
+        self.episodes
+    }
+
+    /// Successful training episodes on the current level so far.
+    pub fn successes_on_level(&self) -> u64 {
+        self.successes
+    }
+
+    /// Success rate over the (possibly not yet full) window; 0 before any episode.
+    pub fn window_success_rate(&self) -> f64 {
+        if self.filled == 0 {
+            0.0
+        } else {
+            self.window_successes as f64 / self.filled as f64
+        }
+    }
+
+    /// Records one finished training episode of the current level. Does nothing (returns
+    /// `Continue`) once the curriculum is over.
+    pub fn record(&mut self, success: bool) -> Event {
+        let Some(level) = self.level else {
+            return Event::Continue;
+        };
+        if self.filled == self.window {
+            if self.ring[self.pos] {
+                self.window_successes -= 1;
+            }
+        } else {
+            self.filled += 1;
+        }
+        self.ring[self.pos] = success;
+        self.pos = (self.pos + 1) % self.window;
+        self.window_successes += success as usize;
+        self.episodes += 1;
+        self.successes += success as u64;
+        let rate = self.window_successes as f64 / self.window as f64;
+        let stats = LevelStats {
+            level,
+            episodes: self.episodes,
+            successes: self.successes,
+            window_successes: self.window_successes,
+            window_filled: self.filled,
+        };
+        if self.filled == self.window && rate >= self.threshold {
+            self.level = (level < self.last_level).then_some(level + 1);
+            self.start_level();
+            Event::Passed(stats)
+        } else if self.episodes >= self.cap {
+            self.level = None;
+            Event::GaveUp(stats)
+        } else {
+            Event::Continue
+        }
+    }
+
+    /// Clears the window and counters for a new level.
+    fn start_level(&mut self) {
+        self.ring.fill(false);
+        self.pos = 0;
+        self.filled = 0;
+        self.window_successes = 0;
+        self.episodes = 0;
+        self.successes = 0;
+    }
+}
+
+/// Runs the protocol with `agent` on `dataset` (see the module docs).
+pub fn run_curriculum(
+    agent: &mut dyn ContinualAgent,
+    dataset: Arc<Dataset>,
+    config: &CurriculumConfig,
+) -> Result<CurriculumReport> {
+    run_curriculum_with_observer(agent, dataset, config, &mut |_| {})
+}
+
+/// Progress of a curriculum run, handed to the observer after every training episode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProgressInfo {
+    /// Current level.
+    pub level: u32,
+    /// Training episodes on it so far.
+    pub episodes_on_level: u64,
+    /// Success rate over the window so far.
+    pub window_success_rate: f64,
+    /// The episode's event.
+    pub event: Event,
+}
+
+/// As [`run_curriculum`], calling `observer` after every training episode (e.g. to
+/// drive a progress bar).
+pub fn run_curriculum_with_observer(
+    agent: &mut dyn ContinualAgent,
+    dataset: Arc<Dataset>,
+    config: &CurriculumConfig,
+    observer: &mut dyn FnMut(&ProgressInfo),
+) -> Result<CurriculumReport> {
+    let train_levels = dataset.levels(Split::Train);
+    let last = match config.last_level {
+        Some(l) => l,
+        None => *train_levels.last().ok_or(MazeError::EmptyLevel {
+            split: "train",
+            difficulty: config.first_level,
+        })?,
+    };
+    let mut curriculum = Curriculum::new(
+        config.first_level,
+        last,
+        config.window,
+        config.threshold,
+        config.max_trajectories_per_level,
+    )?;
+    for d in config.first_level..=last {
+        if dataset.indices(Split::Train, d).is_empty() {
+            return Err(MazeError::EmptyLevel {
+                split: "train",
+                difficulty: d,
+            });
+        }
+        if dataset.indices(Split::Test, d).is_empty() {
+            return Err(MazeError::EmptyLevel {
+                split: "test",
+                difficulty: d,
+            });
+        }
+    }
+    let mut train_env = MazeEnv::from_dataset(
+        Arc::clone(&dataset),
+        Split::Train,
+        Some(config.first_level),
+        config.env,
+    )?;
+    train_env.reset(Some(config.seed))?;
+    let mut eval_env = MazeEnv::from_dataset(Arc::clone(&dataset), Split::Test, None, config.env)?;
+    let mut report = CurriculumReport {
+        levels: Vec::new(),
+        highest_passed: None,
+        completed: false,
+        total_train_episodes: 0,
+    };
+    while let Some(level) = curriculum.level() {
+        if train_env.level() != Some(level) {
+            train_env.set_level(level)?;
+        }
+        train_env.reset(None)?;
+        agent
+            .run_episode(&mut train_env)
+            .map_err(|source| MazeError::Agent {
+                difficulty: level,
+                source,
+            })?;
+        let success = train_env.agent() == train_env.goal();
+        let event = curriculum.record(success);
+        report.total_train_episodes += 1;
+        observer(&ProgressInfo {
+            level,
+            episodes_on_level: curriculum.episodes_on_level(),
+            window_success_rate: curriculum.window_success_rate(),
+            event,
+        });
+        match event {
+            Event::Continue => {}
+            Event::Passed(stats) => {
+                let level = stats.level;
+                let eval_range = match config.eval_levels {
+                    EvalLevels::Passed => level..=level,
+                    EvalLevels::UpToPassed => config.first_level..=level,
+                    EvalLevels::All => config.first_level..=last,
+                };
+                let mut eval = Vec::new();
+                for d in eval_range {
+                    eval.push(evaluate_level(
+                        agent,
+                        &mut eval_env,
+                        &dataset,
+                        d,
+                        config.max_eval_mazes,
+                    )?);
+                }
+                let record = LevelRecord {
+                    level,
+                    outcome: LevelOutcome::Passed,
+                    train_episodes: stats.episodes,
+                    train_successes: stats.successes,
+                    window_success_rate: stats.window_success_rate(),
+                    eval,
+                };
+                agent
+                    .on_level_passed(&record)
+                    .map_err(|source| MazeError::Agent {
+                        difficulty: level,
+                        source,
+                    })?;
+                report.highest_passed = Some(level);
+                report.levels.push(record);
+            }
+            Event::GaveUp(stats) => {
+                report.levels.push(LevelRecord {
+                    level: stats.level,
+                    outcome: LevelOutcome::GaveUp,
+                    train_episodes: stats.episodes,
+                    train_successes: stats.successes,
+                    window_success_rate: stats.window_success_rate(),
+                    eval: Vec::new(),
+                });
+            }
+        }
+    }
+    report.completed = report.highest_passed == Some(last);
+    Ok(report)
+}
+
+/// Plays one evaluation episode on each held-out maze of `level` (in dataset order, at
+/// most `max_mazes`) and returns the success rate.
+pub fn evaluate_level(
+    agent: &mut dyn ContinualAgent,
+    eval_env: &mut MazeEnv,
+    dataset: &Dataset,
+    level: u32,
+    max_mazes: Option<usize>,
+) -> Result<EvalRecord> {
+    let indices = dataset.indices(Split::Test, level);
+    let n = max_mazes.map_or(indices.len(), |m| m.min(indices.len()));
+    if n == 0 {
+        return Err(MazeError::EmptyLevel {
+            split: "test",
+            difficulty: level,
+        });
+    }
+    let mut successes = 0;
+    for &i in &indices[..n] {
+        eval_env.reset_to_entry(i)?;
+        agent
+            .run_eval_episode(eval_env)
+            .map_err(|source| MazeError::Agent {
+                difficulty: level,
+                source,
+            })?;
+        successes += (eval_env.agent() == eval_env.goal()) as usize;
+    }
+    Ok(EvalRecord {
+        level,
+        episodes: n,
+        successes,
+        success_rate: successes as f64 / n as f64,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn passes_exactly_when_a_full_window_reaches_the_threshold() {
+        let mut c = Curriculum::new(1, 2, 20, 0.95, 1000).unwrap();
+        // 19 successes then one failure: 19/20 = 0.95 on the 20th episode.
+        for _ in 0..19 {
+            assert_eq!(c.record(true), Event::Continue);
+        }
+        let stats = LevelStats {
+            level: 1,
+            episodes: 20,
+            successes: 19,
+            window_successes: 19,
+            window_filled: 20,
+        };
+        assert_eq!(c.record(false), Event::Passed(stats));
+        assert_eq!(c.level(), Some(2));
+        assert_eq!((c.episodes_on_level(), c.window_success_rate()), (0, 0.0));
+    }
+
+    #[test]
+    fn window_forgets_old_episodes() {
+        let mut c = Curriculum::new(1, 1, 10, 1.0, 1000).unwrap();
+        for _ in 0..10 {
+            assert_eq!(c.record(false), Event::Continue);
+        }
+        for i in 0..10 {
+            let e = c.record(true);
+            if i < 9 {
+                assert_eq!(e, Event::Continue);
+            } else {
+                let stats = LevelStats {
+                    level: 1,
+                    episodes: 20,
+                    successes: 10,
+                    window_successes: 10,
+                    window_filled: 10,
+                };
+                assert_eq!(e, Event::Passed(stats));
+            }
+        }
+        assert_eq!(c.level(), None);
+    }
+
+    #[test]
+    fn gives_up_at_the_cap_and_stops() {
+        let mut c = Curriculum::new(1, 5, 10, 0.95, 30).unwrap();
+        for _ in 0..29 {
+            assert_eq!(c.record(false), Event::Continue);
+        }
+        let stats = LevelStats {
+            level: 1,
+            episodes: 30,
+            successes: 0,
+            window_successes: 0,
+            window_filled: 10,
+        };
+        assert_eq!(c.record(false), Event::GaveUp(stats));
+        assert_eq!(c.level(), None);
+        assert_eq!(c.record(true), Event::Continue);
+    }
+
+    #[test]
+    fn bad_parameters_are_rejected() {
+        assert!(Curriculum::new(3, 2, 10, 0.9, 10).is_err());
+        assert!(Curriculum::new(1, 2, 0, 0.9, 10).is_err());
+        assert!(Curriculum::new(1, 2, 10, 1.5, 10).is_err());
+    }
+}
