@@ -8,6 +8,7 @@ pub mod heuristic;
 mod physics;
 pub mod reference;
 pub mod render;
+mod worker;
 
 use crate::rng::NumpyRng;
 
@@ -16,6 +17,7 @@ use consts::*;
 use physics::{Body, Physics};
 
 pub use physics::BodyState;
+pub use worker::SendLunarLander;
 
 /// Gymnasium's `LunarLander` keyword arguments.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -238,9 +240,48 @@ const OBS_HIGH: [f32; 8] = [
 
 /// An engine command, decoded from either action kind.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Command {
+pub(crate) enum Command {
     Discrete(usize),
     Continuous([f64; 2]),
+}
+
+/// Checks an action against the action space and decodes it (continuous actions are
+/// clipped to `[-1, 1]` as Gymnasium's `np.clip`).
+pub(crate) fn decode(continuous: bool, action: Action<'_>) -> Result<Command, EnvError> {
+    if continuous {
+        match action {
+            Action::Continuous(v) if v.len() == 2 => {
+                if v.iter().any(|x| x.is_nan()) {
+                    return Err(EnvError::InvalidAction(format!(
+                        "continuous action {v:?} contains NaN"
+                    )));
+                }
+                // np.clip(action, -1, +1).astype(np.float64)
+                Ok(Command::Continuous([
+                    f64::from(v[0].clamp(-1.0, 1.0)),
+                    f64::from(v[1].clamp(-1.0, 1.0)),
+                ]))
+            }
+            Action::Continuous(v) => Err(EnvError::InvalidAction(format!(
+                "continuous action of length {} given to Box(-1, 1, (2,))",
+                v.len()
+            ))),
+            Action::Discrete(a) => Err(EnvError::InvalidAction(format!(
+                "discrete action {a} given to the continuous Box(-1, 1, (2,)) action space"
+            ))),
+        }
+    } else {
+        match action {
+            Action::Discrete(a) if a < 4 => Ok(Command::Discrete(a)),
+            Action::Discrete(a) => Err(EnvError::InvalidAction(format!(
+                "discrete action {a} is not in Discrete(4)"
+            ))),
+            Action::Continuous(v) => Err(EnvError::InvalidAction(format!(
+                "continuous action of length {} given to a Discrete(4) action space",
+                v.len()
+            ))),
+        }
+    }
 }
 
 impl LunarLander {
@@ -419,41 +460,24 @@ impl LunarLander {
         Ok(&self.obs)
     }
 
-    fn decode(&self, action: Action<'_>) -> Result<Command, EnvError> {
-        if self.config.continuous {
-            match action {
-                Action::Continuous(v) if v.len() == 2 => {
-                    if v.iter().any(|x| x.is_nan()) {
-                        return Err(EnvError::InvalidAction(format!(
-                            "continuous action {v:?} contains NaN"
-                        )));
-                    }
-                    // np.clip(action, -1, +1).astype(np.float64)
-                    Ok(Command::Continuous([
-                        f64::from(v[0].clamp(-1.0, 1.0)),
-                        f64::from(v[1].clamp(-1.0, 1.0)),
-                    ]))
-                }
-                Action::Continuous(v) => Err(EnvError::InvalidAction(format!(
-                    "continuous action of length {} given to Box(-1, 1, (2,))",
-                    v.len()
-                ))),
-                Action::Discrete(a) => Err(EnvError::InvalidAction(format!(
-                    "discrete action {a} given to the continuous Box(-1, 1, (2,)) action space"
-                ))),
-            }
-        } else {
-            match action {
-                Action::Discrete(a) if a < 4 => Ok(Command::Discrete(a)),
-                Action::Discrete(a) => Err(EnvError::InvalidAction(format!(
-                    "discrete action {a} is not in Discrete(4)"
-                ))),
-                Action::Continuous(v) => Err(EnvError::InvalidAction(format!(
-                    "continuous action of length {} given to a Discrete(4) action space",
-                    v.len()
-                ))),
-            }
+    /// A step with an already decoded command (status checked here).
+    pub(crate) fn step_command(&mut self, cmd: Command) -> Result<Step<'_>, EnvError> {
+        match self.status {
+            Status::NotReset => return Err(EnvError::NotReset),
+            Status::Over => return Err(EnvError::EpisodeOver),
+            Status::Running => {}
         }
+        self.steps_in_episode += 1;
+        let (reward, terminated) = self.advance(cmd, self.steps_in_episode)?;
+        if terminated {
+            self.status = Status::Over;
+        }
+        Ok(Step {
+            observation: &self.obs,
+            reward,
+            terminated,
+            truncated: false,
+        })
     }
 
     /// One Gymnasium `step` (wind, engines, world step, observation, reward); `k` is the
@@ -631,18 +655,8 @@ impl Env for LunarLander {
             Status::Over => return Err(EnvError::EpisodeOver),
             Status::Running => {}
         }
-        let cmd = self.decode(action)?;
-        self.steps_in_episode += 1;
-        let (reward, terminated) = self.advance(cmd, self.steps_in_episode)?;
-        if terminated {
-            self.status = Status::Over;
-        }
-        Ok(Step {
-            observation: &self.obs,
-            reward,
-            terminated,
-            truncated: false,
-        })
+        let cmd = decode(self.config.continuous, action)?;
+        self.step_command(cmd)
     }
 
     /// The three bodies' `[x, y, angle, vx, vy, angular velocity]` (lander, `legs[0]`,

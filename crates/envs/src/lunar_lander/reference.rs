@@ -417,7 +417,7 @@ fn replay_episode(
         reward_dev.push((step.reward - rec.reward).abs());
         recorded_return += rec.reward;
         replayed_return += step.reward;
-        if first_divergent_step.is_none() && !(dev <= tolerance) {
+        if first_divergent_step.is_none() && (dev > tolerance || dev.is_nan()) {
             first_divergent_step = Some(t + 1);
         }
         if step.terminated {
