@@ -3,7 +3,9 @@
 use std::path::PathBuf;
 
 /// Everything that can go wrong in this crate. Bad input never panics: it comes back as
-/// one of these, with enough context to fix it.
+/// one of these, with enough context to fix it. Wrapped errors (I/O, JSON, agent) are
+/// reachable through `source()` (printed by `anyhow`'s `{:#}`), not repeated in the
+/// message.
 #[derive(Debug, thiserror::Error)]
 pub enum MazeError {
     /// A configuration value is out of range (size too small, probability outside
@@ -44,7 +46,7 @@ pub enum MazeError {
         difficulty: u32,
     },
     /// Reading or writing a file failed.
-    #[error("{action} {path}: {source}")]
+    #[error("{action} {path}")]
     Io {
         /// What was being done (`reading`, `writing`, ...).
         action: &'static str,
@@ -54,7 +56,7 @@ pub enum MazeError {
         source: std::io::Error,
     },
     /// JSON (de)serialisation failed.
-    #[error("JSON of {what}: {source}")]
+    #[error("JSON of {what}")]
     Json {
         /// What was being (de)serialised, e.g. a file name.
         what: String,
@@ -62,13 +64,13 @@ pub enum MazeError {
         source: serde_json::Error,
     },
     /// PNG encoding failed.
-    #[error("encoding PNG: {0}")]
+    #[error("encoding PNG")]
     Png(#[from] png::EncodingError),
     /// An error of the environment interface.
-    #[error("environment: {0}")]
+    #[error(transparent)]
     Env(#[from] xlvin_envs::EnvError),
     /// An agent plugged into the curriculum driver failed.
-    #[error("agent failed on difficulty {difficulty}: {source}")]
+    #[error("agent failed on difficulty {difficulty}")]
     Agent {
         /// The level being trained or evaluated.
         difficulty: u32,

@@ -135,16 +135,40 @@ fn write_file(file: &Path, bytes: &[u8]) -> Result<()> {
 /// An SVG bar chart of mazes per difficulty, train and test stacked, with axes, tick
 /// labels and a legend.
 pub fn histogram_svg(histogram: &[LevelCount], title: &str) -> String {
+    // One slot per difficulty from the lowest to the highest present, empty ones included.
+    let lo = histogram.iter().map(|c| c.difficulty).min().unwrap_or(0);
+    let hi = histogram.iter().map(|c| c.difficulty).max().unwrap_or(0);
+    let dense: Vec<LevelCount> = (lo..=hi)
+        .map(|d| {
+            histogram
+                .iter()
+                .find(|c| c.difficulty == d)
+                .copied()
+                .unwrap_or(LevelCount {
+                    difficulty: d,
+                    train: 0,
+                    test: 0,
+                })
+        })
+        .collect();
+    let histogram = if histogram.is_empty() {
+        &[][..]
+    } else {
+        &dense[..]
+    };
     let (width, height) = (720.0, 420.0);
     let (left, right, top, bottom) = (70.0, 20.0, 40.0, 60.0);
     let plot_w = width - left - right;
     let plot_h = height - top - bottom;
-    let max_count = histogram
+    let tallest = histogram
         .iter()
         .map(|c| c.train + c.test)
         .max()
         .unwrap_or(0)
         .max(1) as f64;
+    let tick = nice_step(tallest / 5.0);
+    let n_ticks = (tallest / tick).ceil().max(1.0) as usize;
+    let max_count = tick * n_ticks as f64;
     let n = histogram.len().max(1) as f64;
     let slot = plot_w / n;
     let bar = slot * 0.8;
@@ -160,10 +184,10 @@ pub fn histogram_svg(histogram: &[LevelCount], title: &str) -> String {
         width / 2.0,
         escape(title)
     );
-    // Y axis with 5 ticks.
-    for k in 0..=5 {
-        let v = max_count * k as f64 / 5.0;
-        let y = top + plot_h - plot_h * k as f64 / 5.0;
+    // Y axis with ticks at multiples of a round step.
+    for k in 0..=n_ticks {
+        let v = tick * k as f64;
+        let y = top + plot_h - plot_h * v / max_count;
         let _ = writeln!(
             svg,
             r##"<line x1="{left}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" stroke="#ddd"/><text x="{:.1}" y="{:.1}" text-anchor="end">{:.0}</text>"##,
@@ -242,6 +266,19 @@ pub fn write_histogram_svg(
     write_file(file.as_ref(), histogram_svg(histogram, title).as_bytes())
 }
 
+/// The smallest of 1, 2, 5 times a power of ten that is at least `x` (and at least 1).
+fn nice_step(x: f64) -> f64 {
+    if x <= 1.0 {
+        return 1.0;
+    }
+    let p = 10f64.powf(x.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * p)
+        .find(|&s| s >= x)
+        .unwrap_or(10.0 * p)
+}
+
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
@@ -286,6 +323,15 @@ mod tests {
         // The centre pixel of cell (1, 1) is a wall; of (0, 0) the start.
         assert_eq!(&px[(7 * 15 + 7) * 3..(7 * 15 + 7) * 3 + 3], &colors::WALL);
         assert_eq!(&px[(2 * 15 + 2) * 3..(2 * 15 + 2) * 3 + 3], &colors::START);
+    }
+
+    #[test]
+    fn axis_steps_are_round() {
+        assert_eq!(nice_step(0.3), 1.0);
+        assert_eq!(nice_step(3.0), 5.0);
+        assert_eq!(nice_step(34.4), 50.0);
+        assert_eq!(nice_step(20.0), 20.0);
+        assert_eq!(nice_step(101.0), 200.0);
     }
 
     #[test]
