@@ -1,10 +1,132 @@
-//! (being written)
+//! `cargo xtask replay-reference FILE...`: replays Gymnasium reference recordings
+//! (`/work/shared/refs/trajectories/*.json` or the trimmed copies in
+//! `crates/envs/tests/fixtures/`) through our environments and reports, per env id, the
+//! steps compared, the largest absolute deviations of observation, state and reward, and
+//! the flag mismatches. Exits non-zero if a deviation exceeds the env's tolerance (1e-9
+//! for classic control) or a flag differs. With `--json`, the last stdout line is one
+//! object keyed by env id.
 
-/// Arguments.
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use anyhow::{Context, bail};
+use serde::Serialize;
+use xlvin_envs::reference::{self, ReplayStats};
+
+/// Arguments of `replay-reference`.
 #[derive(Debug, clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Recording files (Gymnasium reference trajectory JSON), any number of seeds each.
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// Tolerance for every env, instead of each env's own (1e-9 for classic control).
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    /// Also write the JSON report to this file.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print one JSON object as the last stdout line.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// One env's line of the report.
+#[derive(Debug, Serialize)]
+struct EnvReport {
+    episodes: usize,
+    steps: usize,
+    max_obs_dev: f64,
+    max_state_dev: f64,
+    max_reward_dev: f64,
+    flag_mismatches: usize,
+    max_reset_obs_dev: f64,
+    max_reset_state_dev: f64,
+    tolerance: f64,
+    passed: bool,
+    notes: Vec<String>,
+}
 
 /// Runs the command.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("not written yet")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let mut per_env: BTreeMap<String, ReplayStats> = BTreeMap::new();
+    let bar = indicatif::ProgressBar::new(args.files.len() as u64).with_style(
+        indicatif::ProgressStyle::with_template("replaying {pos}/{len} {wide_bar} {msg}")
+            .context("progress bar template")?,
+    );
+    for path in &args.files {
+        bar.set_message(path.display().to_string());
+        let file = reference::load(path)?;
+        let stats =
+            reference::replay(&file).with_context(|| format!("replaying {}", path.display()))?;
+        per_env.entry(file.env_id).or_default().merge(&stats);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+
+    let mut report = BTreeMap::new();
+    let mut failed = Vec::new();
+    println!(
+        "{:<16} {:>8} {:>7} {:>11} {:>11} {:>11} {:>6} {:>11}  result",
+        "env", "episodes", "steps", "max_obs", "max_state", "max_reward", "flags", "max_reset"
+    );
+    for (id, s) in &per_env {
+        let tolerance = match args.tolerance.or_else(|| reference::tolerance(id)) {
+            Some(t) => t,
+            None => bail!("no replay tolerance known for env id {id:?}; pass --tolerance"),
+        };
+        let passed = s.passes(tolerance);
+        if !passed {
+            failed.push(id.clone());
+        }
+        println!(
+            "{:<16} {:>8} {:>7} {:>11.3e} {:>11.3e} {:>11.3e} {:>6} {:>11.3e}  {}",
+            id,
+            s.episodes,
+            s.steps,
+            s.max_obs_dev,
+            s.max_state_dev,
+            s.max_reward_dev,
+            s.flag_mismatches,
+            s.max_reset_obs_dev.max(s.max_reset_state_dev),
+            if passed {
+                format!("ok (tolerance {tolerance:e})")
+            } else {
+                format!("FAILED (tolerance {tolerance:e})")
+            }
+        );
+        for n in &s.notes {
+            println!("    {n}");
+        }
+        report.insert(
+            id.clone(),
+            EnvReport {
+                episodes: s.episodes,
+                steps: s.steps,
+                max_obs_dev: s.max_obs_dev,
+                max_state_dev: s.max_state_dev,
+                max_reward_dev: s.max_reward_dev,
+                flag_mismatches: s.flag_mismatches,
+                max_reset_obs_dev: s.max_reset_obs_dev,
+                max_reset_state_dev: s.max_reset_state_dev,
+                tolerance,
+                passed,
+                notes: s.notes.clone(),
+            },
+        );
+    }
+    if let Some(out) = &args.out {
+        if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        }
+        std::fs::write(out, serde_json::to_string_pretty(&report)?)
+            .with_context(|| format!("writing {}", out.display()))?;
+        eprintln!("wrote {}", out.display());
+    }
+    if args.json {
+        crate::util::print_json_line(&report)?;
+    }
+    if !failed.is_empty() {
+        bail!("replay deviates beyond tolerance for {}", failed.join(", "));
+    }
+    Ok(())
 }

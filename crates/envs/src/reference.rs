@@ -26,7 +26,7 @@ use crate::core::{Action, Env, EnvError};
 #[derive(Debug, thiserror::Error)]
 pub enum ReferenceError {
     /// The file could not be read.
-    #[error("cannot read reference file {path}: {source}")]
+    #[error("cannot read reference file {path}")]
     Io {
         /// The file.
         path: PathBuf,
@@ -35,7 +35,7 @@ pub enum ReferenceError {
         source: std::io::Error,
     },
     /// The file is not a recording in the expected format.
-    #[error("cannot parse reference file {path}: {source}")]
+    #[error("cannot parse reference file {path}")]
     Parse {
         /// The file.
         path: PathBuf,
@@ -52,13 +52,12 @@ pub enum ReferenceError {
         what: String,
     },
     /// The environment could not be made or used.
-    #[error("environment {env_id}: {source}")]
+    #[error("cannot replay {env_id}: {error}")]
     Env {
         /// The recording's env id.
         env_id: String,
         /// The cause.
-        #[source]
-        source: EnvError,
+        error: EnvError,
     },
 }
 
@@ -262,9 +261,9 @@ where
     F: FnMut(&str) -> Result<Box<dyn Env + Send>, EnvError>,
 {
     let env_id = file.env_id.as_str();
-    let env_err = |source| ReferenceError::Env {
+    let env_err = |error| ReferenceError::Env {
         env_id: env_id.to_string(),
-        source,
+        error,
     };
     let mut env = make_env(env_id).map_err(env_err)?;
     let mut stats = ReplayStats::default();
@@ -370,7 +369,10 @@ mod tests {
         let file: ReferenceFile =
             serde_json::from_str(r#"{"env_id": "Nope-v9", "episodes": []}"#).unwrap();
         let err = replay(&file).unwrap_err().to_string();
-        assert!(err.contains("Nope-v9"), "{err}");
+        assert!(
+            err.contains("Nope-v9") && err.contains("unknown environment"),
+            "{err}"
+        );
     }
 
     #[test]

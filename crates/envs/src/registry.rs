@@ -52,8 +52,7 @@ pub fn ids() -> impl Iterator<Item = &'static str> {
 }
 
 fn unknown(id: &str) -> EnvError {
-    let known: Vec<&str> = ids().collect();
-    EnvError::UnknownEnv(format!("{id} (known: {})", known.join(", ")))
+    EnvError::UnknownEnv(id.to_string())
 }
 
 /// The environment registered under `id`, without its time limit.
@@ -72,11 +71,15 @@ pub fn make_unwrapped(id: &str) -> Result<Box<dyn Env + Send>, EnvError> {
 /// Ids: `CartPole-v0` (200 steps), `CartPole-v1` (500), `Acrobot-v1` (500),
 /// `MountainCar-v0` (200). Anything else is [`EnvError::UnknownEnv`].
 pub fn make(id: &str) -> Result<Box<dyn Env + Send>, EnvError> {
-    let spec = spec(id)?;
-    Ok(Box::new(TimeLimit::new(
-        make_unwrapped(id)?,
-        spec.max_episode_steps,
-    )))
+    let limit = spec(id)?.max_episode_steps;
+    // Concrete `TimeLimit<E>` so a step is one dynamic call, not two.
+    Ok(match id {
+        "CartPole-v0" => Box::new(TimeLimit::new(CartPole::v0(), limit)),
+        "CartPole-v1" => Box::new(TimeLimit::new(CartPole::v1(), limit)),
+        "Acrobot-v1" => Box::new(TimeLimit::new(Acrobot::new(), limit)),
+        "MountainCar-v0" => Box::new(TimeLimit::new(MountainCar::new(), limit)),
+        _ => Box::new(TimeLimit::new(make_unwrapped(id)?, limit)),
+    })
 }
 
 #[cfg(test)]
@@ -95,7 +98,7 @@ mod tests {
     #[test]
     fn unknown_id_is_an_error_naming_it() {
         match make("LunarLander-v3") {
-            Err(EnvError::UnknownEnv(msg)) => assert!(msg.contains("LunarLander-v3")),
+            Err(EnvError::UnknownEnv(id)) => assert_eq!(id, "LunarLander-v3"),
             other => panic!(
                 "expected UnknownEnv, got {:?}",
                 other.map(|e| e.id().to_string())

@@ -52,13 +52,12 @@ pub enum VecEnvError {
     #[error("VecEnv::step() called before reset() (or after an error)")]
     NotReset,
     /// One copy failed.
-    #[error("environment {index}: {source}")]
+    #[error("environment {index}: {error}")]
     Env {
         /// Index of the copy.
         index: usize,
         /// Its error.
-        #[source]
-        source: EnvError,
+        error: EnvError,
     },
 }
 
@@ -211,7 +210,7 @@ impl VecEnv {
         let envs = (0..num_envs)
             .map(|_| crate::make(id))
             .collect::<Result<Vec<_>, _>>()
-            .map_err(|source| VecEnvError::Env { index: 0, source })?;
+            .map_err(|error| VecEnvError::Env { index: 0, error })?;
         Self::new(envs)
     }
 
@@ -264,7 +263,7 @@ impl VecEnv {
         {
             let o = env
                 .reset(seed.map(|s| s.wrapping_add(i as u64)))
-                .map_err(|source| VecEnvError::Env { index: i, source })?;
+                .map_err(|error| VecEnvError::Env { index: i, error })?;
             obs.copy_from_slice(o);
         }
         self.final_observations.copy_from_slice(&self.observations);
@@ -295,7 +294,7 @@ impl VecEnv {
         {
             return Err(VecEnvError::Env {
                 index,
-                source: EnvError::InvalidAction(format!(
+                error: EnvError::InvalidAction(format!(
                     "discrete action {} is not in Discrete({k})",
                     actions[index]
                 )),
@@ -358,7 +357,7 @@ impl VecEnv {
                         final_length: fl,
                     };
                     lane.step(actions.get(i))
-                        .map_err(|source| VecEnvError::Env { index: i, source })
+                        .map_err(|error| VecEnvError::Env { index: i, error })
                 })
         } else {
             let mut result = Ok(());
@@ -388,8 +387,8 @@ impl VecEnv {
                     final_return: fr,
                     final_length: fl,
                 };
-                if let Err(source) = lane.step(actions.get(i)) {
-                    result = Err(VecEnvError::Env { index: i, source });
+                if let Err(error) = lane.step(actions.get(i)) {
+                    result = Err(VecEnvError::Env { index: i, error });
                     break;
                 }
             }
