@@ -252,6 +252,45 @@ impl Curriculum {
         })
     }
 
+    /// The protocol of `config` on `dataset`: levels `first_level..=last_level` (the
+    /// highest train difficulty if unset); fails unless every level has train and test
+    /// mazes.
+    pub fn from_config(config: &CurriculumConfig, dataset: &Dataset) -> Result<Self> {
+        let last = match config.last_level {
+            Some(l) => l,
+            None => *dataset
+                .levels(Split::Train)
+                .last()
+                .ok_or(MazeError::EmptyLevel {
+                    split: "train",
+                    difficulty: config.first_level,
+                })?,
+        };
+        let curriculum = Curriculum::new(
+            config.first_level,
+            last,
+            config.window,
+            config.threshold,
+            config.max_trajectories_per_level,
+        )?;
+        for d in config.first_level..=last {
+            for split in [Split::Train, Split::Test] {
+                if dataset.indices(split, d).is_empty() {
+                    return Err(MazeError::EmptyLevel {
+                        split: split.name(),
+                        difficulty: d,
+                    });
+                }
+            }
+        }
+        Ok(curriculum)
+    }
+
+    /// The last level.
+    pub fn last_level(&self) -> u32 {
+        self.last_level
+    }
+
     /// The level to train on, or `None` once the curriculum is over.
     pub fn level(&self) -> Option<u32> {
         self.level
@@ -355,35 +394,8 @@ pub fn run_curriculum_with_observer(
     config: &CurriculumConfig,
     observer: &mut dyn FnMut(&ProgressInfo),
 ) -> Result<CurriculumReport> {
-    let train_levels = dataset.levels(Split::Train);
-    let last = match config.last_level {
-        Some(l) => l,
-        None => *train_levels.last().ok_or(MazeError::EmptyLevel {
-            split: "train",
-            difficulty: config.first_level,
-        })?,
-    };
-    let mut curriculum = Curriculum::new(
-        config.first_level,
-        last,
-        config.window,
-        config.threshold,
-        config.max_trajectories_per_level,
-    )?;
-    for d in config.first_level..=last {
-        if dataset.indices(Split::Train, d).is_empty() {
-            return Err(MazeError::EmptyLevel {
-                split: "train",
-                difficulty: d,
-            });
-        }
-        if dataset.indices(Split::Test, d).is_empty() {
-            return Err(MazeError::EmptyLevel {
-                split: "test",
-                difficulty: d,
-            });
-        }
-    }
+    let mut curriculum = Curriculum::from_config(config, &dataset)?;
+    let last = curriculum.last_level();
     let mut train_env = MazeEnv::from_dataset(
         Arc::clone(&dataset),
         Split::Train,
