@@ -1,10 +1,10 @@
 //! LunarLander-v3 throughput: single-thread steps/s with random actions (reset on done,
 //! as Gymnasium's `gym_throughput.json` measures: ~27k steps/s for `env.unwrapped`), for
-//! the direct env and for the `Send` wrapper, and one heuristic episode.
+//! and one heuristic episode (about 250 steps, most of them in contact with the ground).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use xlvin_envs::lunar_lander::heuristic;
-use xlvin_envs::lunar_lander::{LunarLander, LunarLanderConfig, SendLunarLander};
+use xlvin_envs::lunar_lander::{LunarLander, LunarLanderConfig};
 use xlvin_envs::{Action, Env};
 
 /// Pre-drawn actions from a fixed-seed xorshift (the bench measures the env, not an RNG).
@@ -45,12 +45,6 @@ fn bench(c: &mut Criterion) {
         b.iter(|| step_loop(&mut env, &acts, &mut i))
     });
 
-    let mut env = SendLunarLander::new(LunarLanderConfig::default()).expect("env");
-    env.reset(Some(0)).expect("reset");
-    let mut i = 0;
-    g.bench_function("step_random_discrete_send_wrapper", |b| {
-        b.iter(|| step_loop(&mut env, &acts, &mut i))
-    });
     g.finish();
 
     let mut g = c.benchmark_group("lunar_lander_episode");

@@ -5,7 +5,7 @@
 use xlvin_envs::lunar_lander::heuristic::{self, HeuristicAction, HeuristicStats};
 use xlvin_envs::lunar_lander::reference::{self, ReferenceError};
 use xlvin_envs::lunar_lander::render::{render_svg, render_text};
-use xlvin_envs::lunar_lander::{EpisodeSetup, LunarLander, LunarLanderConfig, SendLunarLander};
+use xlvin_envs::lunar_lander::{EpisodeSetup, LunarLander, LunarLanderConfig};
 use xlvin_envs::{Action, Env, EnvError};
 
 const FIXTURE: &str = concat!(
@@ -401,32 +401,29 @@ fn wind_is_seeded_and_changes_the_flight() {
 }
 
 #[test]
-fn send_wrapper_matches_the_direct_env_from_another_thread() {
+fn env_is_send_and_steps_identically_on_another_thread() {
     fn assert_send<T: Send>(_: &T) {}
-    let mut wrapped = SendLunarLander::new(LunarLanderConfig::default()).expect("env");
-    assert_send(&wrapped);
-    let mut direct = discrete();
-    let o = direct.reset(Some(11)).expect("reset").to_vec();
+    let mut moved = discrete();
+    assert_send(&moved);
+    let boxed: Box<dyn Env + Send> = Box::new(discrete());
+    drop(boxed);
+    let mut here = discrete();
+    let o = here.reset(Some(11)).expect("reset").to_vec();
     let handle = std::thread::spawn(move || {
-        let first = wrapped.reset(Some(11)).expect("reset").to_vec();
-        let mut out = vec![first];
+        let mut out = vec![moved.reset(Some(11)).expect("reset").to_vec()];
         for t in 0..80 {
-            let s = wrapped.step(Action::Discrete(t % 4)).expect("step");
+            let s = moved.step(Action::Discrete(t % 4)).expect("step");
             out.push(s.observation.to_vec());
             if s.terminated {
                 break;
             }
         }
-        assert!(matches!(
-            wrapped.step(Action::Discrete(9)),
-            Err(EnvError::InvalidAction(_))
-        ));
         out
     });
     let theirs = handle.join().expect("thread");
     assert_eq!(theirs[0], o);
     for (t, obs) in theirs.iter().enumerate().skip(1) {
-        let s = direct.step(Action::Discrete((t - 1) % 4)).expect("step");
+        let s = here.step(Action::Discrete((t - 1) % 4)).expect("step");
         assert_eq!(s.observation, obs.as_slice());
     }
 }

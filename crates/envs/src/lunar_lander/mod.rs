@@ -4,20 +4,22 @@
 //! DOCS_PLACEHOLDER
 
 pub mod consts;
+mod engine;
 pub mod heuristic;
+// The same scene on `box2d_rs::B2world`: the reference the engine is tested against.
+#[cfg_attr(not(test), allow(dead_code))]
 mod physics;
 pub mod reference;
 pub mod render;
-mod worker;
 
 use crate::rng::NumpyRng;
 
 use crate::core::{Action, Env, EnvError, Space, Step};
 use consts::*;
-use physics::{Body, Physics};
+use engine::Engine;
+use physics::Body;
 
 pub use physics::BodyState;
-pub use worker::SendLunarLander;
 
 /// Gymnasium's `LunarLander` keyword arguments.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -204,7 +206,7 @@ pub struct LunarLander {
     seeded: bool,
     setup: EpisodeSetup,
     terrain: Terrain,
-    physics: Option<Physics>,
+    physics: Option<Engine>,
     wind_idx: i64,
     torque_idx: i64,
     steps_in_episode: usize,
@@ -400,7 +402,7 @@ impl LunarLander {
     /// Lander mass (kg), lander inertia (kg·m²), leg mass and leg inertia, `None` before
     /// the first reset.
     pub fn masses(&self) -> Option<[f32; 4]> {
-        self.physics.as_ref().map(Physics::masses)
+        self.physics.as_ref().map(Engine::masses)
     }
 
     /// Starts an episode from given random draws instead of the RNG's (a recorded
@@ -433,7 +435,7 @@ impl LunarLander {
     fn start(&mut self, setup: EpisodeSetup) -> Result<&[f32], EnvError> {
         self.terrain = Terrain::from_heights(&setup.terrain_heights_raw);
         self.physics = None; // drop the old world first
-        self.physics = Some(Physics::new(
+        self.physics = Some(Engine::new(
             self.config.gravity,
             &self.terrain.chunk_x,
             &self.terrain.smooth_y,
@@ -483,7 +485,7 @@ impl LunarLander {
     /// One Gymnasium `step` (wind, engines, world step, observation, reward); `k` is the
     /// index of this step's dispersion pair (0 for the step inside `reset`).
     fn advance(&mut self, cmd: Command, k: usize) -> Result<(f64, bool), EnvError> {
-        let physics = self.physics.as_ref().ok_or(EnvError::NotReset)?;
+        let physics = self.physics.as_mut().ok_or(EnvError::NotReset)?;
         let contacts = physics.contacts();
 
         // Wind, only while no leg touches the ground.

@@ -1,6 +1,11 @@
-//! The Box2D world of one episode, built on `box2d-rs` exactly as Gymnasium's
+//! The LunarLander scene on `box2d_rs::B2world`, built exactly as Gymnasium's
 //! `LunarLander.reset` builds it with pybox2d (same bodies, fixtures, filters, joints,
 //! creation order and float32 conversions).
+//!
+//! The environment runs on [`super::engine`] (the same computation without
+//! `Rc<RefCell<..>>`, so `Send`, allocation-free and faster); this module is the
+//! reference that the engine is checked against bit for bit in its tests, and holds the
+//! plain state types both share.
 
 use std::cell::Cell;
 use std::cell::RefCell;
