@@ -3,7 +3,13 @@
 //!
 //! Source: `gymnasium/envs/classic_control/acrobot.py` (Gymnasium 1.4.0, from RLPy), after
 //! Sutton (1996) and Sutton & Barto's book. The float64 arithmetic follows Gymnasium's
-//! `_dsdt`, `rk4`, `wrap` and `bound` in expression order.
+//! `_dsdt`, `rk4`, `wrap` and `bound` in expression order. Replaying Gymnasium's
+//! recordings step by step, 1684 of 1686 transitions are bit-identical; the other two
+//! differ in the last bits of the state, which the chaotic dynamics grow to at most
+//! 2.6e-13 within an episode; observations (float32), rewards and flags stay identical.
+//! The differences look like single-ulp differences of the elementary functions (numpy's
+//! vectorised float64 `cos`/`sin` against the platform libm): for one of the two steps,
+//! moving a single `cos` result by one ulp reproduces Gymnasium exactly.
 //!
 //! ## Description
 //! Two links hang in a chain from a fixed pivot; the joint between them is actuated.

@@ -15,7 +15,11 @@
 //! - **Bit-exact physics.** Each environment evaluates Gymnasium's float64 expressions in
 //!   the same order, integrates with the same scheme (Euler for CartPole, one RK4 step for
 //!   Acrobot), and casts observations to float32 as Gymnasium does. The [`reference`]
-//!   module replays Gymnasium 1.4.0 recordings and measures the deviation (zero so far).
+//!   module replays Gymnasium 1.4.0 recordings and measures the deviation: CartPole and
+//!   MountainCar replay bit for bit; Acrobot's observations, rewards and flags match
+//!   exactly and its float64 state within 2.6e-13 (2 of 1686 steps differ in the last
+//!   bits, apparently from single-ulp differences of `sin`/`cos` between numpy and the
+//!   platform's libm).
 //! - **Bit-exact seeding.** [`rng::NumpyRng`] ports numpy's `SeedSequence` + `PCG64` +
 //!   `Generator.random/uniform/integers`, so `reset(Some(seed))` draws Gymnasium's initial
 //!   state for that seed.
