@@ -33,6 +33,36 @@
 //! - Datasets never contain a maze twice, and by default never a wall layout twice, so
 //!   held-out test mazes have layouts unseen in training.
 //!
+//! # Example
+//! ```
+//! use std::sync::Arc;
+//! use xlvin_envs::{Action, Env};
+//! use xlvin_maze::{Dataset, DatasetConfig, MazeEnv, MazeEnvConfig, MazeMdp, Rewards, Sampling, Split};
+//!
+//! // 8x8 GPPN-style mazes, 10 per difficulty 1..=4, 20 % held out.
+//! let config = DatasetConfig {
+//!     sampling: Sampling::PerLevel { min_difficulty: 1, max_difficulty: 4, per_level: 10 },
+//!     ..DatasetConfig::new(8)
+//! };
+//! let dataset = Arc::new(Dataset::generate(&config)?);
+//! // An env that resets onto a random train maze of difficulty 3.
+//! let mut env = MazeEnv::from_dataset(dataset, Split::Train, Some(3), MazeEnvConfig::default())?;
+//! env.reset(Some(0))?;
+//! // Walk the optimal policy of exact value iteration: exactly 3 steps to the goal.
+//! let mdp = MazeMdp::new(env.grid(), env.goal(), env.moves(), Rewards::default())?;
+//! let vi = xlvin_maze::value_iteration(&mdp, 0.99, 1e-12, 100_000)?;
+//! let mut steps = 0;
+//! loop {
+//!     let a = vi.policy[env.agent().index(env.size())].expect("not at the goal yet");
+//!     steps += 1;
+//!     if env.step(Action::Discrete(a))?.terminated {
+//!         break;
+//!     }
+//! }
+//! assert_eq!(steps, 3);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! See `docs/maze.md` for the full description and measured speeds.
 #![deny(missing_docs)]
 
