@@ -1444,6 +1444,21 @@ impl Core {
         }
     }
 
+    /// Whether the island's joints are two joints on one hull and two distinct legs.
+    fn two_legs_on_one_hull(&self) -> bool {
+        if self.island_joints.len() != 2 {
+            return false;
+        }
+        let (a, b) = (
+            &self.joints[self.island_joints[0]],
+            &self.joints[self.island_joints[1]],
+        );
+        a.index_a == b.index_a
+            && a.index_b != b.index_b
+            && a.index_a != a.index_b
+            && b.index_a != b.index_b
+    }
+
     /// `b2Island::Solve`.
     fn solve_island(&mut self, step: &StepInfo) {
         let h = step.dt;
@@ -1473,12 +1488,32 @@ impl Core {
             let j = self.island_joints[k];
             self.joint_init_velocity(j, step);
         }
-        for _ in 0..step.velocity_iterations {
-            for k in 0..self.island_joints.len() {
-                let j = self.island_joints[k];
-                self.joint_solve_velocity(j, step);
+        if self.vcs.is_empty() && self.two_legs_on_one_hull() {
+            // In flight: no contacts, the two leg joints share the hull. The same
+            // operations in the same order, with the three velocities held in locals
+            // across the iterations (no store/load round trip per joint).
+            let (k0, k1) = (self.island_joints[0], self.island_joints[1]);
+            let (mut j0, mut j1) = (self.joints[k0].clone(), self.joints[k1].clone());
+            let mut hull = self.velocities[j0.index_a];
+            let mut leg0 = self.velocities[j0.index_b];
+            let mut leg1 = self.velocities[j1.index_b];
+            for _ in 0..step.velocity_iterations {
+                revolute_solve_velocity(&mut j0, step, &mut hull, &mut leg0);
+                revolute_solve_velocity(&mut j1, step, &mut hull, &mut leg1);
             }
-            self.solve_velocity_constraints();
+            self.velocities[j0.index_a] = hull;
+            self.velocities[j0.index_b] = leg0;
+            self.velocities[j1.index_b] = leg1;
+            self.joints[k0] = j0;
+            self.joints[k1] = j1;
+        } else {
+            for _ in 0..step.velocity_iterations {
+                for k in 0..self.island_joints.len() {
+                    let j = self.island_joints[k];
+                    self.joint_solve_velocity(j, step);
+                }
+                self.solve_velocity_constraints();
+            }
         }
         self.store_impulses();
         for i in 0..self.island_bodies.len() {
@@ -1681,67 +1716,11 @@ impl Core {
     /// `b2RevoluteJoint::SolveVelocityConstraints` (box2d-rs 2.4.1).
     fn joint_solve_velocity(&mut self, k: usize, step: &StepInfo) {
         let j = &mut self.joints[k];
-        let Velocity {
-            v: mut v_a,
-            w: mut w_a,
-        } = self.velocities[j.index_a];
-        let Velocity {
-            v: mut v_b,
-            w: mut w_b,
-        } = self.velocities[j.index_b];
-        let (m_a, m_b, i_a, i_b) = (j.inv_mass_a, j.inv_mass_b, j.inv_ia, j.inv_ib);
-        let fixed_rotation = i_a + i_b == 0.0;
-        if !fixed_rotation {
-            let cdot = w_b - w_a - j.motor_speed;
-            let mut impulse = -j.axial_mass * cdot;
-            let old_impulse = j.motor_impulse;
-            let max_impulse = step.dt * j.max_motor_torque;
-            j.motor_impulse = b2_clamp(j.motor_impulse + impulse, -max_impulse, max_impulse);
-            impulse = j.motor_impulse - old_impulse;
-            w_a -= i_a * impulse;
-            w_b += i_b * impulse;
-        }
-        if j.enable_limit && !fixed_rotation {
-            {
-                let c = j.angle - j.lower_angle;
-                let cdot = w_b - w_a;
-                let mut impulse = -j.axial_mass * (cdot + b2_max(c, 0.0) * step.inv_dt);
-                let old_impulse = j.lower_impulse;
-                j.lower_impulse = b2_max(j.lower_impulse + impulse, 0.0);
-                impulse = j.lower_impulse - old_impulse;
-                w_a -= i_a * impulse;
-                w_b += i_b * impulse;
-            }
-            {
-                let c = j.upper_angle - j.angle;
-                let cdot = w_a - w_b;
-                let mut impulse = -j.axial_mass * (cdot + b2_max(c, 0.0) * step.inv_dt);
-                let old_impulse = j.upper_impulse;
-                j.upper_impulse = b2_max(j.upper_impulse + impulse, 0.0);
-                impulse = j.upper_impulse - old_impulse;
-                w_a += i_a * impulse;
-                w_b -= i_b * impulse;
-            }
-        }
-        {
-            let cdot =
-                v_b + b2_cross_scalar_by_vec(w_b, j.r_b) - v_a - b2_cross_scalar_by_vec(w_a, j.r_a);
-            // j.k.solve(-cdot), with the determinant's inverse from init.
-            let b = -cdot;
-            let (a11, a12, a21, a22) = (j.k.ex.x, j.k.ey.x, j.k.ex.y, j.k.ey.y);
-            let impulse = B2vec2 {
-                x: j.k_det_inv * (a22 * b.x - a12 * b.y),
-                y: j.k_det_inv * (a11 * b.y - a21 * b.x),
-            };
-            j.impulse.x += impulse.x;
-            j.impulse.y += impulse.y;
-            v_a -= m_a * impulse;
-            w_a -= i_a * b2_cross(j.r_a, impulse);
-            v_b += m_b * impulse;
-            w_b += i_b * b2_cross(j.r_b, impulse);
-        }
-        self.velocities[j.index_a] = Velocity { v: v_a, w: w_a };
-        self.velocities[j.index_b] = Velocity { v: v_b, w: w_b };
+        let mut a = self.velocities[j.index_a];
+        let mut b = self.velocities[j.index_b];
+        revolute_solve_velocity(j, step, &mut a, &mut b);
+        self.velocities[j.index_a] = a;
+        self.velocities[j.index_b] = b;
     }
 
     /// `b2RevoluteJoint::SolvePositionConstraints` (box2d-rs 2.4.1).
@@ -1844,6 +1823,78 @@ fn position_manifold(
             (-normal, clip_point, separation)
         }
     }
+}
+
+/// `b2RevoluteJoint::SolveVelocityConstraints` (box2d-rs 2.4.1) on the velocities of its
+/// two bodies, which the caller may keep in registers across iterations.
+#[inline(always)]
+fn revolute_solve_velocity(
+    j: &mut RevoluteJoint,
+    step: &StepInfo,
+    a: &mut Velocity,
+    b: &mut Velocity,
+) {
+    let Velocity {
+        v: mut v_a,
+        w: mut w_a,
+    } = *a;
+    let Velocity {
+        v: mut v_b,
+        w: mut w_b,
+    } = *b;
+    let (m_a, m_b, i_a, i_b) = (j.inv_mass_a, j.inv_mass_b, j.inv_ia, j.inv_ib);
+    let fixed_rotation = i_a + i_b == 0.0;
+    if !fixed_rotation {
+        let cdot = w_b - w_a - j.motor_speed;
+        let mut impulse = -j.axial_mass * cdot;
+        let old_impulse = j.motor_impulse;
+        let max_impulse = step.dt * j.max_motor_torque;
+        j.motor_impulse = b2_clamp(j.motor_impulse + impulse, -max_impulse, max_impulse);
+        impulse = j.motor_impulse - old_impulse;
+        w_a -= i_a * impulse;
+        w_b += i_b * impulse;
+    }
+    if j.enable_limit && !fixed_rotation {
+        {
+            let c = j.angle - j.lower_angle;
+            let cdot = w_b - w_a;
+            let mut impulse = -j.axial_mass * (cdot + b2_max(c, 0.0) * step.inv_dt);
+            let old_impulse = j.lower_impulse;
+            j.lower_impulse = b2_max(j.lower_impulse + impulse, 0.0);
+            impulse = j.lower_impulse - old_impulse;
+            w_a -= i_a * impulse;
+            w_b += i_b * impulse;
+        }
+        {
+            let c = j.upper_angle - j.angle;
+            let cdot = w_a - w_b;
+            let mut impulse = -j.axial_mass * (cdot + b2_max(c, 0.0) * step.inv_dt);
+            let old_impulse = j.upper_impulse;
+            j.upper_impulse = b2_max(j.upper_impulse + impulse, 0.0);
+            impulse = j.upper_impulse - old_impulse;
+            w_a += i_a * impulse;
+            w_b -= i_b * impulse;
+        }
+    }
+    {
+        let cdot =
+            v_b + b2_cross_scalar_by_vec(w_b, j.r_b) - v_a - b2_cross_scalar_by_vec(w_a, j.r_a);
+        // j.k.solve(-cdot), with the determinant's inverse from init.
+        let b = -cdot;
+        let (a11, a12, a21, a22) = (j.k.ex.x, j.k.ey.x, j.k.ex.y, j.k.ey.y);
+        let impulse = B2vec2 {
+            x: j.k_det_inv * (a22 * b.x - a12 * b.y),
+            y: j.k_det_inv * (a11 * b.y - a21 * b.x),
+        };
+        j.impulse.x += impulse.x;
+        j.impulse.y += impulse.y;
+        v_a -= m_a * impulse;
+        w_a -= i_a * b2_cross(j.r_a, impulse);
+        v_b += m_b * impulse;
+        w_b += i_b * b2_cross(j.r_b, impulse);
+    }
+    *a = Velocity { v: v_a, w: w_a };
+    *b = Velocity { v: v_b, w: w_b };
 }
 
 #[cfg(test)]

@@ -1,7 +1,163 @@
 //! `LunarLander-v3` (and its alias `-v2`): Gymnasium's rocket-landing task, discrete or
 //! continuous, on the pure-Rust Box2D port `box2d-rs`.
 //!
-//! DOCS_PLACEHOLDER
+//! A port of `gymnasium/envs/box2d/lunar_lander.py` (Gymnasium 1.x; the reference data
+//! in `/work/shared/refs/` was recorded with gymnasium 1.4.0 and pybox2d 2.3.10). All
+//! constants are in [`consts`], named as in Gymnasium. Lengths in the world are metres:
+//! pixels / [`SCALE`](consts::SCALE) (30 px/m), so the viewport is 20 m × 13.33 m.
+//!
+//! # The task
+//!
+//! **Action space.** `Discrete(4)` (the default): 0 do nothing, 1 fire the left
+//! orientation engine, 2 fire the main engine, 3 fire the right orientation engine. With
+//! [`LunarLanderConfig::continuous`]: `Box(-1, 1, (2,), float32)`, clipped to `[-1, 1]`
+//! like `np.clip`; `main <= 0` is off, `main` in `(0, 1]` throttles the main engine from 50%
+//! to 100% (`m_power = (clip(main, 0, 1) + 1) / 2`); `|lateral| <= 0.5` is off, otherwise
+//! the left (`lateral < -0.5`) or right engine fires at `clip(|lateral|, 0.5, 1)`.
+//! Anything else is an [`EnvError::InvalidAction`] (an index ≥ 4, a continuous action
+//! for the discrete game or the reverse, a wrong length, NaN).
+//!
+//! **Observation space.** `Box(8,)`, float32, computed in float64 from the float32
+//! Box2D state and then rounded, as Gymnasium does (W = 20 m, H = 13.33 m, FPS = 50):
+//!
+//! | i | value | formula | bounds |
+//! |---|---|---|---|
+//! | 0 | x | `(pos.x - W/2) / (W/2)` | ±2.5 |
+//! | 1 | y | `(pos.y - (helipad_y + LEG_DOWN/SCALE)) / (H/2)` | ±2.5 |
+//! | 2 | vx | `vel.x * (W/2) / FPS` | ±10 |
+//! | 3 | vy | `vel.y * (H/2) / FPS` | ±10 |
+//! | 4 | angle | `lander.angle` (rad) | ±2π |
+//! | 5 | angular velocity | `20 * angularVelocity / FPS` | ±10 |
+//! | 6, 7 | leg contact | 1.0 if `legs[i].ground_contact` else 0.0 | 0..1 |
+//!
+//! The pad is always at (0, 0); `legs[0]` is the leg on the +x side.
+//!
+//! **Rewards.** `shaping = -100 √(x² + y²) - 100 √(vx² + vy²) - 100 |angle| + 10 leg0 +
+//! 10 leg1` (float64, from the unrounded state); each step pays `shaping - prev_shaping`
+//! (nothing on the first), minus 0.3 × `m_power` and 0.03 × `s_power` for fuel. A crash
+//! (the hull touches the ground: `game_over`) or `|x| >= 1` ends the episode with a
+//! reward of exactly -100; the lander falling asleep (Box2D's `awake` flag cleared: all
+//! three bodies below 0.01 m/s and 2°/s for 0.5 s) ends it with exactly +100.
+//!
+//! **Starting state.** The lander starts at the top centre (10 m, 13.33 m) with a random
+//! force `uniform(-1000, 1000)` N per axis ([`INITIAL_RANDOM`](consts::INITIAL_RANDOM))
+//! applied to its centre during the first step; its legs hang at ±0.05 rad. The terrain
+//! has 11 chunk boundaries 2 m apart with heights `uniform(0, H/2)`, the five around the
+//! helipad (x 8..12 m) flattened to `H/4`, smoothed by `0.33 (h[i-1] + h[i] + h[i+1])`
+//! (with Python's wrap-around `h[-1]`). `reset` then takes one no-op step, as Gymnasium
+//! does, and returns its observation.
+//!
+//! **Episode end.** `terminated` on a crash, on leaving the view (`|x| >= 1`) or when the
+//! lander sleeps. The environment itself never truncates; `LunarLander-v3` is registered
+//! with `max_episode_steps = 1000` ([`Env::max_episode_steps`]) for a `TimeLimit`.
+//! Stepping after the end is [`EnvError::EpisodeOver`], before any reset
+//! [`EnvError::NotReset`].
+//!
+//! **Arguments** ([`LunarLanderConfig`]): `continuous`, `gravity` (m/s², in `(-12, 0)`,
+//! default -10), `enable_wind` (default false), `wind_power` (N, default 15) and
+//! `turbulence_power` (N·m, default 1.5). Wind applies `tanh(sin(0.02 k) + sin(0.01 π k))
+//! × wind_power` to the centre and the same form × `turbulence_power` as a torque, with
+//! `k` counting steps from a random offset, only while neither leg touches the ground.
+//!
+//! **Versions.** `LunarLander-v2` is accepted as an alias with the same dynamics
+//! ([`LunarLander::with_id`]).
+//!
+//! # Randomness
+//!
+//! `reset(Some(seed))` seeds numpy's `Generator(PCG64(SeedSequence(seed)))`
+//! ([`crate::rng::NumpyRng`]) and draws in Gymnasium's order: 12 terrain heights, the two
+//! force components, with wind the two offsets `integers(-9999, 9999)`, and then *every*
+//! step (the one inside `reset` included) two engine dispersions `uniform(-1, 1)`, whatever
+//! the action. So a seeded episode has exactly Gymnasium's terrain, force and dispersion
+//! draws (checked against the reference files). A first `reset(None)` seeds from the OS.
+//! [`LunarLander::reset_with_setup`] starts from given draws instead ([`EpisodeSetup`]:
+//! recorded terrain, force, wind offsets and, optionally, per-step dispersions).
+//!
+//! # Engine: why box2d-rs, and how it is used
+//!
+//! Gymnasium runs Box2D 2.3 (C++, float32). `box2d-rs` 0.0.4 is a line-by-line port of
+//! Box2D 2.4.1: the same sequential-impulse solver (180 velocity and 60 position
+//! iterations here, warm starting, the two-point block solver), the same polygon skin
+//! (`b2_polygonRadius` = 0.01 m), contact manifolds, time of impact and sleeping rules.
+//! rapier2d 0.36 is a different engine (soft-constraint TGS solver with substeps, its own
+//! contact model and sleep thresholds), so it cannot follow Box2D's trajectories step for
+//! step; box2d-rs can, and does for most of an episode (below).
+//!
+//! box2d-rs's own `B2world` keeps every body, fixture and contact in `Rc<RefCell<..>>`,
+//! which makes an environment neither `Send` (the trainer holds `Box<dyn Env + Send>` and
+//! `unsafe` is forbidden) nor allocation-free. So the world step is restated in the
+//! private `engine` module on plain arrays, calling box2d-rs for shapes, the edge–polygon
+//! manifold, the broad-phase tree and the time of impact; a test checks it against a
+//! `B2world` of the same scene **bit for bit** over hundreds of steps (flight, contacts,
+//! crashes, wind forces).
+//!
+//! Two details matter for fidelity with Gymnasium (found by replaying its recordings):
+//! - pybox2d's `revoluteJointDef(bodyA=..., bodyB=...)` sets `referenceAngle` to
+//!   `bodyB.angle - bodyA.angle`, the legs' initial ±0.05 rad tilt, so the joint limits
+//!   are relative to it;
+//! - Box2D 2.3 activates a revolute limit only when the joint angle is at or past it at
+//!   the start of a step, and then only stops further rotation; 2.4's limit is always on
+//!   and speculative. The engine switches the limit per step by 2.3's rule, so legs
+//!   overshoot their limit by one step's travel (0.006 rad) and rest there, as in
+//!   Gymnasium (without it, every replay leaves the 1e-3 band by step 24, when the first
+//!   leg reaches its limit).
+//!
+//! Remaining 2.3/2.4 differences (3×3 block limit solve vs sequential limits, contact
+//! clipping details, polygon inertia in the last bit) leave ~1e-5 of deviation per step,
+//! largest on the first step (~1.7e-4), where the joints resolve the legs' initial offset.
+//!
+//! # Fidelity: the replay report
+//!
+//! [`reference::replay_file`] replays a reference file and returns a [`reference::Report`]
+//! (JSON-serialisable): per episode whether `reset(seed)` drew Gymnasium's setup, the
+//! per-step largest observation deviation and reward deviation, the number of leading
+//! steps within 1e-3 of Gymnasium's observation, and whether the ending matched. On the
+//! recorded files (seeds 0–2 random actions, seeds 0–1 heuristic landings):
+//!
+//! | file | episode | steps | within 1e-3 | ending |
+//! |---|---|---|---|---|
+//! | `LunarLander-v3` | random 0 | 61 | 24 | crash at 61, same |
+//! | | random 1 | 96 | **96** | crash at 96, same |
+//! | | random 2 | 118 | 90 | ours crashes at 113 |
+//! | | heuristic 0 | 152 | 24 | Gymnasium sleeps at 152, ours later |
+//! | | heuristic 1 | 205 | 139 | Gymnasium sleeps at 205, ours later |
+//! | `-continuous` | random 0 | 68 | 24 | crash at 68, same |
+//! | | random 1 | 110 | **110** | crash at 110, same |
+//! | | random 2 | 108 | **108** | crash at 108, same |
+//! | | heuristic 0 | 200 | 24 | ours sleeps later |
+//! | | heuristic 1 | 190 | 140 | ours sleeps later |
+//!
+//! All 10 resets draw Gymnasium's terrain, force and dispersion exactly; the first
+//! observation is within 1.7e-4. Where an episode leaves the 1e-3 band at step 24 or 25
+//! it is one leg's joint that sits 4e-4 rad on the other side of its limit (an effect of
+//! the first step), so 2.3's limit rule switches one step apart; the trajectories then
+//! drift apart slowly (the returns of the random episodes of seeds 0 and 1 end within 0.12 of Gymnasium's).
+//!
+//! # The heuristic
+//!
+//! [`heuristic::heuristic`] is Gymnasium's controller (float32 arithmetic as numpy 2
+//! does it). Seeds 0..99, `cargo xtask lunar-heuristic --episodes 100 [--continuous]`:
+//!
+//! | | mean | std | min | ≥ 200 | mean length |
+//! |---|---|---|---|---|---|
+//! | ours, discrete | 263.3 | 39.7 | 32.7 | 95% | 253.9 |
+//! | Gymnasium, discrete | 252.8 | 78.5 | -190.5 | 91% | 253.4 |
+//! | ours, continuous | 280.2 | 48.5 | -170.7 | 99% | 222.8 |
+//! | Gymnasium, continuous | 280.3 | 48.4 | -168.8 | 99% | 207.2 |
+//!
+//! Per seed, 51 discrete and 97 continuous returns are within 1.0 of Gymnasium's.
+//!
+//! # Speed and allocation
+//!
+//! Single thread, random actions with a reset on done (Gymnasium's `gym_throughput.json`
+//! protocol, 28.8k steps per CPU-second for `env.unwrapped`): 50k steps in 0.63 CPU-s,
+//! about 80k steps per CPU-second, 2.8× Gymnasium (see `docs/lunar_lander.md` for the
+//! criterion bench, `cargo bench -p xlvin-envs --bench lunar_lander`).
+//! That is short of 10×: Box2D's 180 sequential velocity iterations over the two leg
+//! joints (which share the hull) form one long chain of dependent float operations per
+//! step, and keeping box2d-rs's exact results forbids reordering them. Stepping allocates
+//! nothing in flight; near the ground box2d-rs's `b2_time_of_impact` copies two small
+//! vertex vectors per candidate contact. `reset` allocates the new world.
 
 pub mod consts;
 mod engine;
