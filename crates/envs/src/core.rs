@@ -296,3 +296,61 @@ pub fn check_state(env_id: &str, state: &[f64], expected: usize) -> Result<(), E
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn discrete_in_accepts_only_indices_below_n() {
+        assert_eq!(Action::Discrete(1).discrete_in(2), Ok(1));
+        assert!(matches!(
+            Action::Discrete(2).discrete_in(2),
+            Err(EnvError::InvalidAction(_))
+        ));
+        assert!(matches!(
+            Action::Continuous(&[0.0]).discrete_in(2),
+            Err(EnvError::InvalidAction(_))
+        ));
+    }
+
+    #[test]
+    fn box_contains_checks_length_and_inclusive_bounds() {
+        let s = Space::flat_box(&[-1.0, f32::NEG_INFINITY], &[1.0, f32::INFINITY]);
+        assert_eq!(s.flat_dim(), 2);
+        assert_eq!(s.discrete_n(), None);
+        assert!(s.contains(&[1.0, -1e30]));
+        assert!(!s.contains(&[1.5, 0.0]));
+        assert!(!s.contains(&[0.0]));
+        assert!(!s.contains(&[f32::NAN, 0.0]));
+        let d = Space::Discrete { n: 3 };
+        assert!(d.contains(&[2.0]) && !d.contains(&[3.0]) && !d.contains(&[0.5]));
+        assert_eq!(Space::uniform_box(0.0, 1.0, 5).flat_dim(), 5);
+    }
+
+    #[test]
+    fn status_maps_to_misuse_errors() {
+        assert_eq!(EpisodeStatus::Running.check_running(), Ok(()));
+        assert_eq!(
+            EpisodeStatus::NotReset.check_running(),
+            Err(EnvError::NotReset)
+        );
+        assert_eq!(
+            EpisodeStatus::Over.check_running(),
+            Err(EnvError::EpisodeOver)
+        );
+    }
+
+    #[test]
+    fn check_state_rejects_wrong_length_and_non_finite() {
+        assert!(check_state("X", &[0.0, 1.0], 2).is_ok());
+        assert!(matches!(
+            check_state("X", &[0.0], 2),
+            Err(EnvError::InvalidState(_))
+        ));
+        assert!(matches!(
+            check_state("X", &[0.0, f64::NAN], 2),
+            Err(EnvError::InvalidState(_))
+        ));
+    }
+}
