@@ -150,9 +150,9 @@
 //! # Speed and allocation
 //!
 //! Single thread, random actions with a reset on done (Gymnasium's `gym_throughput.json`
-//! protocol, 28.8k steps per CPU-second for `env.unwrapped`): 50k steps in 0.63 CPU-s,
-//! about 80k steps per CPU-second, 2.8× Gymnasium (see `docs/lunar_lander.md` for the
-//! criterion bench, `cargo bench -p xlvin-envs --bench lunar_lander`).
+//! protocol, 28.8k steps per CPU-second for `env.unwrapped`): 76k–80k steps per
+//! CPU-second here, 2.6–2.8× Gymnasium (`cargo bench -p xlvin-envs --bench lunar_lander`
+//! prints the CPU-time figure before its criterion benches; see `docs/lunar_lander.md`).
 //! That is short of 10×: Box2D's 180 sequential velocity iterations over the two leg
 //! joints (which share the hull) form one long chain of dependent float operations per
 //! step, and keeping box2d-rs's exact results forbids reordering them. Stepping allocates
@@ -840,5 +840,56 @@ impl Env for LunarLander {
 
     fn max_episode_steps(&self) -> Option<usize> {
         Some(MAX_EPISODE_STEPS)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn terrain_smoothing_wraps_like_python_and_flattens_the_helipad() {
+        let mut raw = [0.0; CHUNKS + 1];
+        for (i, h) in raw.iter_mut().enumerate() {
+            *h = i as f64 * 0.5;
+        }
+        let t = Terrain::from_heights(&raw);
+        let pad = VIEWPORT_H / SCALE / 4.0;
+        // i = 0 uses height[-1], Python's last element (index 11).
+        assert_eq!(t.smooth_y[0], 0.33 * (raw[11] + raw[0] + raw[1]));
+        assert_eq!(t.smooth_y[5], 0.33 * (pad + pad + pad));
+        assert_eq!(t.smooth_y[10], 0.33 * (raw[9] + raw[10] + raw[11]));
+        assert_eq!(t.helipad_x, [8.0, 12.0]);
+        assert_eq!(t.chunk_x[10], 20.0);
+    }
+
+    #[test]
+    fn config_validation_follows_gymnasium() {
+        assert!(LunarLanderConfig::default().validate().is_ok());
+        let g = |gravity| LunarLanderConfig {
+            gravity,
+            ..LunarLanderConfig::default()
+        };
+        assert!(g(-11.99).validate().is_ok());
+        assert!(g(-12.0).validate().is_err());
+        assert!(g(0.0).validate().is_err());
+        let w = LunarLanderConfig {
+            wind_power: f64::NAN,
+            ..LunarLanderConfig::default()
+        };
+        assert!(w.validate().is_err());
+    }
+
+    #[test]
+    fn bodies_have_gymnasiums_masses() {
+        // Recorded by Gymnasium (pybox2d 2.3.10) for seed 0: lander mass 4.8166666,
+        // inertia 0.8333149; leg mass 0.0711111, inertia 0.0017909470.
+        let mut env = LunarLander::new(LunarLanderConfig::default()).expect("env");
+        env.reset(Some(0)).expect("reset");
+        let [m, i, lm, li] = env.masses().expect("reset done");
+        assert!((m - 4.816_666_6).abs() < 1e-6);
+        assert!((i - 0.833_314_9).abs() < 1e-6);
+        assert!((lm - 0.071_111_12).abs() < 1e-7);
+        assert!((li - 0.001_790_947).abs() < 1e-8);
     }
 }
