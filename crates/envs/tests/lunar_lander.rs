@@ -44,41 +44,49 @@ fn seeded_reset_draws_gymnasiums_terrain_force_and_dispersion() {
 }
 
 #[test]
-fn early_observations_stay_within_1e3_of_gymnasium() {
+fn observations_stay_within_1e3_of_gymnasium_through_whole_fixture_episodes() {
     for (file, continuous) in [(FIXTURE, false), (FIXTURE_CONT, true)] {
         let report = reference::replay_file(file).expect("fixture replays");
         assert_eq!(report.continuous, continuous);
         for ep in &report.episodes {
-            // The reset step resolves the legs' initial joint violation: Box2D 2.3's block
-            // solver and 2.4's sequential one differ there by < 5e-4.
+            let who = format!("{} {} seed {}", file, ep.kind, ep.seed);
+            assert!(ep.setup_matches, "{who}");
+            // Measured: below 2e-7 (float32 rounding of the same computation).
             assert!(
-                ep.initial_obs_max_abs_dev < 5e-4,
-                "seed {}: {}",
-                ep.seed,
+                ep.initial_obs_max_abs_dev < 1e-6,
+                "{who}: {}",
                 ep.initial_obs_max_abs_dev
             );
-            // Measured: the first divergence beyond 1e-3 comes at step 24 or later.
-            assert!(
-                ep.steps_within_tolerance >= 20,
-                "{} seed {}: {}",
-                ep.kind,
-                ep.seed,
-                ep.steps_within_tolerance
-            );
+            assert_eq!(ep.replayed_steps, ep.recorded_steps, "{who}");
+            assert_eq!(ep.steps_within_tolerance, ep.recorded_steps, "{who}");
             for (t, dev) in ep.obs_max_abs_dev.iter().take(20).enumerate() {
-                assert!(
-                    *dev < 1e-4,
-                    "{} seed {} step {}: deviation {dev}",
-                    ep.kind,
-                    ep.seed,
-                    t + 1
-                );
+                assert!(*dev < 1e-5, "{who} step {}: deviation {dev}", t + 1);
             }
-            for r in ep.reward_abs_dev.iter().take(20) {
-                assert!(*r < 0.05, "reward deviates by {r}");
-            }
+            assert!(ep.ending_matches, "{who}: {}", ep.replayed_ended_by);
+            assert!(
+                (ep.replayed_return - ep.recorded_return).abs() < 0.05,
+                "{who}"
+            );
         }
     }
+}
+
+#[test]
+fn recorded_landing_ends_asleep_with_plus_100_on_gymnasiums_step() {
+    // The fixture's policy episode: Gymnasium's heuristic on seed 0 lands, and the
+    // lander falls asleep on step 152 (reward +100).
+    let report = reference::replay_file(FIXTURE).expect("fixture replays");
+    let ep = report
+        .episodes
+        .iter()
+        .find(|e| e.kind == "policy")
+        .expect("policy episode");
+    assert_eq!(ep.recorded_steps, 152);
+    assert_eq!(ep.replayed_ended_by, "terminated at step 152");
+    assert!(
+        ep.reward_abs_dev.last().is_some_and(|d| *d < 1e-9),
+        "the +100 matches exactly"
+    );
 }
 
 #[test]
@@ -233,12 +241,11 @@ fn heuristic_statistics_are_close_to_gymnasiums_on_20_seeds() {
 
 #[test]
 fn heuristic_episode_of_seed_0_matches_gymnasiums_landing() {
-    // Gymnasium: seed 0 lands and sleeps after 152 steps with a return of 297.35. Ours
-    // (measured: 297.49 after 169 steps) settles a little more slowly before sleeping.
+    // Gymnasium: seed 0 lands and sleeps after 152 steps with a return of 297.353.
     let mut env = discrete();
     let r = heuristic::run_episode(&mut env, 0).expect("episode");
-    assert!((r.episode_return - 297.353).abs() < 3.0, "{r:?}");
-    assert!((r.length as i64 - 152).abs() <= 30, "{r:?}");
+    assert!((r.episode_return - 297.353_058_6).abs() < 0.01, "{r:?}");
+    assert_eq!(r.length, 152, "{r:?}");
 }
 
 #[test]

@@ -4,7 +4,7 @@
 //! A port of `gymnasium/envs/box2d/lunar_lander.py` (Gymnasium 1.x; the reference data
 //! in `/work/shared/refs/` was recorded with gymnasium 1.4.0 and pybox2d 2.3.10). All
 //! constants are in [`consts`], named as in Gymnasium. Lengths in the world are metres:
-//! pixels / [`SCALE`](consts::SCALE) (30 px/m), so the viewport is 20 m × 13.33 m.
+//! pixels / [`SCALE`] (30 px/m), so the viewport is 20 m × 13.33 m.
 //!
 //! # The task
 //!
@@ -40,7 +40,7 @@
 //! three bodies below 0.01 m/s and 2°/s for 0.5 s) ends it with exactly +100.
 //!
 //! **Starting state.** The lander starts at the top centre (10 m, 13.33 m) with a random
-//! force `uniform(-1000, 1000)` N per axis ([`INITIAL_RANDOM`](consts::INITIAL_RANDOM))
+//! force `uniform(-1000, 1000)` N per axis ([`INITIAL_RANDOM`])
 //! applied to its centre during the first step; its legs hang at ±0.05 rad. The terrain
 //! has 11 chunk boundaries 2 m apart with heights `uniform(0, H/2)`, the five around the
 //! helipad (x 8..12 m) flattened to `H/4`, smoothed by `0.33 (h[i-1] + h[i] + h[i+1])`
@@ -75,36 +75,33 @@
 //!
 //! # Engine: why box2d-rs, and how it is used
 //!
-//! Gymnasium runs Box2D 2.3 (C++, float32). `box2d-rs` 0.0.4 is a line-by-line port of
-//! Box2D 2.4.1: the same sequential-impulse solver (180 velocity and 60 position
-//! iterations here, warm starting, the two-point block solver), the same polygon skin
-//! (`b2_polygonRadius` = 0.01 m), contact manifolds, time of impact and sleeping rules.
-//! rapier2d 0.36 is a different engine (soft-constraint TGS solver with substeps, its own
-//! contact model and sleep thresholds), so it cannot follow Box2D's trajectories step for
-//! step; box2d-rs can, and does for most of an episode (below).
+//! Gymnasium runs Box2D 2.3 (C++, float32, via pybox2d 2.3.10). `box2d-rs` 0.0.4 is a
+//! line-by-line port of Box2D 2.4.1: the same sequential-impulse solver (180 velocity and
+//! 60 position iterations here, warm starting, the two-point contact block solver), the
+//! same polygon skin (`b2_polygonRadius` = 0.01 m), contact manifolds, broad-phase, time
+//! of impact and sleeping rules. rapier2d 0.36 is a different engine (soft-constraint TGS
+//! solver with substeps, its own contact model and sleep thresholds), so it cannot follow
+//! Box2D's trajectories step for step; box2d-rs can.
 //!
 //! box2d-rs's own `B2world` keeps every body, fixture and contact in `Rc<RefCell<..>>`,
 //! which makes an environment neither `Send` (the trainer holds `Box<dyn Env + Send>` and
 //! `unsafe` is forbidden) nor allocation-free. So the world step is restated in the
 //! private `engine` module on plain arrays, calling box2d-rs for shapes, the edge–polygon
-//! manifold, the broad-phase tree and the time of impact; a test checks it against a
-//! `B2world` of the same scene **bit for bit** over hundreds of steps (flight, contacts,
-//! crashes, wind forces).
+//! manifold, the broad-phase tree and the time of impact. In its box2d-rs mode a test
+//! checks it against a `B2world` of the same scene **bit for bit** over hundreds of steps
+//! (flight, contacts, crashes, wind forces).
 //!
-//! Two details matter for fidelity with Gymnasium (found by replaying its recordings):
+//! Two details decide the fidelity to Gymnasium (found by replaying its recordings):
 //! - pybox2d's `revoluteJointDef(bodyA=..., bodyB=...)` sets `referenceAngle` to
 //!   `bodyB.angle - bodyA.angle`, the legs' initial ±0.05 rad tilt, so the joint limits
 //!   are relative to it;
-//! - Box2D 2.3 activates a revolute limit only when the joint angle is at or past it at
-//!   the start of a step, and then only stops further rotation; 2.4's limit is always on
-//!   and speculative. The engine switches the limit per step by 2.3's rule, so legs
-//!   overshoot their limit by one step's travel (0.006 rad) and rest there, as in
-//!   Gymnasium (without it, every replay leaves the 1e-3 band by step 24, when the first
-//!   leg reaches its limit).
-//!
-//! Remaining 2.3/2.4 differences (3×3 block limit solve vs sequential limits, contact
-//! clipping details, polygon inertia in the last bit) leave ~1e-5 of deviation per step,
-//! largest on the first step (~1.7e-4), where the joints resolve the legs' initial offset.
+//! - the leg joints use **Box2D 2.3's revolute joint** (the engine's default): its limit
+//!   is active only when the joint is at or past it at the start of a step, the point and
+//!   limit constraints are solved together (3×3 block solve with a 2×2 fallback), and
+//!   the position correction follows 2.3's limit state. 2.4's joint (box2d-rs) has
+//!   speculative limits solved one after the other; with it every replay left the 1e-3
+//!   band by step 24 and landings slept 10–20 steps late. With 2.3's joint the recorded
+//!   episodes are reproduced to ~1e-7 and end on Gymnasium's step.
 //!
 //! # Fidelity: the replay report
 //!
@@ -116,22 +113,22 @@
 //!
 //! | file | episode | steps | within 1e-3 | ending |
 //! |---|---|---|---|---|
-//! | `LunarLander-v3` | random 0 | 61 | 24 | crash at 61, same |
+//! | `LunarLander-v3` | random 0 | 61 | **61** | crash at 61, same |
 //! | | random 1 | 96 | **96** | crash at 96, same |
-//! | | random 2 | 118 | 90 | ours crashes at 113 |
-//! | | heuristic 0 | 152 | 24 | Gymnasium sleeps at 152, ours later |
-//! | | heuristic 1 | 205 | 139 | Gymnasium sleeps at 205, ours later |
-//! | `-continuous` | random 0 | 68 | 24 | crash at 68, same |
+//! | | random 2 | 118 | 117 | crash at 118, same |
+//! | | heuristic 0 | 152 | **152** | asleep (+100) at 152, same |
+//! | | heuristic 1 | 205 | **205** | asleep at 205, same |
+//! | `-continuous` | random 0 | 68 | **68** | crash at 68, same |
 //! | | random 1 | 110 | **110** | crash at 110, same |
 //! | | random 2 | 108 | **108** | crash at 108, same |
-//! | | heuristic 0 | 200 | 24 | ours sleeps later |
-//! | | heuristic 1 | 190 | 140 | ours sleeps later |
+//! | | heuristic 0 | 200 | **200** | asleep at 200, same |
+//! | | heuristic 1 | 190 | **190** | asleep at 190, same |
 //!
-//! All 10 resets draw Gymnasium's terrain, force and dispersion exactly; the first
-//! observation is within 1.7e-4. Where an episode leaves the 1e-3 band at step 24 or 25
-//! it is one leg's joint that sits 4e-4 rad on the other side of its limit (an effect of
-//! the first step), so 2.3's limit rule switches one step apart; the trajectories then
-//! drift apart slowly (the returns of the random episodes of seeds 0 and 1 end within 0.12 of Gymnasium's).
+//! All 10 resets draw Gymnasium's terrain, force and dispersions exactly; the reset
+//! observation is within 2e-7, the early steps within ~4e-7, and every return within
+//! 0.02 of Gymnasium's. The one step outside 1e-3 (random seed 2, the crash step 118)
+//! comes from the float32 drift of the remaining 2.3/2.4 differences (edge–polygon
+//! clipping, polygon inertia in the last bits) at a violent impact.
 //!
 //! # The heuristic
 //!
@@ -140,12 +137,13 @@
 //!
 //! | | mean | std | min | ≥ 200 | mean length |
 //! |---|---|---|---|---|---|
-//! | ours, discrete | 263.3 | 39.7 | 32.7 | 95% | 253.9 |
+//! | ours, discrete | 251.3 | 80.4 | -190.5 | 90% | 254.9 |
 //! | Gymnasium, discrete | 252.8 | 78.5 | -190.5 | 91% | 253.4 |
-//! | ours, continuous | 280.2 | 48.5 | -170.7 | 99% | 222.8 |
+//! | ours, continuous | 280.5 | 47.3 | -157.9 | 99% | 207.2 |
 //! | Gymnasium, continuous | 280.3 | 48.4 | -168.8 | 99% | 207.2 |
 //!
-//! Per seed, 51 discrete and 97 continuous returns are within 1.0 of Gymnasium's.
+//! Per seed, 87 discrete and 99 continuous returns are within 1.0 of Gymnasium's (86 and
+//! 98 episodes have exactly Gymnasium's length).
 //!
 //! # Speed and allocation
 //!
