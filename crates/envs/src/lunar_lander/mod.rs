@@ -87,7 +87,8 @@
 //! which makes an environment neither `Send` (the trainer holds `Box<dyn Env + Send>` and
 //! `unsafe` is forbidden) nor allocation-free. So the world step is restated in the
 //! private `engine` module on plain arrays, calling box2d-rs for shapes, the edge–polygon
-//! manifold, the broad-phase tree and the time of impact. In its box2d-rs mode a test
+//! manifold, the broad-phase tree and the GJK distance (time of impact is restated too,
+//! since box2d-rs's copies both shapes' vertices on every call). In its box2d-rs mode a test
 //! checks it against a `B2world` of the same scene **bit for bit** over hundreds of steps
 //! (flight, contacts, crashes, wind forces).
 //!
@@ -154,8 +155,8 @@
 //! That is short of 10×: Box2D's 180 sequential velocity iterations over the two leg
 //! joints (which share the hull) form one long chain of dependent float operations per
 //! step, and keeping box2d-rs's exact results forbids reordering them. Stepping allocates
-//! nothing in flight; near the ground box2d-rs's `b2_time_of_impact` copies two small
-//! vertex vectors per candidate contact. `reset` allocates the new world.
+//! nothing (`tests/lunar_lander_alloc.rs` checks it with dhat through landings and
+//! crashes); `reset` allocates the new world.
 
 pub mod consts;
 mod engine;
