@@ -149,8 +149,8 @@
 //! # Speed and allocation
 //!
 //! Single thread, random actions with a reset on done (Gymnasium's `gym_throughput.json`
-//! protocol, 28.8k steps per CPU-second for `env.unwrapped`): about 79k steps per
-//! CPU-second here, 2.75× Gymnasium (`cargo bench -p xlvin-envs --bench lunar_lander`
+//! protocol, 28.8k steps per CPU-second for `env.unwrapped`): about 85k steps per
+//! CPU-second here, 2.9× Gymnasium (`cargo bench -p xlvin-envs --bench lunar_lander`
 //! prints the CPU-time figure before its criterion benches; see `docs/lunar_lander.md`).
 //! That is short of 10×: Box2D's 180 sequential velocity iterations over the two leg
 //! joints (which share the hull) form one long chain of dependent float operations per
