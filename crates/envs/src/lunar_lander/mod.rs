@@ -127,9 +127,10 @@
 //!
 //! All 10 resets draw Gymnasium's terrain, force and dispersions exactly; the reset
 //! observation is within 2e-7, the early steps within ~4e-7, and every return within
-//! 0.02 of Gymnasium's. The one step outside 1e-3 (random seed 2, the crash step 118)
-//! comes from the float32 drift of the remaining 2.3/2.4 differences (edge–polygon
-//! clipping, polygon inertia in the last bits) at a violent impact.
+//! 0.03 of Gymnasium's. The one step outside 1e-3 (random seed 2, the crash step 118)
+//! is float32 drift from the remaining 2.3/2.4 differences (most likely the rewritten
+//! edge–polygon clipping of 2.4, and the polygon's inertia in its last bits) at a violent
+//! impact.
 //!
 //! # The heuristic
 //!
@@ -154,7 +155,7 @@
 //! prints the CPU-time figure before its criterion benches; see `docs/lunar_lander.md`).
 //! That is short of 10×: Box2D's 180 sequential velocity iterations over the two leg
 //! joints (which share the hull) form one long chain of dependent float operations per
-//! step, and keeping box2d-rs's exact results forbids reordering them. Stepping allocates
+//! step, and keeping Box2D's exact results forbids reordering them. Stepping allocates
 //! nothing (`tests/lunar_lander_alloc.rs` checks it with dhat through landings and
 //! crashes); `reset` allocates the new world.
 
