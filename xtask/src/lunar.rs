@@ -78,7 +78,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let returns: Vec<f64> = results.iter().map(|r| r.episode_return).collect();
     let stats = HeuristicStats::from_returns(&returns).context("no episodes")?;
     let steps: usize = results.iter().map(|r| r.length).sum();
-    let kind = if args.continuous { "continuous" } else { "discrete" };
+    let kind = if args.continuous {
+        "continuous"
+    } else {
+        "discrete"
+    };
     println!(
         "LunarLander-v3 ({kind}) heuristic, seeds {}..{}: mean {:.2}, std {:.2}, min {:.2}, \
          {:.0}% >= 200; mean length {:.1} ({steps} steps in {elapsed:.2} s, {:.0} steps/s)",
@@ -137,8 +141,16 @@ fn render_first_episode(config: LunarLanderConfig, seed: u64, path: &Path) -> an
 /// A bar chart of the returns per seed (green ≥ 200, red below), with the 200 line.
 fn returns_svg(results: &[EpisodeResult], kind: &str) -> String {
     let (w, h, m) = (900.0, 400.0, 50.0);
-    let lo = results.iter().map(|r| r.episode_return).fold(0.0f64, f64::min).min(-100.0);
-    let hi = results.iter().map(|r| r.episode_return).fold(0.0f64, f64::max).max(300.0);
+    let lo = results
+        .iter()
+        .map(|r| r.episode_return)
+        .fold(0.0f64, f64::min)
+        .min(-100.0);
+    let hi = results
+        .iter()
+        .map(|r| r.episode_return)
+        .fold(0.0f64, f64::max)
+        .max(300.0);
     let y = |v: f64| m + (hi - v) / (hi - lo) * (h - 2.0 * m);
     let bw = (w - 2.0 * m) / results.len() as f64;
     let mut s = String::new();
@@ -154,7 +166,11 @@ fn returns_svg(results: &[EpisodeResult], kind: &str) -> String {
     for (i, r) in results.iter().enumerate() {
         let x = m + i as f64 * bw;
         let (y0, y1) = (y(0.0), y(r.episode_return));
-        let colour = if r.episode_return >= 200.0 { "rgb(60,160,80)" } else { "rgb(200,60,60)" };
+        let colour = if r.episode_return >= 200.0 {
+            "rgb(60,160,80)"
+        } else {
+            "rgb(200,60,60)"
+        };
         let _ = writeln!(
             s,
             r#"<rect x="{x:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="{colour}"><title>seed {} return {:.1}</title></rect>"#,
