@@ -7,13 +7,9 @@
 use clap::{Parser, Subcommand};
 
 mod env_throughput;
-mod eval_executor;
 mod lunar;
 mod mazes;
-mod pretrain;
 mod replay;
-mod reproduce;
-mod train;
 mod util;
 
 /// Project commands of xlvin-rs.
@@ -26,15 +22,6 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Train an agent (XLVIN or PPO) on an environment; with no arguments, XLVIN-R on
-    /// CartPole-v0 from 10 trajectories.
-    Train(train::Args),
-    /// Pretrain the GNN executor to perform value iteration on synthetic MDPs.
-    PretrainExecutor(pretrain::Args),
-    /// Evaluate a pretrained executor against exact value iteration on MDPs from a file.
-    EvalExecutor(eval_executor::Args),
-    /// Reproduce a table of the paper (e.g. `classic-control`).
-    Reproduce(reproduce::Args),
     /// Replay Gymnasium reference trajectories and report the largest deviations.
     ReplayReference(replay::Args),
     /// Measure environment steps per second with random actions.
@@ -48,10 +35,6 @@ enum Command {
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Train(args) => train::run(args),
-        Command::PretrainExecutor(args) => pretrain::run(args),
-        Command::EvalExecutor(args) => eval_executor::run(args),
-        Command::Reproduce(args) => reproduce::run(args),
         Command::ReplayReference(args) => replay::run(args),
         Command::EnvThroughput(args) => env_throughput::run(args),
         Command::LunarHeuristic(args) => lunar::run(args),

@@ -3,6 +3,7 @@
 use crate::acrobot::Acrobot;
 use crate::cartpole::CartPole;
 use crate::core::{Env, EnvError};
+use crate::lunar_lander::{LunarLander, LunarLanderConfig};
 use crate::mountain_car::MountainCar;
 use crate::time_limit::TimeLimit;
 
@@ -41,14 +42,33 @@ pub const SPECS: &[EnvSpec] = &[
     },
 ];
 
+/// The Box2D environments of [`make`] (LunarLander; `-v2` is an alias of `-v3` with the
+/// same dynamics). Kept apart from [`SPECS`]: they have no settable float64 state.
+pub const BOX2D_SPECS: &[EnvSpec] = &[
+    EnvSpec {
+        id: "LunarLander-v3",
+        max_episode_steps: 1000,
+        reward_threshold: 200.0,
+    },
+    EnvSpec {
+        id: "LunarLander-v2",
+        max_episode_steps: 1000,
+        reward_threshold: 200.0,
+    },
+];
+
 /// The spec registered under `id`.
 pub fn spec(id: &str) -> Result<&'static EnvSpec, EnvError> {
-    SPECS.iter().find(|s| s.id == id).ok_or_else(|| unknown(id))
+    SPECS
+        .iter()
+        .chain(BOX2D_SPECS)
+        .find(|s| s.id == id)
+        .ok_or_else(|| unknown(id))
 }
 
 /// The registered ids.
 pub fn ids() -> impl Iterator<Item = &'static str> {
-    SPECS.iter().map(|s| s.id)
+    SPECS.iter().chain(BOX2D_SPECS).map(|s| s.id)
 }
 
 fn unknown(id: &str) -> EnvError {
@@ -62,6 +82,9 @@ pub fn make_unwrapped(id: &str) -> Result<Box<dyn Env + Send>, EnvError> {
         "CartPole-v1" => Box::new(CartPole::v1()),
         "Acrobot-v1" => Box::new(Acrobot::new()),
         "MountainCar-v0" => Box::new(MountainCar::new()),
+        "LunarLander-v3" | "LunarLander-v2" => {
+            Box::new(LunarLander::with_id(id, LunarLanderConfig::default())?)
+        }
         _ => return Err(unknown(id)),
     })
 }
@@ -69,7 +92,9 @@ pub fn make_unwrapped(id: &str) -> Result<Box<dyn Env + Send>, EnvError> {
 /// The environment registered under `id`, wrapped in its [`TimeLimit`] (as `gym.make`).
 ///
 /// Ids: `CartPole-v0` (200 steps), `CartPole-v1` (500), `Acrobot-v1` (500),
-/// `MountainCar-v0` (200). Anything else is [`EnvError::UnknownEnv`].
+/// `MountainCar-v0` (200), `LunarLander-v3` and its alias `LunarLander-v2` (1000; discrete,
+/// no wind: build [`LunarLander`] yourself for the continuous or windy variants). Anything
+/// else is [`EnvError::UnknownEnv`].
 pub fn make(id: &str) -> Result<Box<dyn Env + Send>, EnvError> {
     let limit = spec(id)?.max_episode_steps;
     // Concrete `TimeLimit<E>` so a step is one dynamic call, not two.
@@ -96,9 +121,20 @@ mod tests {
     }
 
     #[test]
+    fn lunar_lander_ids_make_the_discrete_lander_with_its_limit() {
+        for s in BOX2D_SPECS {
+            let mut env = make(s.id).unwrap();
+            assert_eq!(env.id(), s.id);
+            assert_eq!(env.max_episode_steps(), Some(1000));
+            assert_eq!(env.action_space().discrete_n(), Some(4));
+            assert_eq!(env.reset(Some(0)).unwrap().len(), 8);
+        }
+    }
+
+    #[test]
     fn unknown_id_is_an_error_naming_it() {
-        match make("LunarLander-v3") {
-            Err(EnvError::UnknownEnv(id)) => assert_eq!(id, "LunarLander-v3"),
+        match make("LunarLander-v9") {
+            Err(EnvError::UnknownEnv(id)) => assert_eq!(id, "LunarLander-v9"),
             other => panic!(
                 "expected UnknownEnv, got {:?}",
                 other.map(|e| e.id().to_string())

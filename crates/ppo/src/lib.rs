@@ -1,1 +1,61 @@
-//! placeholder
+//! Proximal Policy Optimisation (Schulman et al. 2017) for discrete actions, on any burn
+//! device, for any policy that implements [`ActorCritic`].
+//!
+//! The algorithm follows CleanRL's `ppo.py` (names from the paper, readable top to
+//! bottom in [`Learner::iterate`]): rollouts in preallocated `steps x envs` storage
+//! ([`RolloutBuffer`]) with `terminated` and `truncated` kept apart; GAE(lambda) or plain
+//! discounted returns ([`gae`]) that bootstrap from the final observation of truncated
+//! episodes and never from terminated ones; the clipped surrogate, optionally clipped value
+//! loss and entropy bonus ([`loss`]); per-minibatch advantage normalisation; several epochs
+//! of shuffled minibatches; global gradient-norm clipping and Adam with `eps`
+//! ([`optim::Adam`]); optional linear learning-rate annealing.
+//!
+//! Two data regimes ([`Regime`]): the usual step budget (`envs x steps` per rollout), and
+//! the XLVIN paper's low-data regime (`rollouts x episodes_per_rollout` whole episodes, each
+//! rollout followed by `ppo_updates` updates, nothing else seen from the environment).
+//! [`config`] defines an *update* precisely.
+//!
+//! Design choices:
+//! - The policy is a trait, not a type: PPO only calls [`ActorCritic::forward`] and
+//!   [`ActorCritic::auxiliary_loss`] (the XLVIN agent adds its TransE loss there).
+//! - Acting and advantage estimation happen on the host: a rollout step needs one batched
+//!   forward pass and one read-back of `[envs, actions]` log-probabilities, and GAE is a
+//!   short sequential recursion. The update is pure tensor work: the batch is uploaded once
+//!   per rollout, minibatches are gathered on the device with `select`, and diagnostics are
+//!   accumulated on the device and read once per update.
+//! - All randomness (initial weights, actions, minibatch order, environment seeds) comes
+//!   from seeded host generators, so runs are reproducible and backends can be compared
+//!   sample for sample.
+//! - The optimizer is written here rather than taken from `burn-optim` because PPO clips the
+//!   *global* gradient norm (burn clips per parameter) and because its checkpoint must load
+//!   on the training device (burn's loads onto the default device, which is the GPU when
+//!   wgpu is compiled in).
+
+#![deny(missing_docs)]
+// Rollout storage is parallel arrays indexed by slot; index loops say what they mean.
+#![allow(clippy::needless_range_loop)]
+
+pub mod config;
+pub mod error;
+pub mod eval;
+pub mod gae;
+pub mod init;
+pub mod learner;
+pub mod loss;
+pub mod mlp;
+pub mod optim;
+pub mod policy;
+pub mod rollout;
+pub mod update;
+
+pub use config::{PpoConfig, Regime};
+pub use error::PpoError;
+pub use eval::{EvalMode, EvalReport, evaluate};
+pub use gae::{AdvantageEstimator, AdvantageInputs, compute_advantages};
+pub use learner::{IterationReport, Learner, LearnerProgress, eval_env_seed, train_env_seed};
+pub use loss::{LossSettings, PpoLoss, ppo_loss};
+pub use mlp::{Activation, MlpActorCritic, MlpActorCriticConfig};
+pub use optim::{Adam, AdamSettings};
+pub use policy::{ActorCritic, PolicyOutput, TransitionBatch};
+pub use rollout::{DeviceBatch, EnvPool, EpisodeStats, HostBatch, RolloutBuffer};
+pub use update::{PpoUpdater, UpdateStats};

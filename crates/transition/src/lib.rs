@@ -1,1 +1,55 @@
-//! placeholder
+//! Encoders and the TransE latent transition model of XLVIN.
+//!
+//! XLVIN plans in a learned latent space: an encoder `z: S -> R^k` embeds the state, and
+//! a TransE-style transition model predicts the latent after an action as a translation,
+//! `h' = h + T(h, a)`. The agent (crate `xlvin-agent`) expands a tree of imagined latents
+//! with [`Transition::expand_all`] and runs the pretrained executor over it.
+//!
+//! # Contents
+//! - [`encoder`]: [`MlpEncoder`] (`in -> 2H -> H -> k`, ReLU) for vector observations and
+//!   [`CnnEncoder`] for flat `C x H x W` observations (presets: [`CnnEncoderConfig::maze`],
+//!   three 3x3 convolutions; [`CnnEncoderConfig::atari`], the DQN network), unified by
+//!   [`Encoder`] / [`EncoderConfig`].
+//! - [`transition`]: [`Transition`], `T` = `Linear -> ReLU -> Linear -> LayerNorm -> ReLU ->
+//!   Linear(k)` on `[h ; onehot(a)]`, with a batched [`Transition::expand_all`]
+//!   (`[n, k] -> [n, |A|, k]`).
+//! - [`loss`]: the TransE loss with hinge negatives, `d(z(s) + T(z(s), a), z(s')) +
+//!   max(0, xi - d(z(s~), z(s')))`, `d(x, y) = ||x - y||^2 / (2 sigma^2)`, xi = 1,
+//!   sigma = 0.5; negatives are other rows of the batch ([`Negatives`]).
+//! - [`model`]: [`LatentModel`], encoder + transition with the loss, save/load (burnpack).
+//! - [`pretrain`]: random-policy data collection from any [`xlvin_envs::Env`] and Adam
+//!   pretraining; the report gives the number of environment transitions used.
+//! - [`init`]: seeded weight initialisation, independent of burn's process-global generator.
+//!
+//! # Design choices
+//! - Models hold no backend type: they run on whatever [`Device`](burn::prelude::Device)
+//!   they were built on (Flex, NdArray, wgpu), with or without autodiff.
+//! - Every constructor is deterministic given its config's `seed` (see [`init`]), so tests
+//!   and experiments reproduce regardless of thread scheduling.
+//! - Forward passes are batched tensor programs; `expand_all` shares the state half of the
+//!   first layer across actions instead of materialising `[n*|A|, k+|A|]` inputs.
+//! - Forward passes panic on mis-shaped tensors (a programming error, as in burn itself);
+//!   the fallible entry points (data collection, pretraining, loading) return
+//!   [`TransitionError`].
+#![deny(missing_docs)]
+
+pub mod encoder;
+mod error;
+pub mod init;
+pub mod loss;
+pub mod model;
+pub mod pretrain;
+pub mod transition;
+
+pub use encoder::{
+    CnnEncoder, CnnEncoderConfig, ConvLayerConfig, Encoder, EncoderConfig, MlpEncoder,
+    MlpEncoderConfig,
+};
+pub use error::TransitionError;
+pub use loss::{Negatives, TransELossConfig};
+pub use model::{LatentModel, LatentModelConfig};
+pub use pretrain::{
+    PretrainConfig, PretrainReport, Transitions, collect_random_transitions, pretrain,
+    pretrain_random_policy,
+};
+pub use transition::{Transition, TransitionConfig};

@@ -1,0 +1,252 @@
+//! [`XlvinConfig`], the presets and the [`Variant`]s compared in the paper.
+
+use burn::nn::LinearConfig;
+use burn::prelude::*;
+use xlvin_executor::{Processor, ProcessorConfig};
+use xlvin_graph::TreeIndex;
+use xlvin_transition::init::{derive_seed, seeded};
+use xlvin_transition::{LatentModelConfig, Negatives};
+
+use crate::error::AgentError;
+use crate::policy::XlvinPolicy;
+
+/// Largest executor depth accepted (the tree has `|A|^K` leaves; the paper uses 1 to 4 and
+/// finds no benefit past 4).
+pub const MAX_DEPTH: usize = 8;
+
+/// The agents the paper compares; they share everything except the planner and where
+/// the executor's weights come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Variant {
+    /// XLVIN with an executor pretrained on random deterministic graphs.
+    XlvinR,
+    /// XLVIN with an executor pretrained on CartPole-style binary-tree graphs.
+    XlvinCp,
+    /// PPO with the same encoder (and the same TransE auxiliary loss) but no planner: the
+    /// heads read `h_s` alone.
+    Ppo,
+}
+
+impl Variant {
+    /// Whether the variant runs the planner.
+    pub fn planner(self) -> bool {
+        !matches!(self, Variant::Ppo)
+    }
+
+    /// The graph family the executor is pretrained on (`"random"` or `"cartpole"`), as
+    /// named by the executor pretraining command; `None` without a planner.
+    pub fn executor_graphs(self) -> Option<&'static str> {
+        match self {
+            Variant::XlvinR => Some("random"),
+            Variant::XlvinCp => Some("cartpole"),
+            Variant::Ppo => None,
+        }
+    }
+
+    /// The name used on the command line and in result files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variant::XlvinR => "xlvin-r",
+            Variant::XlvinCp => "xlvin-cp",
+            Variant::Ppo => "ppo",
+        }
+    }
+}
+
+impl std::str::FromStr for Variant {
+    type Err = AgentError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "xlvin-r" | "xlvin_r" | "xlvinr" => Ok(Variant::XlvinR),
+            "xlvin-cp" | "xlvin_cp" | "xlvincp" => Ok(Variant::XlvinCp),
+            "ppo" => Ok(Variant::Ppo),
+            _ => Err(AgentError::Config(format!(
+                "unknown agent {s:?} (expected xlvin-r, xlvin-cp or ppo)"
+            ))),
+        }
+    }
+}
+
+/// Configuration of an [`XlvinPolicy`].
+#[derive(Config, Debug)]
+pub struct XlvinConfig {
+    /// Encoder `z`, transition `T` (hidden width, number of actions) and TransE loss.
+    pub model: LatentModelConfig,
+    /// The processor (only used by [`XlvinConfig::init`], which builds an untrained one;
+    /// a pretrained processor brings its own configuration).
+    #[config(default = "ProcessorConfig::new()")]
+    pub processor: ProcessorConfig,
+    /// Run the planner. `false` gives the "PPO with the same encoder" baseline.
+    #[config(default = true)]
+    pub planner: bool,
+    /// Executor depth `K`: the tree has levels `0..=K` (default 2; the paper uses 1 to 4,
+    /// 4 in the mazes).
+    #[config(default = 2)]
+    pub depth: usize,
+    /// Executor steps over the tree; `None` = `depth` (exactly the steps needed for the
+    /// leaves to reach the root).
+    #[config(default = "None")]
+    pub executor_steps: Option<usize>,
+    /// Discount written on every tree edge, edge features `(P = 1, gamma)`. Default 0.9,
+    /// the gamma of executor pretraining, so the executor sees in-distribution edges.
+    #[config(default = 0.9)]
+    pub gamma: f64,
+    /// Train the processor with the rest (default: frozen, no gradient reaches it).
+    #[config(default = false)]
+    pub fine_tune_executor: bool,
+    /// A linear map from the encoder's latent to the processor's latent. Required when
+    /// they differ; optional (default off) when they agree.
+    #[config(default = false)]
+    pub adapter: bool,
+    /// Coefficient `c_T` of the TransE auxiliary loss (0 disables it). Default 0.001, the
+    /// authors' code (unconfirmed by the paper).
+    #[config(default = 0.001)]
+    pub transe_coef: f64,
+    /// How the auxiliary loss pairs negatives within a minibatch.
+    #[config(default = "Negatives::Roll(1)")]
+    pub negatives: Negatives,
+    /// Seed of all initial weights.
+    #[config(default = 0)]
+    pub seed: u64,
+}
+
+impl XlvinConfig {
+    /// A classic-control agent: MLP encoder `obs_dim -> 2H -> H -> 50`, transition of
+    /// hidden width `H` (64 CartPole, 32 Acrobot, 16 MountainCar), processor latent 50.
+    pub fn classic_control(obs_dim: usize, actions: usize, hidden: usize) -> Self {
+        Self::new(LatentModelConfig::mlp(obs_dim, actions, hidden, 50))
+    }
+
+    /// A maze agent (seed appendix F): CNN encoder of the `3 x n x n` grid to a latent of
+    /// 128, transition of hidden width 128, `actions` moves (8 in the authors' maze), K = 4,
+    /// and an adapter from the 128 latents to the processor's latent (whatever it was
+    /// pretrained with).
+    pub fn maze(n: usize, actions: usize) -> Self {
+        let encoder = xlvin_transition::EncoderConfig::Cnn(
+            xlvin_transition::CnnEncoderConfig::maze(n, 128),
+        );
+        Self::new(LatentModelConfig::new(encoder, actions, 128))
+            .with_depth(4)
+            .with_adapter(true)
+    }
+
+    /// The configuration of `variant` (only `planner` differs between variants; XLVIN-R
+    /// and XLVIN-CP differ in the processor checkpoint handed to
+    /// [`XlvinConfig::init_with_processor`] / [`XlvinConfig::init_pretrained`]).
+    pub fn for_variant(self, variant: Variant) -> Self {
+        self.with_planner(variant.planner())
+    }
+
+    /// Executor steps actually run.
+    pub fn steps(&self) -> usize {
+        self.executor_steps.unwrap_or(self.depth)
+    }
+
+    /// Builds the policy with an untrained processor built from `self.processor` (tests,
+    /// ablations; the agent of the paper uses a pretrained one).
+    pub fn init(&self, device: &Device) -> Result<XlvinPolicy, AgentError> {
+        let processor = seeded(self.processor.init(device), derive_seed(self.seed, 13));
+        self.init_with_processor(processor, device)
+    }
+
+    /// Builds the policy around `processor` (e.g. from `xlvin_executor::load_processor`),
+    /// frozen unless `fine_tune_executor`. Without a planner the processor is dropped.
+    pub fn init_with_processor(
+        &self,
+        processor: Processor,
+        device: &Device,
+    ) -> Result<XlvinPolicy, AgentError> {
+        self.validate()?;
+        let model = self.model.clone().with_seed(derive_seed(self.seed, 11)).init(device);
+        let latent = model.latent();
+        let actions = model.actions();
+        let (processor, adapter, head_in) = if self.planner {
+            let exec_latent = processor.latent();
+            if processor.edge_dim() != 2 {
+                return Err(AgentError::Config(format!(
+                    "the tree edges carry (P, gamma): the processor must take 2 edge features, it takes {}",
+                    processor.edge_dim()
+                )));
+            }
+            if exec_latent != latent && !self.adapter {
+                return Err(AgentError::Config(format!(
+                    "encoder latent {latent} != processor latent {exec_latent}: enable `adapter`"
+                )));
+            }
+            let adapter = self.adapter.then(|| {
+                seeded(
+                    LinearConfig::new(latent, exec_latent).init(device),
+                    derive_seed(self.seed, 12),
+                )
+            });
+            let processor = if self.fine_tune_executor {
+                processor
+            } else {
+                processor.no_grad()
+            };
+            (Some(processor), adapter, latent + exec_latent)
+        } else {
+            (None, None, latent)
+        };
+        let actor = seeded(
+            LinearConfig::new(head_in, actions).init(device),
+            derive_seed(self.seed, 14),
+        );
+        let critic = seeded(
+            LinearConfig::new(head_in, 1).init(device),
+            derive_seed(self.seed, 15),
+        );
+        Ok(XlvinPolicy::from_parts(
+            model,
+            adapter,
+            processor,
+            actor,
+            critic,
+            self,
+        ))
+    }
+
+    /// Builds the policy around the processor saved in `executor_dir` (written by the
+    /// executor pretraining; loaded with `xlvin_executor::load_processor`).
+    pub fn init_pretrained(
+        &self,
+        executor_dir: impl AsRef<std::path::Path>,
+        device: &Device,
+    ) -> Result<XlvinPolicy, AgentError> {
+        let dir = executor_dir.as_ref();
+        let (processor, _config) = xlvin_executor::load_processor(dir, device)
+            .map_err(|e| AgentError::Executor(format!("{}: {e}", dir.display())))?;
+        self.init_with_processor(processor, device)
+    }
+
+    /// Checks the ranges of the configuration.
+    pub fn validate(&self) -> Result<(), AgentError> {
+        if self.model.actions == 0 {
+            return Err(AgentError::Config("the agent needs at least one action".into()));
+        }
+        if self.planner {
+            if self.depth == 0 || self.depth > MAX_DEPTH {
+                return Err(AgentError::Config(format!(
+                    "executor depth must be in 1..={MAX_DEPTH}, got {}",
+                    self.depth
+                )));
+            }
+            TreeIndex::new(self.model.actions, self.depth)
+                .map_err(|e| AgentError::Config(e.to_string()))?;
+            if self.steps() == 0 {
+                return Err(AgentError::Config("executor_steps must be at least 1".into()));
+            }
+        }
+        if !(self.gamma.is_finite() && (0.0..=1.0).contains(&self.gamma)) {
+            return Err(AgentError::Config(format!("gamma must be in [0, 1], got {}", self.gamma)));
+        }
+        if !(self.transe_coef.is_finite() && self.transe_coef >= 0.0) {
+            return Err(AgentError::Config(format!(
+                "transe_coef must be >= 0, got {}",
+                self.transe_coef
+            )));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,290 @@
+//! The message-passing processor: the part of the executor the XLVIN agent keeps.
+
+use burn::config::Config;
+use burn::module::Module;
+use burn::nn::{LayerNorm, LayerNormConfig, Linear, LinearConfig};
+use burn::tensor::activation::relu;
+use burn::tensor::{Device, Tensor};
+use xlvin_graph::TreeIndex;
+
+/// Large finite value masked-out messages are lowered by before a max (finite rather than
+/// `-inf` so that `0 * masked` never turns into NaN on any backend).
+const MASK_FILL: f32 = 1e30;
+
+/// How the messages arriving at a receiver are combined.
+#[derive(Config, Debug, Copy, PartialEq, Eq)]
+pub enum Aggregation {
+    /// Element-wise maximum over the real senders (the default; aligns with the `max`
+    /// of the Bellman update).
+    Max,
+    /// Sum over the real senders.
+    Sum,
+}
+
+/// Configuration of the [`Processor`].
+#[derive(Config, Debug)]
+pub struct ProcessorConfig {
+    /// Latent size `k` of every node embedding.
+    #[config(default = 50)]
+    pub latent: usize,
+    /// Size of the edge features `e` (default 2: `(P(s'|s, a), gamma)`).
+    #[config(default = 2)]
+    pub edge_dim: usize,
+    /// Aggregation of incoming messages.
+    #[config(default = "Aggregation::Max")]
+    pub aggregation: Aggregation,
+    /// Whether messages pass through a ReLU.
+    #[config(default = true)]
+    pub message_relu: bool,
+    /// Whether the update is `LayerNorm(x + aggregated)` (else `x + aggregated`).
+    #[config(default = true)]
+    pub layer_norm: bool,
+}
+
+impl Default for ProcessorConfig {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl PartialEq for ProcessorConfig {
+    fn eq(&self, o: &Self) -> bool {
+        (self.latent, self.edge_dim, self.aggregation, self.message_relu, self.layer_norm)
+            == (o.latent, o.edge_dim, o.aggregation, o.message_relu, o.layer_norm)
+    }
+}
+
+impl ProcessorConfig {
+    /// Initialises a processor on `device`.
+    pub fn init(&self, device: &Device) -> Processor {
+        let k = self.latent;
+        Processor {
+            sender: LinearConfig::new(k, k).init(device),
+            receiver: LinearConfig::new(k, k).with_bias(false).init(device),
+            edge: LinearConfig::new(self.edge_dim, k).with_bias(false).init(device),
+            norm: self.layer_norm.then(|| LayerNormConfig::new(k).init(device)),
+            aggregation: self.aggregation,
+            message_relu: self.message_relu,
+        }
+    }
+}
+
+/// One message-passing layer, applied for a given number of steps.
+///
+/// Message from sender `j` to receiver `i` over an edge with features `e_ij`:
+/// `m_ij = W [x_j ; x_i ; e_ij] + b` (then ReLU if configured). `W` is stored as three
+/// blocks (`sender`, `receiver`, `edge`), which is the same linear map but lets the
+/// receiver term be computed once per receiver instead of once per edge. Messages are
+/// aggregated by max or sum over the real senders (0 if there is none), and the update is
+/// `x_i <- LayerNorm(x_i + aggregated_i)` (LayerNorm optional).
+#[derive(Module, Debug)]
+pub struct Processor {
+    /// Block of `W` applied to the sender embedding (with the bias `b`).
+    pub sender: Linear,
+    /// Block of `W` applied to the receiver embedding.
+    pub receiver: Linear,
+    /// Block of `W` applied to the edge features.
+    pub edge: Linear,
+    /// The LayerNorm of the update, if enabled.
+    pub norm: Option<LayerNorm>,
+    /// Aggregation of messages.
+    #[module(skip)]
+    aggregation: Aggregation,
+    /// ReLU on messages.
+    message_relu: bool,
+}
+
+impl Processor {
+    /// Latent size `k`.
+    pub fn latent(&self) -> usize {
+        self.receiver.weight.dims()[0]
+    }
+
+    /// Edge feature size `e`.
+    pub fn edge_dim(&self) -> usize {
+        self.edge.weight.dims()[0]
+    }
+
+    /// One message-passing update of `n` receivers, each with a fixed fan-in `f`.
+    ///
+    /// - `receivers`: `[n, k]` embeddings of the receivers;
+    /// - `senders`: `[n, f, k]`, `senders[i, j]` is the embedding of the `j`-th sender of
+    ///   receiver `i`;
+    /// - `edges`: `[n, f, e]` features of those edges;
+    /// - `mask`: `[n, f]`, 1 for a real edge, 0 for padding (`None`: all real). Masked
+    ///   senders are excluded from the max/sum; a receiver with no real sender aggregates 0.
+    ///
+    /// Returns the updated receivers, `[n, k]`.
+    pub fn step(
+        &self,
+        receivers: Tensor<2>,
+        senders: Tensor<3>,
+        edges: Tensor<3>,
+        mask: Option<Tensor<2>>,
+    ) -> Tensor<2> {
+        let [n, k] = receivers.dims();
+        let [ns, f, ks] = senders.dims();
+        let [ne, fe, _] = edges.dims();
+        assert!(ns == n && ne == n && fe == f && ks == k, "step: shapes {:?} {:?} {:?}", receivers.dims(), senders.dims(), edges.dims());
+        if f == 0 {
+            let zeros = receivers.zeros_like();
+            return self.update(receivers, zeros);
+        }
+        // [n, f, k] = W_s x_j + b + W_e e_ij, plus W_r x_i broadcast over the fan-in.
+        let mut m = self.sender.forward(senders)
+            + self.edge.forward(edges)
+            + self.receiver.forward(receivers.clone()).unsqueeze_dim::<3>(1);
+        if self.message_relu {
+            m = relu(m);
+        }
+        let aggregated = match (self.aggregation, mask) {
+            (Aggregation::Max, None) => m.max_dim(1),
+            (Aggregation::Sum, None) => m.sum_dim(1),
+            (Aggregation::Max, Some(mask)) => {
+                let mask = mask.unsqueeze_dim::<3>(2); // [n, f, 1]
+                let any = mask.clone().max_dim(1); // [n, 1, 1]
+                // Real entries unchanged, padding lowered by MASK_FILL.
+                let lowered = m * mask.clone() + (mask - 1.0) * MASK_FILL;
+                lowered.max_dim(1) * any
+            }
+            (Aggregation::Sum, Some(mask)) => (m * mask.unsqueeze_dim::<3>(2)).sum_dim(1),
+        };
+        self.update(receivers, aggregated.reshape([n, k]))
+    }
+
+    /// The node update `LayerNorm(x + aggregated)` (or `x + aggregated`), any shape `[.., k]`.
+    pub fn update<const D: usize>(&self, x: Tensor<D>, aggregated: Tensor<D>) -> Tensor<D> {
+        let y = x + aggregated;
+        match &self.norm {
+            Some(norm) => norm.forward(y),
+            None => y,
+        }
+    }
+
+    /// Runs `steps` updates over `b` complete `arity`-ary trees of depth `depth` in BFS
+    /// order (see [`TreeIndex`]): messages flow from each child (sender) to its parent
+    /// (receiver); leaves receive nothing (aggregate 0, still updated).
+    ///
+    /// - `x`: `[b, N, k]` node embeddings, `N = (arity^(depth+1) - 1) / (arity - 1)`;
+    /// - `edges`: features of the edge into every non-root node, either `[b, N - 1, e]`
+    ///   (node `i` at position `i - 1`) or `[b, I, arity, e]` (`I` internal nodes); a batch
+    ///   dimension of 1 is broadcast to all trees.
+    ///
+    /// Returns `[b, N, k]`. Implemented with slices and reshapes only: the children of
+    /// internal nodes `0..I` are exactly nodes `1..N`.
+    pub fn run_tree<const D: usize>(
+        &self,
+        x: Tensor<3>,
+        arity: usize,
+        depth: usize,
+        edges: Tensor<D>,
+        steps: usize,
+    ) -> Tensor<3> {
+        let tree = TreeIndex::new(arity, depth).expect("run_tree: invalid tree shape");
+        let (n, i) = (tree.num_nodes(), tree.num_internal());
+        let [b, nx, k] = x.dims();
+        assert_eq!(nx, n, "run_tree: x has {nx} nodes, a tree of arity {arity} and depth {depth} has {n}");
+        assert!(D == 3 || D == 4, "run_tree: edges must be [b, N-1, e] or [b, I, A, e]");
+        let ed = edges.dims();
+        let (eb, e) = (ed[0], ed[D - 1]);
+        assert_eq!(edges.shape().num_elements(), eb * i * arity * e, "run_tree: edges shape {ed:?}");
+        assert!(eb == b || eb == 1, "run_tree: edge batch {eb} vs {b}");
+        let edges = if i == 0 {
+            None
+        } else {
+            let e4: Tensor<4> = edges.reshape([eb, i, arity, e]);
+            Some(e4.expand([b, i, arity, e]).reshape([b * i, arity, e]))
+        };
+        let mut x = x;
+        for _ in 0..steps {
+            let leaves = x.clone().slice([0..b, i..n, 0..k]);
+            let leaves = self.update(leaves.clone(), leaves.zeros_like());
+            x = match &edges {
+                None => leaves,
+                Some(edges) => {
+                    let receivers = x.clone().slice([0..b, 0..i, 0..k]).reshape([b * i, k]);
+                    let senders = x.slice([0..b, 1..n, 0..k]).reshape([b * i, arity, k]);
+                    let internal = self.step(receivers, senders, edges.clone(), None).reshape([b, i, k]);
+                    Tensor::cat(vec![internal, leaves], 1)
+                }
+            };
+        }
+        x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use burn::module::Param;
+    use burn::tensor::TensorData;
+
+    fn weights(p: &mut Processor, ws: [f32; 4], wr: [f32; 4], we: [f32; 4], b: [f32; 2], device: &Device) {
+        let t = |v: [f32; 4]| Tensor::<2>::from_data(TensorData::new(v.to_vec(), [2, 2]), device);
+        p.sender.weight = Param::from_tensor(t(ws));
+        p.receiver.weight = Param::from_tensor(t(wr));
+        p.edge.weight = Param::from_tensor(t(we));
+        p.sender.bias = Some(Param::from_tensor(Tensor::<1>::from_data(TensorData::new(b.to_vec(), [2]), device)));
+    }
+
+    fn vec2(t: Tensor<2>) -> Vec<f32> {
+        t.into_data().convert::<f32>().try_into_vec().unwrap()
+    }
+
+    /// Hand-computed messages on k = 2, e = 2, identity-like weights.
+    fn hand_case(aggregation: Aggregation, mask: bool) -> Vec<f32> {
+        let device = Device::flex();
+        let cfg = ProcessorConfig { latent: 2, edge_dim: 2, aggregation, message_relu: true, layer_norm: false };
+        let mut p = cfg.init(&device);
+        // m = x_j + 2 x_i + [e0, -e1] + [0.5, -0.5], row-vector convention (x W).
+        weights(&mut p, [1., 0., 0., 1.], [2., 0., 0., 2.], [1., 0., 0., -1.], [0.5, -0.5], &device);
+        let receivers = Tensor::<2>::from_data(TensorData::new(vec![1.0f32, -1.0, 0.0, 0.0], [2, 2]), &device);
+        let senders = Tensor::<3>::from_data(TensorData::new(vec![1.0f32, 2.0, -3.0, 4.0, 0.5, 0.5, 9.0, 9.0], [2, 2, 2]), &device);
+        let edges = Tensor::<3>::from_data(TensorData::new(vec![1.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0], [2, 2, 2]), &device);
+        let m = mask.then(|| Tensor::<2>::from_data(TensorData::new(vec![1.0f32, 1.0, 1.0, 0.0], [2, 2]), &device));
+        vec2(p.step(receivers, senders, edges, m))
+    }
+
+    #[test]
+    fn max_aggregation_matches_hand_computation() {
+        // Receiver 0 = (1, -1): sender (1, 2), e (1, 0): m = (1+2+1+.5, 2-2-0-.5) = (4.5, -0.5) -> relu (4.5, 0)
+        //                       sender (-3, 4), e (0, 1): m = (-3+2+0+.5, 4-2-1-.5) = (-0.5, 0.5) -> (0, 0.5)
+        //   max = (4.5, 0.5); x + max = (5.5, -0.5).
+        // Receiver 1 = (0, 0): sender (.5, .5), e 0: m = (1, 0); sender (9, 9), e (1, 1): m = (10.5, 7.5)
+        //   max = (10.5, 7.5).
+        assert_eq!(hand_case(Aggregation::Max, false), vec![5.5, -0.5, 10.5, 7.5]);
+        // Masking the (9, 9) sender of receiver 1 leaves (1, 0).
+        assert_eq!(hand_case(Aggregation::Max, true), vec![5.5, -0.5, 1.0, 0.0]);
+    }
+
+    #[test]
+    fn sum_aggregation_matches_hand_computation() {
+        assert_eq!(hand_case(Aggregation::Sum, false), vec![5.5, -0.5, 11.5, 7.5]);
+        assert_eq!(hand_case(Aggregation::Sum, true), vec![5.5, -0.5, 1.0, 0.0]);
+    }
+
+    #[test]
+    fn receiver_without_real_sender_aggregates_zero() {
+        let device = Device::flex();
+        for aggregation in [Aggregation::Max, Aggregation::Sum] {
+            let cfg = ProcessorConfig { latent: 3, aggregation, layer_norm: false, ..Default::default() };
+            let p = cfg.init(&device);
+            let x = Tensor::<2>::from_data(TensorData::new(vec![0.3f32, -0.2, 0.1], [1, 3]), &device);
+            let s = Tensor::<3>::ones([1, 4, 3], &device) * 7.0;
+            let e = Tensor::<3>::ones([1, 4, 2], &device);
+            let out = p.step(x.clone(), s, e, Some(Tensor::zeros([1, 4], &device)));
+            assert_eq!(vec2(out), vec2(x));
+        }
+    }
+
+    #[test]
+    fn layer_norm_update_normalises() {
+        let device = Device::flex();
+        let p = ProcessorConfig { latent: 4, ..Default::default() }.init(&device);
+        let x = Tensor::<2>::from_data(TensorData::new(vec![1.0f32, 2.0, 3.0, 10.0], [1, 4]), &device);
+        let y = vec2(p.update(x.clone(), x.zeros_like()));
+        let mean = y.iter().sum::<f32>() / 4.0;
+        let var = y.iter().map(|v| (v - mean).powi(2)).sum::<f32>() / 4.0;
+        assert!(mean.abs() < 1e-5 && (var - 1.0).abs() < 1e-3, "{y:?}");
+    }
+}

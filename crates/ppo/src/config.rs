@@ -1,0 +1,357 @@
+//! PPO hyperparameters and the two data regimes.
+//!
+//! Defaults are CleanRL's `ppo.py` (4 envs x 128 steps, lr 2.5e-4 annealed, Adam eps 1e-5,
+//! gamma 0.99, GAE 0.95, 4 minibatches, 4 epochs, clip 0.2, entropy 0.01, value 0.5, max
+//! grad norm 0.5, advantage normalisation, clipped value loss).
+//!
+//! **Update.** One *update* is one optimisation phase over the data collected so far:
+//! `update_epochs` passes over the whole batch in a fresh random order, each pass split into
+//! `num_minibatches` near-equal minibatches, one Adam step per minibatch (so an update is
+//! `update_epochs * num_minibatches` gradient steps, fewer if `target_kl` stops it early).
+//! In the step regime every rollout is followed by one update (CleanRL's iteration); in the
+//! episode regime every rollout is followed by `ppo_updates` updates on the same data. For
+//! "one update = one epoch of minibatch steps", set `update_epochs = 1`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::PpoError;
+use crate::gae::AdvantageEstimator;
+use crate::loss::LossSettings;
+
+/// How much environment interaction PPO gets and how it is grouped.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Regime {
+    /// The usual budget: rollouts of `num_steps` steps in each of `num_envs` environments
+    /// (episodes continue across rollouts), `total_steps / (num_envs * num_steps)` rollouts
+    /// (integer division, as CleanRL), one update after each.
+    Steps {
+        /// Parallel environments.
+        num_envs: usize,
+        /// Steps per environment per rollout.
+        num_steps: usize,
+        /// Total environment steps.
+        total_steps: u64,
+    },
+    /// The paper's low-data regime: `rollouts` times, collect `episodes_per_rollout` whole
+    /// episodes with the current policy (on up to `num_envs` environments in parallel, each
+    /// episode reset with its own seed), then run `ppo_updates` updates on them. Nothing else
+    /// is seen from the environment.
+    Episodes {
+        /// Parallel environments (capped at `episodes_per_rollout`).
+        num_envs: usize,
+        /// Number of collect-then-update rounds.
+        rollouts: usize,
+        /// Whole episodes per rollout.
+        episodes_per_rollout: usize,
+        /// Updates on each rollout's data.
+        ppo_updates: usize,
+    },
+}
+
+impl Regime {
+    /// Parallel environments actually used.
+    pub fn lanes(&self) -> usize {
+        match *self {
+            Regime::Steps { num_envs, .. } => num_envs,
+            Regime::Episodes {
+                num_envs,
+                episodes_per_rollout,
+                ..
+            } => num_envs.min(episodes_per_rollout),
+        }
+    }
+
+    /// Number of rollouts (iterations).
+    pub fn iterations(&self) -> usize {
+        match *self {
+            Regime::Steps {
+                num_envs,
+                num_steps,
+                total_steps,
+            } => (total_steps / (num_envs * num_steps).max(1) as u64) as usize,
+            Regime::Episodes { rollouts, .. } => rollouts,
+        }
+    }
+
+    /// Updates after each rollout.
+    pub fn updates_per_iteration(&self) -> usize {
+        match *self {
+            Regime::Steps { .. } => 1,
+            Regime::Episodes { ppo_updates, .. } => ppo_updates,
+        }
+    }
+}
+
+fn d_lr() -> f64 {
+    2.5e-4
+}
+fn d_true() -> bool {
+    true
+}
+fn d_eps() -> f64 {
+    1e-5
+}
+fn d_gamma() -> f64 {
+    0.99
+}
+fn d_adv() -> AdvantageEstimator {
+    AdvantageEstimator::Gae
+}
+fn d_lambda() -> f64 {
+    0.95
+}
+fn d_four() -> usize {
+    4
+}
+fn d_clip() -> f32 {
+    0.2
+}
+fn d_ent() -> f32 {
+    0.01
+}
+fn d_vf() -> f32 {
+    0.5
+}
+fn d_mgn() -> f32 {
+    0.5
+}
+fn d_regime() -> Regime {
+    Regime::Steps {
+        num_envs: 4,
+        num_steps: 128,
+        total_steps: 500_000,
+    }
+}
+
+/// All PPO settings. Every field has CleanRL's default, so a TOML table may set only a few.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PpoConfig {
+    /// Data regime.
+    #[serde(default = "d_regime")]
+    pub regime: Regime,
+    /// Adam learning rate (the initial one when annealed).
+    #[serde(default = "d_lr")]
+    pub learning_rate: f64,
+    /// Anneal the learning rate linearly to 0 over all updates.
+    #[serde(default = "d_true")]
+    pub anneal_lr: bool,
+    /// Adam's epsilon.
+    #[serde(default = "d_eps")]
+    pub adam_eps: f64,
+    /// Discount factor.
+    #[serde(default = "d_gamma")]
+    pub gamma: f64,
+    /// `gae` or `discounted`.
+    #[serde(default = "d_adv")]
+    pub advantage: AdvantageEstimator,
+    /// GAE's lambda (1 gives Monte Carlo advantages).
+    #[serde(default = "d_lambda")]
+    pub gae_lambda: f64,
+    /// Passes over the batch per update.
+    #[serde(default = "d_four")]
+    pub update_epochs: usize,
+    /// Minibatches per pass.
+    #[serde(default = "d_four")]
+    pub num_minibatches: usize,
+    /// Normalise advantages per minibatch.
+    #[serde(default = "d_true")]
+    pub normalize_advantages: bool,
+    /// Surrogate (and value) clipping range.
+    #[serde(default = "d_clip")]
+    pub clip_coef: f32,
+    /// Clip the value loss.
+    #[serde(default = "d_true")]
+    pub clip_value_loss: bool,
+    /// Entropy-bonus coefficient.
+    #[serde(default = "d_ent")]
+    pub entropy_coef: f32,
+    /// Value-loss coefficient.
+    #[serde(default = "d_vf")]
+    pub value_coef: f32,
+    /// Global gradient-norm clip; 0 disables clipping.
+    #[serde(default = "d_mgn")]
+    pub max_grad_norm: f32,
+    /// Stop an update's epochs early once the epoch's mean approximate KL exceeds this.
+    #[serde(default)]
+    pub target_kl: Option<f32>,
+}
+
+impl Default for PpoConfig {
+    fn default() -> Self {
+        Self {
+            regime: d_regime(),
+            learning_rate: d_lr(),
+            anneal_lr: true,
+            adam_eps: d_eps(),
+            gamma: d_gamma(),
+            advantage: d_adv(),
+            gae_lambda: d_lambda(),
+            update_epochs: 4,
+            num_minibatches: 4,
+            normalize_advantages: true,
+            clip_coef: d_clip(),
+            clip_value_loss: true,
+            entropy_coef: d_ent(),
+            value_coef: d_vf(),
+            max_grad_norm: d_mgn(),
+            target_kl: None,
+        }
+    }
+}
+
+fn positive(x: f64) -> bool {
+    x.is_finite() && x > 0.0
+}
+
+impl PpoConfig {
+    /// Checks ranges; a clear message names the first bad setting.
+    pub fn validate(&self) -> Result<(), PpoError> {
+        let bad = |m: String| Err(PpoError::Config(m));
+        match self.regime {
+            Regime::Steps {
+                num_envs,
+                num_steps,
+                total_steps,
+            } => {
+                if num_envs == 0 || num_steps == 0 {
+                    return bad("regime.num_envs and regime.num_steps must be positive".into());
+                }
+                if total_steps < (num_envs * num_steps) as u64 {
+                    return bad(format!(
+                        "regime.total_steps = {total_steps} is less than one rollout ({num_envs} x {num_steps})"
+                    ));
+                }
+            }
+            Regime::Episodes {
+                num_envs,
+                rollouts,
+                episodes_per_rollout,
+                ppo_updates,
+            } => {
+                if num_envs == 0 || rollouts == 0 || episodes_per_rollout == 0 || ppo_updates == 0 {
+                    return bad("regime.num_envs, rollouts, episodes_per_rollout and ppo_updates must be positive".into());
+                }
+            }
+        }
+        if !positive(self.learning_rate) {
+            return bad(format!(
+                "learning_rate = {} must be positive",
+                self.learning_rate
+            ));
+        }
+        if !positive(self.adam_eps) {
+            return bad(format!("adam_eps = {} must be positive", self.adam_eps));
+        }
+        if !(0.0..=1.0).contains(&self.gamma) {
+            return bad(format!("gamma = {} must be in [0, 1]", self.gamma));
+        }
+        if !(0.0..=1.0).contains(&self.gae_lambda) {
+            return bad(format!(
+                "gae_lambda = {} must be in [0, 1]",
+                self.gae_lambda
+            ));
+        }
+        if self.update_epochs == 0 || self.num_minibatches == 0 {
+            return bad("update_epochs and num_minibatches must be positive".into());
+        }
+        if !positive(self.clip_coef as f64) {
+            return bad(format!("clip_coef = {} must be positive", self.clip_coef));
+        }
+        if self.max_grad_norm.is_nan() || self.max_grad_norm < 0.0 {
+            return bad(format!(
+                "max_grad_norm = {} must be >= 0 (0 disables)",
+                self.max_grad_norm
+            ));
+        }
+        if !(self.entropy_coef.is_finite() && self.value_coef.is_finite()) {
+            return bad("entropy_coef and value_coef must be finite".into());
+        }
+        Ok(())
+    }
+
+    /// The loss coefficients.
+    pub fn loss_settings(&self) -> LossSettings {
+        LossSettings {
+            clip_coef: self.clip_coef,
+            clip_value_loss: self.clip_value_loss,
+            value_coef: self.value_coef,
+            entropy_coef: self.entropy_coef,
+            normalize_advantages: self.normalize_advantages,
+        }
+    }
+
+    /// Updates over the whole run (the horizon of learning-rate annealing).
+    pub fn total_updates(&self) -> usize {
+        self.regime.iterations() * self.regime.updates_per_iteration()
+    }
+
+    /// The learning rate of update `u` (0-based): `lr * (1 - u / total)` when annealed.
+    pub fn learning_rate_at(&self, update: usize) -> f64 {
+        if self.anneal_lr {
+            let total = self.total_updates().max(1) as f64;
+            self.learning_rate * (1.0 - update as f64 / total)
+        } else {
+            self.learning_rate
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cleanrl_iteration_count_uses_integer_division() {
+        let cfg = PpoConfig::default();
+        assert_eq!(cfg.regime.iterations(), 976); // 500_000 / 512
+        assert_eq!(cfg.total_updates(), 976);
+    }
+
+    #[test]
+    fn annealing_starts_at_the_base_rate_and_decreases_linearly() {
+        let cfg = PpoConfig::default();
+        assert_eq!(cfg.learning_rate_at(0), 2.5e-4);
+        let half = cfg.learning_rate_at(488);
+        assert!((half - 1.25e-4).abs() < 1e-12);
+        let flat = PpoConfig {
+            anneal_lr: false,
+            ..PpoConfig::default()
+        };
+        assert_eq!(flat.learning_rate_at(900), 2.5e-4);
+    }
+
+    #[test]
+    fn bad_settings_are_rejected_with_the_field_name() {
+        let cfg = PpoConfig {
+            gamma: 1.5,
+            ..PpoConfig::default()
+        };
+        let msg = cfg.validate().unwrap_err().to_string();
+        assert!(msg.contains("gamma"), "{msg}");
+        let cfg = PpoConfig {
+            regime: Regime::Episodes {
+                num_envs: 1,
+                rollouts: 0,
+                episodes_per_rollout: 10,
+                ppo_updates: 100,
+            },
+            ..PpoConfig::default()
+        };
+        assert!(cfg.validate().is_err());
+    }
+
+    #[test]
+    fn episode_regime_lanes_are_capped_by_the_episode_quota() {
+        let r = Regime::Episodes {
+            num_envs: 8,
+            rollouts: 20,
+            episodes_per_rollout: 5,
+            ppo_updates: 10,
+        };
+        assert_eq!(r.lanes(), 5);
+        assert_eq!(r.iterations(), 20);
+        assert_eq!(r.updates_per_iteration(), 10);
+    }
+}

@@ -1,0 +1,562 @@
+//! The PPO loop: collect a rollout, estimate advantages, update; with checkpoints.
+//!
+//! Read [`Learner::iterate`] top to bottom: it is CleanRL's `ppo.py` main loop, with the
+//! episode regime beside the step regime.
+//!
+//! Randomness: every iteration draws actions and minibatch orders from its own generator,
+//! seeded from `(run seed, iteration)`, and environments are reset with seeds from
+//! [`train_env_seed`]; a run is therefore a deterministic function of its seed and
+//! configuration on a given backend, and a resumed episode-regime run is identical to an
+//! uninterrupted one.
+
+use std::path::Path;
+use std::time::Instant;
+
+use burn::module::Module;
+use burn::tensor::activation::log_softmax;
+use burn::tensor::{Device, Tensor, TensorData, Transaction};
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use serde::{Deserialize, Serialize};
+use xlvin_envs::Env;
+
+use crate::config::{PpoConfig, Regime};
+use crate::error::PpoError;
+use crate::gae::{AdvantageInputs, compute_advantages, explained_variance};
+use crate::optim::Adam;
+use crate::policy::ActorCritic;
+use crate::rollout::{EnvPool, EpisodeStats, HostBatch, RolloutBuffer, sample_categorical};
+use crate::update::{PpoUpdater, UpdateStats};
+
+/// Training resets of run `seed` use seeds `seed * 1_000_000 + k`, `k < 1_000_000`.
+pub const TRAIN_SEED_STRIDE: u64 = 1_000_000;
+/// Evaluation seeds start here, far above every training seed of runs with seed < 10^6.
+pub const EVAL_SEED_BASE: u64 = 1 << 42;
+
+/// The seed of the `k`-th seeded training reset of run `run_seed`.
+pub fn train_env_seed(run_seed: u64, k: u64) -> u64 {
+    run_seed
+        .wrapping_mul(TRAIN_SEED_STRIDE)
+        .wrapping_add(k % TRAIN_SEED_STRIDE)
+}
+
+/// The seed of the `i`-th evaluation episode of run `run_seed` (disjoint from training).
+pub fn eval_env_seed(run_seed: u64, i: u64) -> u64 {
+    EVAL_SEED_BASE + run_seed.wrapping_mul(TRAIN_SEED_STRIDE) + i % TRAIN_SEED_STRIDE
+}
+
+fn splitmix64(mut x: u64) -> u64 {
+    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    let mut z = x;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The generator of iteration `iteration` of run `seed`.
+pub fn iteration_rng(seed: u64, iteration: usize) -> StdRng {
+    StdRng::seed_from_u64(splitmix64(splitmix64(seed) ^ iteration as u64))
+}
+
+/// What one iteration (rollout plus its updates) did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct IterationReport {
+    /// 0-based iteration index.
+    pub iteration: usize,
+    /// Environment steps so far (all iterations).
+    pub env_steps: u64,
+    /// Steps collected in this rollout.
+    pub rollout_steps: usize,
+    /// Episodes that finished during this rollout.
+    pub episodes: Vec<EpisodeStats>,
+    /// The updates that followed.
+    pub updates: Vec<UpdateStats>,
+    /// Seconds spent collecting.
+    pub collect_s: f64,
+    /// Seconds spent updating.
+    pub update_s: f64,
+    /// Training seconds so far (all iterations, across resumes).
+    pub elapsed_s: f64,
+    /// `env_steps / elapsed_s`.
+    pub steps_per_s: f64,
+}
+
+/// Counters saved in a checkpoint.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LearnerProgress {
+    /// Iterations completed.
+    pub iteration: usize,
+    /// Updates completed.
+    pub updates: usize,
+    /// Environment steps taken.
+    pub env_steps: u64,
+    /// Episodes finished.
+    pub episodes: u64,
+    /// Training seconds.
+    pub elapsed_s: f64,
+    /// The run seed.
+    pub seed: u64,
+}
+
+/// File names inside a checkpoint directory.
+pub const CHECKPOINT_MODEL: &str = "model.bpk";
+/// Optimizer moments.
+pub const CHECKPOINT_OPTIM: &str = "optim.json";
+/// [`LearnerProgress`].
+pub const CHECKPOINT_STATE: &str = "state.json";
+
+/// PPO training state for a policy `M`.
+#[derive(Debug)]
+pub struct Learner<M: ActorCritic> {
+    config: PpoConfig,
+    model: M,
+    updater: PpoUpdater,
+    device: Device,
+    pool: EnvPool,
+    buffer: RolloutBuffer,
+    host: HostBatch,
+    progress: LearnerProgress,
+    /// The step regime's lanes hold running episodes (false at start and after a resume).
+    lanes_live: bool,
+    /// Scratch: current observations as the next forward's input.
+    scratch_obs: Vec<f32>,
+}
+
+impl<M: ActorCritic> Learner<M> {
+    /// Sets up PPO for `model` (on an autodiff `device`) with one environment per lane
+    /// (`config.regime.lanes()` of them).
+    pub fn new(
+        model: M,
+        envs: Vec<Box<dyn Env + Send>>,
+        config: PpoConfig,
+        seed: u64,
+        device: &Device,
+    ) -> Result<Self, PpoError> {
+        config.validate()?;
+        let lanes = config.regime.lanes();
+        if envs.len() != lanes {
+            return Err(PpoError::Config(format!(
+                "the regime needs {lanes} environments, got {}",
+                envs.len()
+            )));
+        }
+        if !device.is_autodiff() {
+            return Err(PpoError::Config(
+                "PPO trains on an autodiff device: pass `device.autodiff()`".into(),
+            ));
+        }
+        let pool = EnvPool::new(envs)?;
+        let steps = match config.regime {
+            Regime::Steps { num_steps, .. } => num_steps,
+            Regime::Episodes {
+                episodes_per_rollout,
+                ..
+            } => {
+                let max = pool.max_episode_steps().ok_or_else(|| {
+                    PpoError::Config(format!(
+                        "the episode regime needs a step limit, and {} has none",
+                        pool.env_id()
+                    ))
+                })?;
+                (episodes_per_rollout - lanes + 1) * max
+            }
+        };
+        let buffer = RolloutBuffer::new(steps, lanes, pool.obs_dim());
+        Ok(Self {
+            scratch_obs: Vec::with_capacity(lanes * pool.obs_dim()),
+            updater: PpoUpdater::new(config.clone()),
+            config,
+            model,
+            device: device.clone(),
+            pool,
+            buffer,
+            host: HostBatch::default(),
+            progress: LearnerProgress {
+                iteration: 0,
+                updates: 0,
+                env_steps: 0,
+                episodes: 0,
+                elapsed_s: 0.0,
+                seed,
+            },
+            lanes_live: false,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &PpoConfig {
+        &self.config
+    }
+
+    /// The policy being trained.
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// Gives the trained policy back.
+    pub fn into_model(self) -> M {
+        self.model
+    }
+
+    /// Counters.
+    pub fn progress(&self) -> LearnerProgress {
+        self.progress
+    }
+
+    /// Number of iterations of the whole run.
+    pub fn total_iterations(&self) -> usize {
+        self.config.regime.iterations()
+    }
+
+    /// All iterations done.
+    pub fn is_finished(&self) -> bool {
+        self.progress.iteration >= self.total_iterations()
+    }
+
+    /// The storage of the last rollout (advantages and returns filled in).
+    pub fn last_rollout(&self) -> &RolloutBuffer {
+        &self.buffer
+    }
+
+    /// The device the policy trains on.
+    pub fn device(&self) -> &Device {
+        &self.device
+    }
+
+    /// One iteration: a rollout with the current policy, advantage estimation, then the
+    /// regime's updates.
+    pub fn iterate(&mut self) -> Result<IterationReport, PpoError> {
+        let iteration = self.progress.iteration;
+        let mut rng = iteration_rng(self.progress.seed, iteration);
+        let t0 = Instant::now();
+
+        // 1. Collect with the current policy (no autodiff).
+        let policy = self.model.valid();
+        let mut episodes = Vec::new();
+        match self.config.regime {
+            Regime::Steps { .. } => self.collect_steps(&policy, &mut rng, &mut episodes)?,
+            Regime::Episodes {
+                episodes_per_rollout,
+                ..
+            } => self.collect_episodes(&policy, episodes_per_rollout, &mut rng, &mut episodes)?,
+        }
+        let rollout_steps = self.buffer.valid[..self.buffer.used_slots()]
+            .iter()
+            .filter(|&&v| v)
+            .count();
+
+        // 2. Bootstrap values of truncated episodes and rollout cuts, then advantages.
+        self.bootstrap_values(&policy)?;
+        let inputs = AdvantageInputs {
+            rewards: &self.buffer.rewards[..self.buffer.used_slots()],
+            values: &self.buffer.values[..self.buffer.used_slots()],
+            next_values: &self.buffer.next_values[..self.buffer.used_slots()],
+            terminated: &self.buffer.terminated[..self.buffer.used_slots()],
+            ends: &self.buffer.ends[..self.buffer.used_slots()],
+            valid: Some(&self.buffer.valid[..self.buffer.used_slots()]),
+            lanes: self.buffer.lanes,
+        };
+        let n = self.buffer.used_slots();
+        compute_advantages(
+            self.config.advantage,
+            self.config.gamma,
+            self.config.gae_lambda,
+            &inputs,
+            &mut self.buffer.advantages[..n],
+            &mut self.buffer.returns[..n],
+        )?;
+        self.host.fill_from(&self.buffer);
+        let ev = explained_variance(&self.host.values, &self.host.returns);
+        let collect_s = t0.elapsed().as_secs_f64();
+
+        // 3. Updates on this rollout's data.
+        let t1 = Instant::now();
+        let batch = self.host.upload(&self.device.clone().without_autodiff());
+        let mut updates = Vec::with_capacity(self.config.regime.updates_per_iteration());
+        for _ in 0..self.config.regime.updates_per_iteration() {
+            let lr = self.config.learning_rate_at(self.progress.updates);
+            let model = self.model.clone();
+            let (model, mut stats) =
+                self.updater
+                    .update(model, &batch, lr, self.progress.updates, &mut rng)?;
+            self.model = model;
+            stats.iteration = iteration;
+            stats.explained_variance = ev;
+            updates.push(stats);
+            self.progress.updates += 1;
+        }
+        let update_s = t1.elapsed().as_secs_f64();
+
+        self.progress.iteration += 1;
+        self.progress.env_steps += rollout_steps as u64;
+        self.progress.episodes += episodes.len() as u64;
+        self.progress.elapsed_s += collect_s + update_s;
+        Ok(IterationReport {
+            iteration,
+            env_steps: self.progress.env_steps,
+            rollout_steps,
+            episodes,
+            updates,
+            collect_s,
+            update_s,
+            elapsed_s: self.progress.elapsed_s,
+            steps_per_s: self.progress.env_steps as f64 / self.progress.elapsed_s.max(1e-9),
+        })
+    }
+
+    /// Log-probabilities `[lanes * actions]` and values `[lanes]` of the current observations.
+    fn act(&mut self, policy: &M, rows: usize) -> Result<(Vec<f32>, Vec<f32>), PpoError> {
+        let d = self.pool.obs_dim();
+        let device = self.device.clone().without_autodiff();
+        let obs = Tensor::<2>::from_data(
+            TensorData::new(self.scratch_obs.clone(), [rows, d]),
+            &device,
+        ); // [rows, obs_dim]
+        let out = policy.forward(obs);
+        let log_probs = log_softmax(out.logits, 1); // [rows, actions]
+        let data = Transaction::default()
+            .register(log_probs)
+            .register(out.value)
+            .try_execute()
+            .map_err(|e| PpoError::Readback(format!("{e:?}")))?;
+        let read = |d: &TensorData| {
+            d.to_vec::<f32>()
+                .map_err(|e| PpoError::Readback(format!("{e:?}")))
+        };
+        Ok((read(&data[0])?, read(&data[1])?))
+    }
+
+    /// The step regime: `num_steps` steps in every lane; finished episodes reset at once.
+    fn collect_steps(
+        &mut self,
+        policy: &M,
+        rng: &mut StdRng,
+        episodes: &mut Vec<EpisodeStats>,
+    ) -> Result<(), PpoError> {
+        let lanes = self.buffer.lanes;
+        let d = self.pool.obs_dim();
+        let a_n = self.pool.num_actions();
+        if !self.lanes_live {
+            // Gymnasium's VecEnv seeds lane i with seed + i; after a resume, fresh seeds.
+            let offset = (self.progress.iteration * lanes) as u64;
+            for lane in 0..lanes {
+                let k = if offset == 0 {
+                    lane as u64
+                } else {
+                    TRAIN_SEED_STRIDE / 2 + offset + lane as u64
+                };
+                self.pool
+                    .reset(lane, Some(train_env_seed(self.progress.seed, k)))?;
+            }
+            self.lanes_live = true;
+        }
+        self.buffer.clear();
+        let steps = self.buffer.steps;
+        for t in 0..steps {
+            self.scratch_obs.clear();
+            self.scratch_obs.extend_from_slice(self.pool.observations());
+            let (log_probs, values) = self.act(policy, lanes)?;
+            for lane in 0..lanes {
+                let i = t * lanes + lane;
+                let lp = &log_probs[lane * a_n..(lane + 1) * a_n];
+                let a = sample_categorical(lp, rng.random::<f64>());
+                self.buffer.obs[i * d..(i + 1) * d].copy_from_slice(self.pool.observation(lane));
+                let s = self
+                    .pool
+                    .step(lane, a, &mut self.buffer.next_obs[i * d..(i + 1) * d])?;
+                self.buffer.actions[i] = a;
+                self.buffer.log_probs[i] = lp[a];
+                self.buffer.values[i] = values[lane];
+                self.buffer.rewards[i] = s.reward as f32;
+                self.buffer.terminated[i] = s.terminated;
+                self.buffer.truncated[i] = s.truncated;
+                self.buffer.ends[i] = s.terminated || s.truncated || t + 1 == steps;
+                self.buffer.valid[i] = true;
+                if let Some(ep) = s.episode {
+                    episodes.push(ep);
+                    self.pool.reset(lane, None)?;
+                }
+            }
+        }
+        self.buffer.used_steps = steps;
+        Ok(())
+    }
+
+    /// The episode regime: exactly `quota` whole episodes, each reset with its own seed.
+    fn collect_episodes(
+        &mut self,
+        policy: &M,
+        quota: usize,
+        rng: &mut StdRng,
+        episodes: &mut Vec<EpisodeStats>,
+    ) -> Result<(), PpoError> {
+        let lanes = self.buffer.lanes;
+        let d = self.pool.obs_dim();
+        let a_n = self.pool.num_actions();
+        let first_episode = (self.progress.iteration * quota) as u64;
+        let mut started = 0usize;
+        let mut active = vec![false; lanes];
+        for (lane, on) in active.iter_mut().enumerate() {
+            if started < quota {
+                self.pool.reset(
+                    lane,
+                    Some(train_env_seed(
+                        self.progress.seed,
+                        first_episode + started as u64,
+                    )),
+                )?;
+                started += 1;
+                *on = true;
+            }
+        }
+        self.buffer.clear();
+        let mut t = 0;
+        let mut rows = Vec::with_capacity(lanes);
+        while active.iter().any(|&a| a) {
+            if t >= self.buffer.steps {
+                return Err(PpoError::Shape(format!(
+                    "episodes outgrew the rollout buffer of {} steps per lane",
+                    self.buffer.steps
+                )));
+            }
+            self.scratch_obs.clear();
+            rows.clear();
+            for (lane, &on) in active.iter().enumerate() {
+                if on {
+                    self.scratch_obs
+                        .extend_from_slice(self.pool.observation(lane));
+                    rows.push(lane);
+                }
+            }
+            let (log_probs, values) = self.act(policy, rows.len())?;
+            for (r, &lane) in rows.iter().enumerate() {
+                let i = t * lanes + lane;
+                let lp = &log_probs[r * a_n..(r + 1) * a_n];
+                let a = sample_categorical(lp, rng.random::<f64>());
+                self.buffer.obs[i * d..(i + 1) * d].copy_from_slice(self.pool.observation(lane));
+                let s = self
+                    .pool
+                    .step(lane, a, &mut self.buffer.next_obs[i * d..(i + 1) * d])?;
+                self.buffer.actions[i] = a;
+                self.buffer.log_probs[i] = lp[a];
+                self.buffer.values[i] = values[r];
+                self.buffer.rewards[i] = s.reward as f32;
+                self.buffer.terminated[i] = s.terminated;
+                self.buffer.truncated[i] = s.truncated;
+                self.buffer.ends[i] = s.terminated || s.truncated;
+                self.buffer.valid[i] = true;
+                if let Some(ep) = s.episode {
+                    episodes.push(ep);
+                    if started < quota {
+                        let k = first_episode + started as u64;
+                        self.pool
+                            .reset(lane, Some(train_env_seed(self.progress.seed, k)))?;
+                        started += 1;
+                    } else {
+                        active[lane] = false;
+                    }
+                }
+            }
+            t += 1;
+        }
+        self.buffer.used_steps = t;
+        Ok(())
+    }
+
+    /// Fills `next_values`: `V(s_{t+1})` is `values` of the lane's next slot where the
+    /// trajectory continues, a forward pass on the final observation where it was cut
+    /// without terminating (truncation or rollout end), and unused where it terminated.
+    fn bootstrap_values(&mut self, policy: &M) -> Result<(), PpoError> {
+        let lanes = self.buffer.lanes;
+        let d = self.buffer.obs_dim;
+        let n = self.buffer.used_slots();
+        let mut cut = Vec::new();
+        self.scratch_obs.clear();
+        for i in 0..n {
+            if !self.buffer.valid[i] {
+                continue;
+            }
+            if !self.buffer.ends[i] {
+                self.buffer.next_values[i] = self.buffer.values[i + lanes];
+            } else if self.buffer.terminated[i] {
+                self.buffer.next_values[i] = 0.0;
+            } else {
+                cut.push(i);
+                self.scratch_obs
+                    .extend_from_slice(&self.buffer.next_obs[i * d..(i + 1) * d]);
+            }
+        }
+        if cut.is_empty() {
+            return Ok(());
+        }
+        let device = self.device.clone().without_autodiff();
+        let obs = Tensor::<2>::from_data(
+            TensorData::new(self.scratch_obs.clone(), [cut.len(), d]),
+            &device,
+        ); // [cuts, obs_dim]
+        let values = policy
+            .forward(obs)
+            .value
+            .try_into_vec_as::<f32>()
+            .map_err(|e| PpoError::Readback(format!("{e:?}")))?;
+        for (&i, v) in cut.iter().zip(values) {
+            self.buffer.next_values[i] = v;
+        }
+        Ok(())
+    }
+
+    /// Writes the model (burnpack), the optimizer moments and the counters into `dir`.
+    pub fn save_checkpoint(&self, dir: &Path) -> Result<(), PpoError> {
+        let err = |p: &Path, m: String| PpoError::Checkpoint {
+            path: p.display().to_string(),
+            message: m,
+        };
+        std::fs::create_dir_all(dir).map_err(|e| err(dir, e.to_string()))?;
+        let model_path = dir.join(CHECKPOINT_MODEL);
+        self.model
+            .clone()
+            .save_file(&model_path)
+            .map_err(|e| err(&model_path, format!("{e:?}")))?;
+        self.updater.optimizer().save(&dir.join(CHECKPOINT_OPTIM))?;
+        let state_path = dir.join(CHECKPOINT_STATE);
+        let text = serde_json::to_string_pretty(&self.progress)
+            .map_err(|e| err(&state_path, e.to_string()))?;
+        std::fs::write(&state_path, text).map_err(|e| err(&state_path, e.to_string()))
+    }
+
+    /// Restores a checkpoint written by [`Learner::save_checkpoint`]: weights, optimizer
+    /// moments and counters. Running episodes are not saved; the step regime starts fresh
+    /// episodes (with fresh seeds) after a resume.
+    pub fn load_checkpoint(&mut self, dir: &Path) -> Result<(), PpoError> {
+        let err = |p: &Path, m: String| PpoError::Checkpoint {
+            path: p.display().to_string(),
+            message: m,
+        };
+        let state_path = dir.join(CHECKPOINT_STATE);
+        let text =
+            std::fs::read_to_string(&state_path).map_err(|e| err(&state_path, e.to_string()))?;
+        let progress: LearnerProgress =
+            serde_json::from_str(&text).map_err(|e| err(&state_path, e.to_string()))?;
+        if progress.seed != self.progress.seed {
+            return Err(err(
+                &state_path,
+                format!(
+                    "checkpoint of seed {} cannot resume a run of seed {}",
+                    progress.seed, self.progress.seed
+                ),
+            ));
+        }
+        let model_path = dir.join(CHECKPOINT_MODEL);
+        let model = self
+            .model
+            .clone()
+            .try_load_file(&model_path)
+            .map_err(|e| err(&model_path, format!("{e:?}")))?;
+        let optim = Adam::load(&dir.join(CHECKPOINT_OPTIM), &self.device)?;
+        self.model = model;
+        self.updater.set_optimizer(optim);
+        self.progress = progress;
+        self.lanes_live = false;
+        Ok(())
+    }
+}

@@ -1,0 +1,52 @@
+//! The interface between PPO and a policy: [`ActorCritic`].
+//!
+//! PPO never looks inside a policy. It hands a batch of flat observations to
+//! [`ActorCritic::forward`] and gets back action logits and state values; once per
+//! minibatch it also asks for an optional extra loss on the minibatch's observed
+//! transitions ([`ActorCritic::auxiliary_loss`]), which the XLVIN agent uses for its TransE
+//! transition loss. Everything else (the encoder, a planner, the heads) is the policy's
+//! business.
+
+use burn::module::Module;
+use burn::tensor::{Int, Tensor};
+
+/// What a policy returns for a batch of observations.
+#[derive(Debug, Clone)]
+pub struct PolicyOutput {
+    /// Unnormalised log-probabilities of a categorical policy. Shape `[b, actions]`.
+    pub logits: Tensor<2>,
+    /// The critic's estimate of each state's value. Shape `[b]`.
+    pub value: Tensor<1>,
+}
+
+/// A minibatch of observed transitions handed to [`ActorCritic::auxiliary_loss`].
+#[derive(Debug, Clone)]
+pub struct TransitionBatch {
+    /// Observations `s`. Shape `[b, obs_dim]`.
+    pub obs: Tensor<2>,
+    /// Actions `a` taken in `s`. Shape `[b]`.
+    pub actions: Tensor<1, Int>,
+    /// Observations `s'` after the step; the final observation when the episode ended
+    /// (never the reset observation of the next episode). Shape `[b, obs_dim]`.
+    pub next_obs: Tensor<2>,
+    /// 1.0 where the step terminated the episode (an absorbing state), else 0.0. Shape `[b]`.
+    pub terminated: Tensor<1>,
+}
+
+/// A policy with a value head that PPO can train.
+///
+/// Observations are always flat `[b, obs_dim]` `f32` (a maze's `3 x N x N` grid arrives
+/// flattened; a convolutional encoder reshapes it). Implementors are burn modules, so the
+/// optimizer can walk their parameters and burnpack can save them.
+pub trait ActorCritic: Module + 'static {
+    /// Action logits `[b, actions]` and state values `[b]` for observations `[b, obs_dim]`.
+    fn forward(&self, obs: Tensor<2>) -> PolicyOutput;
+
+    /// An extra loss added to the PPO loss (XLVIN: `c_T * TransE`); `None` by default.
+    ///
+    /// The returned tensor has shape `[1]` and must already carry its coefficient.
+    fn auxiliary_loss(&self, batch: &TransitionBatch) -> Option<Tensor<1>> {
+        let _ = batch;
+        None
+    }
+}

@@ -1,0 +1,90 @@
+//! Evaluation of a trained policy on seeds disjoint from training.
+//!
+//! Episode `i` of run seed `s` resets with [`xlvin_ppo::eval_env_seed`]`(s, i)`, which lies
+//! far above every training reset seed ([`xlvin_ppo::train_env_seed`]), so evaluation never
+//! replays a training start state. The greedy and the sampled policy play the same seeds.
+
+use burn::tensor::Device;
+use serde::{Deserialize, Serialize};
+use xlvin_envs::Env;
+use xlvin_ppo::{ActorCritic, EvalMode, EvalReport, eval_env_seed, evaluate};
+
+use crate::config::EvalConfig;
+
+/// Greedy and (optionally) sampled evaluation of one run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EvalOutcome {
+    /// Argmax actions.
+    pub greedy: EvalReport,
+    /// Sampled actions.
+    pub sampled: Option<EvalReport>,
+}
+
+/// The environment registered under `id` (Gymnasium ids), with its time limit.
+pub fn make_env(id: &str) -> anyhow::Result<Box<dyn Env + Send>> {
+    xlvin_envs::make(id).map_err(|e| anyhow::anyhow!("environment {id}: {e}"))
+}
+
+/// The evaluation seeds of run `seed`.
+pub fn eval_seeds(seed: u64, episodes: usize) -> Vec<u64> {
+    (0..episodes as u64)
+        .map(|i| eval_env_seed(seed, i))
+        .collect()
+}
+
+/// Evaluates `policy` (a non-autodiff module, e.g. `model.valid()`) on `env_id`.
+pub fn evaluate_policy<M: ActorCritic>(
+    policy: &M,
+    env_id: &str,
+    cfg: &EvalConfig,
+    seed: u64,
+    device: &Device,
+) -> anyhow::Result<EvalOutcome> {
+    let seeds = eval_seeds(seed, cfg.episodes);
+    let lanes = cfg.lanes.min(cfg.episodes).max(1);
+    let envs = || -> anyhow::Result<Vec<Box<dyn Env + Send>>> {
+        (0..lanes).map(|_| make_env(env_id)).collect()
+    };
+    let greedy = evaluate(policy, envs()?, &seeds, EvalMode::Greedy, seed, device)?;
+    let sampled = if cfg.sampled {
+        Some(evaluate(
+            policy,
+            envs()?,
+            &seeds,
+            EvalMode::Sampled,
+            seed ^ 0x5EED,
+            device,
+        )?)
+    } else {
+        None
+    };
+    Ok(EvalOutcome { greedy, sampled })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use xlvin_ppo::train_env_seed;
+
+    #[test]
+    fn evaluation_seeds_are_disjoint_from_training_seeds() {
+        for run in 0..5u64 {
+            let eval = eval_seeds(run, 1000);
+            let lowest = *eval.iter().min().unwrap();
+            for other in 0..5u64 {
+                // The largest training reset seed any run can use.
+                let highest_train = train_env_seed(other, u64::MAX);
+                assert!(highest_train < lowest, "run {other} vs eval of run {run}");
+            }
+            let mut sorted = eval.clone();
+            sorted.dedup();
+            assert_eq!(sorted.len(), 1000);
+        }
+        // Different runs evaluate on different episodes.
+        assert!(
+            eval_seeds(0, 100)
+                .iter()
+                .all(|s| !eval_seeds(1, 100).contains(s))
+        );
+    }
+}

@@ -1,0 +1,255 @@
+//! An experiment: every seed of a config, then the aggregate over seeds.
+//!
+//! Writes `<out>/<name>/summary.json` and `<out>/<name>/summary.md` (a markdown table, one
+//! row per seed plus the mean over seeds) after the last seed.
+
+use std::fmt::Write as _;
+use std::fs;
+
+use anyhow::Context;
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+use xlvin_ppo::eval::mean_std;
+
+use crate::agent::train_agent;
+use crate::config::ExperimentConfig;
+use crate::run::{RunOptions, SeedSummary, seed_dir};
+
+/// The aggregate of an experiment's seeds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExperimentSummary {
+    /// Agent name.
+    pub agent: String,
+    /// Environment id.
+    pub env: String,
+    /// Seeds run.
+    pub seeds: Vec<u64>,
+    /// Mean greedy return over all evaluation episodes of all seeds.
+    pub eval_mean: f64,
+    /// Population std over all those episodes.
+    pub eval_std: f64,
+    /// Evaluation episodes in total.
+    pub eval_episodes: usize,
+    /// Mean over seeds of each seed's greedy mean.
+    pub seed_mean: f64,
+    /// Population std over seeds of the greedy means (the paper's "± over seeds").
+    pub seed_std: f64,
+    /// Sampled-policy mean over all episodes, when evaluated.
+    pub sampled_mean: Option<f64>,
+    /// Sampled-policy std over all episodes.
+    pub sampled_std: Option<f64>,
+    /// Training environment steps, all seeds.
+    pub env_steps: u64,
+    /// Training seconds, all seeds (evaluation excluded).
+    pub wall_s: f64,
+    /// `env_steps / wall_s`.
+    pub steps_per_s: f64,
+    /// Per-seed results.
+    pub runs: Vec<SeedSummary>,
+}
+
+impl ExperimentSummary {
+    /// The `--json` line of `cargo xtask train`.
+    pub fn json_line(&self) -> Value {
+        json!({
+            "agent": self.agent,
+            "env": self.env,
+            "seeds": self.seeds,
+            "eval_mean": self.eval_mean,
+            "eval_std": self.eval_std,
+            "eval_episodes": self.eval_episodes,
+            "env_steps": self.env_steps,
+            "wall_s": self.wall_s,
+            "steps_per_s": self.steps_per_s,
+        })
+    }
+}
+
+/// Aggregates finished runs; `greedy_returns[i]` (and `sampled_returns[i]`) are the
+/// per-episode returns of `runs[i]`.
+pub fn aggregate(
+    runs: Vec<SeedSummary>,
+    greedy_returns: &[Vec<f64>],
+    sampled_returns: &[Vec<f64>],
+) -> ExperimentSummary {
+    let all: Vec<f64> = greedy_returns.iter().flatten().copied().collect();
+    let (eval_mean, eval_std) = mean_std(&all);
+    let seed_means: Vec<f64> = runs
+        .iter()
+        .filter_map(|r| r.greedy.map(|g| g.mean))
+        .collect();
+    let (seed_mean, seed_std) = mean_std(&seed_means);
+    let sampled: Vec<f64> = sampled_returns.iter().flatten().copied().collect();
+    let (sm, ss) = mean_std(&sampled);
+    let env_steps = runs.iter().map(|r| r.env_steps).sum();
+    let wall_s: f64 = runs.iter().map(|r| r.wall_s).sum();
+    ExperimentSummary {
+        agent: runs.first().map(|r| r.agent.clone()).unwrap_or_default(),
+        env: runs.first().map(|r| r.env.clone()).unwrap_or_default(),
+        seeds: runs.iter().map(|r| r.seed).collect(),
+        eval_mean,
+        eval_std,
+        eval_episodes: all.len(),
+        seed_mean,
+        seed_std,
+        sampled_mean: (!sampled.is_empty()).then_some(sm),
+        sampled_std: (!sampled.is_empty()).then_some(ss),
+        env_steps,
+        wall_s,
+        steps_per_s: env_steps as f64 / wall_s.max(1e-9),
+        runs,
+    }
+}
+
+/// A markdown table of the summary: one row per seed and the mean over seeds.
+pub fn markdown_table(s: &ExperimentSummary) -> String {
+    let fmt =
+        |m: Option<(f64, f64)>| m.map_or("-".to_string(), |(a, b)| format!("{a:.1} ± {b:.1}"));
+    let mut out = String::new();
+    let _ = writeln!(out, "## {} on {}\n", s.agent, s.env);
+    let _ = writeln!(
+        out,
+        "| seed | greedy return | sampled return | final train return (last 20) | env steps | train s | steps/s |"
+    );
+    let _ = writeln!(out, "|---:|---:|---:|---:|---:|---:|---:|");
+    for r in &s.runs {
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {} | {} | {:.1} | {:.0} |",
+            r.seed,
+            fmt(r.greedy.map(|g| (g.mean, g.std))),
+            fmt(r.sampled.map(|g| (g.mean, g.std))),
+            r.final_train_return
+                .map_or("-".into(), |x| format!("{x:.1}")),
+            r.env_steps,
+            r.wall_s,
+            r.steps_per_s
+        );
+    }
+    let _ = writeln!(
+        out,
+        "| **mean over {} seeds** | {} | {} | | {} | {:.1} | {:.0} |",
+        s.runs.len(),
+        fmt(Some((s.seed_mean, s.seed_std))),
+        fmt(s.sampled_mean.map(|m| {
+            let means: Vec<f64> = s
+                .runs
+                .iter()
+                .filter_map(|r| r.sampled.map(|x| x.mean))
+                .collect();
+            (m, mean_std(&means).1)
+        })),
+        s.env_steps,
+        s.wall_s,
+        s.steps_per_s
+    );
+    let _ = writeln!(
+        out,
+        "\nGreedy return over all {} evaluation episodes: {:.1} ± {:.1} (± is the std over episodes; the seed row's ± is the std over seed means).",
+        s.eval_episodes, s.eval_mean, s.eval_std
+    );
+    out
+}
+
+/// Runs every seed of `cfg` (on `cfg.backend`) and writes the aggregate.
+pub fn run_experiment(
+    cfg: &ExperimentConfig,
+    opts: &RunOptions,
+) -> anyhow::Result<ExperimentSummary> {
+    cfg.validate()?;
+    let device = cfg.backend.train_device()?;
+    let mut runs = Vec::with_capacity(cfg.seeds.len());
+    let mut greedy = Vec::new();
+    let mut sampled = Vec::new();
+    for &seed in &cfg.seeds {
+        let dir = seed_dir(cfg, &opts.out_dir, seed);
+        let summary = train_agent(cfg, seed, &dir, &device, opts)
+            .with_context(|| format!("seed {seed} in {}", dir.display()))?;
+        if summary.finished {
+            let eval: Value = serde_json::from_str(&fs::read_to_string(dir.join("eval.json"))?)?;
+            let returns = |key: &str| -> Vec<f64> {
+                eval[key]["returns"]
+                    .as_array()
+                    .map(|a| a.iter().filter_map(Value::as_f64).collect())
+                    .unwrap_or_default()
+            };
+            greedy.push(returns("greedy"));
+            sampled.push(returns("sampled"));
+        }
+        runs.push(summary);
+    }
+    let summary = aggregate(runs, &greedy, &sampled);
+    if summary.runs.iter().all(|r| r.finished) {
+        let root = opts.out_dir.join(cfg.run_name());
+        fs::write(
+            root.join("summary.json"),
+            serde_json::to_string_pretty(&summary)? + "\n",
+        )?;
+        fs::write(root.join("summary.md"), markdown_table(&summary))?;
+    }
+    Ok(summary)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run::EvalSummary;
+
+    fn run(seed: u64, mean: f64) -> SeedSummary {
+        SeedSummary {
+            agent: "ppo".into(),
+            env: "CartPole-v0".into(),
+            seed,
+            backend: "flex".into(),
+            finished: true,
+            env_steps: 1000,
+            iterations: 1,
+            updates: 100,
+            train_episodes: 10,
+            wall_s: 2.0,
+            steps_per_s: 500.0,
+            final_train_return: Some(20.0),
+            greedy: Some(EvalSummary {
+                mean,
+                std: 0.0,
+                episodes: 2,
+            }),
+            sampled: None,
+            run_dir: String::new(),
+        }
+    }
+
+    #[test]
+    fn aggregate_pools_episodes_and_reports_the_spread_over_seeds() {
+        let s = aggregate(
+            vec![run(0, 10.0), run(1, 30.0)],
+            &[vec![10.0, 10.0], vec![20.0, 40.0]],
+            &[],
+        );
+        assert_eq!(s.eval_episodes, 4);
+        assert!((s.eval_mean - 20.0).abs() < 1e-12);
+        assert!((s.eval_std - 150f64.sqrt()).abs() < 1e-12);
+        assert!((s.seed_mean - 20.0).abs() < 1e-12);
+        assert!((s.seed_std - 10.0).abs() < 1e-12);
+        assert_eq!(s.env_steps, 2000);
+        assert!((s.steps_per_s - 500.0).abs() < 1e-9);
+        assert_eq!(s.sampled_mean, None);
+        let line = s.json_line();
+        for key in [
+            "agent",
+            "env",
+            "seeds",
+            "eval_mean",
+            "eval_std",
+            "eval_episodes",
+            "env_steps",
+            "wall_s",
+            "steps_per_s",
+        ] {
+            assert!(line.get(key).is_some(), "{key}");
+        }
+        let md = markdown_table(&s);
+        assert!(md.contains("| 1 | 30.0 ± 0.0 |"), "{md}");
+        assert!(md.contains("20.0 ± 10.0"), "{md}");
+    }
+}

@@ -1,0 +1,141 @@
+//! Learning-curve plots (plotters): training episode returns against environment steps.
+
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// One finished training episode: environment steps at the end of its rollout, return.
+pub type CurvePoint = (f64, f64);
+
+/// Mean of the last `window` returns at each point (CleanRL's 20-episode window).
+pub fn moving_average(points: &[CurvePoint], window: usize) -> Vec<CurvePoint> {
+    let w = window.max(1);
+    let mut out = Vec::with_capacity(points.len());
+    let mut sum = 0.0;
+    for (i, &(x, y)) in points.iter().enumerate() {
+        sum += y;
+        if i >= w {
+            sum -= points[i - w].1;
+        }
+        out.push((x, sum / (i + 1).min(w) as f64));
+    }
+    out
+}
+
+fn draw<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    title: &str,
+    points: &[CurvePoint],
+    eval_mean: Option<f64>,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| format!("{err:?}");
+    root.fill(&WHITE).map_err(e)?;
+    let x_max = points.iter().map(|p| p.0).fold(1.0, f64::max);
+    let mut y_min = points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let mut y_max = points.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    if let Some(m) = eval_mean {
+        y_min = y_min.min(m);
+        y_max = y_max.max(m);
+    }
+    if !y_min.is_finite() || !y_max.is_finite() {
+        (y_min, y_max) = (0.0, 1.0);
+    }
+    if y_max - y_min < 1e-9 {
+        y_max += 1.0;
+        y_min -= 1.0;
+    }
+    let pad = 0.05 * (y_max - y_min);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0.0..x_max * 1.02, (y_min - pad)..(y_max + pad))
+        .map_err(e)?;
+    chart
+        .configure_mesh()
+        .x_desc("environment steps")
+        .y_desc("training episode return")
+        .draw()
+        .map_err(e)?;
+    chart
+        .draw_series(
+            points
+                .iter()
+                .map(|&(x, y)| Circle::new((x, y), 2, BLUE.mix(0.25).filled())),
+        )
+        .map_err(e)?
+        .label("episode return")
+        .legend(|(x, y)| Circle::new((x + 10, y), 3, BLUE.mix(0.5).filled()));
+    chart
+        .draw_series(LineSeries::new(
+            moving_average(points, 20),
+            RED.stroke_width(2),
+        ))
+        .map_err(e)?
+        .label("mean of last 20 episodes")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(2)));
+    if let Some(m) = eval_mean {
+        chart
+            .draw_series(LineSeries::new(
+                vec![(0.0, m), (x_max * 1.02, m)],
+                GREEN.stroke_width(2),
+            ))
+            .map_err(e)?
+            .label(format!("greedy evaluation mean {m:.1}"))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREEN.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(e)?;
+    root.present().map_err(e)?;
+    Ok(())
+}
+
+/// Writes the learning curve as SVG (always) and PNG (`png` path, when given).
+pub fn plot_learning_curve(
+    svg: &Path,
+    png: Option<&Path>,
+    title: &str,
+    points: &[CurvePoint],
+    eval_mean: Option<f64>,
+) -> anyhow::Result<()> {
+    draw(
+        SVGBackend::new(svg, (900, 540)).into_drawing_area(),
+        title,
+        points,
+        eval_mean,
+    )
+    .map_err(|e| anyhow::anyhow!("plotting {}: {e}", svg.display()))?;
+    if let Some(png) = png {
+        draw(
+            BitMapBackend::new(png, (900, 540)).into_drawing_area(),
+            title,
+            points,
+            eval_mean,
+        )
+        .map_err(|e| anyhow::anyhow!("plotting {}: {e}", png.display()))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn moving_average_uses_a_trailing_window() {
+        let pts: Vec<CurvePoint> = (0..5).map(|i| (i as f64, i as f64)).collect();
+        let avg = moving_average(&pts, 2);
+        let ys: Vec<f64> = avg.iter().map(|p| p.1).collect();
+        assert_eq!(ys, vec![0.0, 0.5, 1.5, 2.5, 3.5]);
+    }
+}

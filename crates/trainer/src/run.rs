@@ -1,0 +1,428 @@
+//! One training run (an agent, an environment, a seed) in its own directory.
+//!
+//! Layout of `<out>/<name>/seed-<seed>/`:
+//!
+//! | file | written | content |
+//! |---|---|---|
+//! | `config.json` | first | the resolved experiment config, seed, backend |
+//! | `metrics.jsonl` | per update | losses, entropy, KL, clip fraction, explained variance, steps/s |
+//! | `episodes.jsonl` | per rollout | each finished training episode's return and length |
+//! | `checkpoint/` | every `run.checkpoint_every` iterations and at the end | weights, optimizer, counters |
+//! | `model.bpk`, `model.json` | at the end | final weights (burnpack) and what builds the model |
+//! | `eval.json` | at the end | greedy and sampled evaluation, per episode |
+//! | `learning_curve.svg`, `.png` | at the end | training returns against steps |
+//! | `summary.json` | last | the numbers of [`SeedSummary`] |
+//!
+//! `--resume` reloads `checkpoint/`, cuts `metrics.jsonl` and `episodes.jsonl` back to the
+//! checkpoint, and continues; without it an existing run is an error unless `--overwrite`.
+
+use std::fs::{self, File, OpenOptions};
+use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, bail};
+use burn::module::Module;
+use burn::tensor::Device;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+use xlvin_ppo::{ActorCritic, EvalReport, IterationReport, Learner, UpdateStats};
+
+use crate::config::ExperimentConfig;
+use crate::error::TrainerError;
+use crate::eval::{EvalOutcome, evaluate_policy, make_env};
+use crate::plot::{CurvePoint, plot_learning_curve};
+
+/// How a run treats its directory and the terminal.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// Root of all run directories.
+    pub out_dir: PathBuf,
+    /// Continue from `checkpoint/` when present.
+    pub resume: bool,
+    /// Delete an existing run first.
+    pub overwrite: bool,
+    /// Show a progress bar on stderr.
+    pub progress: bool,
+    /// Stop after this many iterations in this invocation (a checkpoint is written), as if
+    /// interrupted; `None` runs to the end.
+    pub stop_after: Option<usize>,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self {
+            out_dir: PathBuf::from("runs"),
+            resume: false,
+            overwrite: false,
+            progress: true,
+            stop_after: None,
+        }
+    }
+}
+
+/// Mean, std and count of an evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EvalSummary {
+    /// Mean return.
+    pub mean: f64,
+    /// Population std of the returns.
+    pub std: f64,
+    /// Episodes.
+    pub episodes: usize,
+}
+
+impl From<&EvalReport> for EvalSummary {
+    fn from(r: &EvalReport) -> Self {
+        Self {
+            mean: r.mean,
+            std: r.std,
+            episodes: r.episodes,
+        }
+    }
+}
+
+/// The outcome of one run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SeedSummary {
+    /// Agent name.
+    pub agent: String,
+    /// Environment id.
+    pub env: String,
+    /// Run seed.
+    pub seed: u64,
+    /// Concrete backend.
+    pub backend: String,
+    /// Whether the run finished all iterations (false after `stop_after`).
+    pub finished: bool,
+    /// Environment steps of training.
+    pub env_steps: u64,
+    /// Iterations done.
+    pub iterations: usize,
+    /// Updates done.
+    pub updates: usize,
+    /// Training episodes finished.
+    pub train_episodes: u64,
+    /// Training seconds (collection and updates, across resumes; evaluation excluded).
+    pub wall_s: f64,
+    /// `env_steps / wall_s`.
+    pub steps_per_s: f64,
+    /// Mean return of the last 20 training episodes.
+    pub final_train_return: Option<f64>,
+    /// Greedy evaluation.
+    pub greedy: Option<EvalSummary>,
+    /// Sampled evaluation.
+    pub sampled: Option<EvalSummary>,
+    /// The run directory.
+    pub run_dir: String,
+}
+
+/// The run directory of `seed`.
+pub fn seed_dir(cfg: &ExperimentConfig, out: &Path, seed: u64) -> PathBuf {
+    out.join(cfg.run_name()).join(format!("seed-{seed}"))
+}
+
+#[derive(Serialize)]
+struct MetricsLine<'a> {
+    env_steps: u64,
+    elapsed_s: f64,
+    steps_per_s: f64,
+    rollout_steps: usize,
+    rollout_episodes: usize,
+    rollout_return_mean: Option<f64>,
+    #[serde(flatten)]
+    stats: &'a UpdateStats,
+}
+
+fn config_json(cfg: &ExperimentConfig, seed: u64) -> Value {
+    json!({
+        "agent": cfg.agent.as_str(),
+        "env": cfg.env,
+        "seed": seed,
+        "backend": cfg.backend.as_str(),
+        "backend_resolved": cfg.backend.resolve().as_str(),
+        "xlvin_trainer_version": env!("CARGO_PKG_VERSION"),
+        "config": cfg,
+    })
+}
+
+fn write_json(path: &Path, value: &impl Serialize) -> anyhow::Result<()> {
+    let text = serde_json::to_string_pretty(value)?;
+    fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))
+}
+
+/// Keeps the lines of a JSONL file whose `key` is below `limit`.
+fn truncate_jsonl(path: &Path, key: &str, limit: u64) -> anyhow::Result<()> {
+    if !path.exists() {
+        return Ok(());
+    }
+    let file = File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut kept = Vec::new();
+    for line in BufReader::new(file).lines() {
+        let line = line?;
+        let v: Value = match serde_json::from_str(&line) {
+            Ok(v) => v,
+            Err(_) => continue, // a line cut by the interruption
+        };
+        if v.get(key)
+            .and_then(Value::as_u64)
+            .is_some_and(|k| k < limit)
+        {
+            kept.push(line);
+        }
+    }
+    let mut text = kept.join("\n");
+    if !text.is_empty() {
+        text.push('\n');
+    }
+    fs::write(path, text).with_context(|| format!("rewriting {}", path.display()))
+}
+
+fn read_curve(path: &Path) -> anyhow::Result<Vec<CurvePoint>> {
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let file = File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut pts = Vec::new();
+    for line in BufReader::new(file).lines() {
+        let v: Value = serde_json::from_str(&line?)?;
+        if let (Some(x), Some(y)) = (
+            v.get("env_steps").and_then(Value::as_f64),
+            v.get("return").and_then(Value::as_f64),
+        ) {
+            pts.push((x, y));
+        }
+    }
+    Ok(pts)
+}
+
+fn append(path: &Path) -> anyhow::Result<BufWriter<File>> {
+    let f = OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .with_context(|| format!("opening {}", path.display()))?;
+    Ok(BufWriter::new(f))
+}
+
+fn log_iteration(
+    report: &IterationReport,
+    metrics: &mut impl Write,
+    episodes: &mut impl Write,
+) -> anyhow::Result<()> {
+    let n = report.episodes.len();
+    let mean = (n > 0).then(|| report.episodes.iter().map(|e| e.r#return).sum::<f64>() / n as f64);
+    for stats in &report.updates {
+        let line = MetricsLine {
+            env_steps: report.env_steps,
+            elapsed_s: report.elapsed_s,
+            steps_per_s: report.steps_per_s,
+            rollout_steps: report.rollout_steps,
+            rollout_episodes: n,
+            rollout_return_mean: mean,
+            stats,
+        };
+        writeln!(metrics, "{}", serde_json::to_string(&line)?)?;
+    }
+    for ep in &report.episodes {
+        let line = json!({
+            "iteration": report.iteration,
+            "env_steps": report.env_steps,
+            "return": ep.r#return,
+            "length": ep.length,
+            "terminated": ep.terminated,
+        });
+        writeln!(episodes, "{line}")?;
+    }
+    metrics.flush()?;
+    episodes.flush()?;
+    Ok(())
+}
+
+fn save_checkpoint<M: ActorCritic>(learner: &Learner<M>, dir: &Path) -> anyhow::Result<()> {
+    let tmp = dir.join("checkpoint.tmp");
+    let fin = dir.join("checkpoint");
+    if tmp.exists() {
+        fs::remove_dir_all(&tmp)?;
+    }
+    learner.save_checkpoint(&tmp)?;
+    if fin.exists() {
+        fs::remove_dir_all(&fin)?;
+    }
+    fs::rename(&tmp, &fin).with_context(|| format!("moving checkpoint into {}", fin.display()))
+}
+
+/// Trains `model` (built on `device`, an autodiff device) on `cfg.env` with `seed` in `dir`,
+/// then evaluates and plots. `model_info` is written to `model.json` (what rebuilds it).
+pub fn run_seed<M: ActorCritic>(
+    model: M,
+    model_info: Value,
+    cfg: &ExperimentConfig,
+    seed: u64,
+    dir: &Path,
+    device: &Device,
+    opts: &RunOptions,
+) -> anyhow::Result<SeedSummary> {
+    let cfg_json = config_json(cfg, seed);
+    let config_path = dir.join("config.json");
+    let ckpt = dir.join("checkpoint");
+    let resuming = opts.resume && ckpt.join(xlvin_ppo::learner::CHECKPOINT_STATE).exists();
+    if config_path.exists() && !resuming {
+        if opts.overwrite {
+            fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
+        } else if opts.resume {
+            bail!(
+                "{} has no checkpoint to resume from; pass --overwrite to start over",
+                dir.display()
+            );
+        } else {
+            return Err(TrainerError::RunExists(dir.display().to_string()).into());
+        }
+    }
+    fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    if resuming {
+        let old: Value = serde_json::from_str(
+            &fs::read_to_string(&config_path)
+                .with_context(|| format!("reading {}", config_path.display()))?,
+        )?;
+        for key in ["agent", "ppo", "model", "env"] {
+            if old["config"][key] != cfg_json["config"][key] {
+                bail!(
+                    "cannot resume {}: its config.json has a different `{key}` ({} vs {})",
+                    dir.display(),
+                    old["config"][key],
+                    cfg_json["config"][key]
+                );
+            }
+        }
+    }
+    write_json(&config_path, &cfg_json)?;
+
+    let lanes = cfg.ppo.regime.lanes();
+    let envs = (0..lanes)
+        .map(|_| make_env(&cfg.env))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let mut learner = Learner::new(model, envs, cfg.ppo.clone(), seed, device)?;
+    let metrics_path = dir.join("metrics.jsonl");
+    let episodes_path = dir.join("episodes.jsonl");
+    if resuming {
+        learner
+            .load_checkpoint(&ckpt)
+            .with_context(|| format!("resuming from {}", ckpt.display()))?;
+        let p = learner.progress();
+        truncate_jsonl(&metrics_path, "update", p.updates as u64)?;
+        truncate_jsonl(&episodes_path, "iteration", p.iteration as u64)?;
+    } else {
+        File::create(&metrics_path)?;
+        File::create(&episodes_path)?;
+    }
+    let mut metrics = append(&metrics_path)?;
+    let mut episodes = append(&episodes_path)?;
+
+    let total = learner.total_iterations();
+    let bar = if opts.progress {
+        ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{prefix} [{bar:30}] {pos}/{len} it {msg} ({elapsed} / eta {eta})",
+        )
+        .expect("a valid template")
+        .progress_chars("=> "),
+    );
+    bar.set_prefix(format!("{} {} seed {seed}", cfg.agent, cfg.env));
+    bar.set_position(learner.progress().iteration as u64);
+    let mut recent: Vec<f64> = Vec::with_capacity(20);
+    let mut done_here = 0usize;
+    while !learner.is_finished() {
+        if opts.stop_after.is_some_and(|s| done_here >= s) {
+            break;
+        }
+        let report = learner.iterate()?;
+        log_iteration(&report, &mut metrics, &mut episodes)?;
+        for ep in &report.episodes {
+            if recent.len() == 20 {
+                recent.remove(0);
+            }
+            recent.push(ep.r#return);
+        }
+        done_here += 1;
+        let it = learner.progress().iteration;
+        if it.is_multiple_of(cfg.run.checkpoint_every) || learner.is_finished() {
+            save_checkpoint(&learner, dir)?;
+        }
+        let ret = if recent.is_empty() {
+            f64::NAN
+        } else {
+            recent.iter().sum::<f64>() / recent.len() as f64
+        };
+        bar.set_message(format!(
+            "steps {} ret20 {ret:.1} {:.0} steps/s",
+            report.env_steps, report.steps_per_s
+        ));
+        bar.set_position(it as u64);
+    }
+    let progress = learner.progress();
+    let finished = learner.is_finished();
+    if !finished {
+        save_checkpoint(&learner, dir)?;
+        bar.abandon_with_message(format!("stopped at iteration {}", progress.iteration));
+    } else {
+        bar.finish();
+    }
+    drop(metrics);
+    drop(episodes);
+
+    let curve = read_curve(&episodes_path)?;
+    let final_train_return = (!curve.is_empty()).then(|| {
+        let tail = &curve[curve.len().saturating_sub(20)..];
+        tail.iter().map(|p| p.1).sum::<f64>() / tail.len() as f64
+    });
+    let mut summary = SeedSummary {
+        agent: cfg.agent.to_string(),
+        env: cfg.env.clone(),
+        seed,
+        backend: cfg.backend.resolve().to_string(),
+        finished,
+        env_steps: progress.env_steps,
+        iterations: progress.iteration,
+        updates: progress.updates,
+        train_episodes: progress.episodes,
+        wall_s: progress.elapsed_s,
+        steps_per_s: progress.env_steps as f64 / progress.elapsed_s.max(1e-9),
+        final_train_return,
+        greedy: None,
+        sampled: None,
+        run_dir: dir.display().to_string(),
+    };
+    if !finished {
+        return Ok(summary);
+    }
+
+    let model = learner.into_model();
+    let model_path = dir.join("model.bpk");
+    model
+        .clone()
+        .save_file(&model_path)
+        .map_err(|e| anyhow::anyhow!("saving {}: {e:?}", model_path.display()))?;
+    write_json(&dir.join("model.json"), &model_info)?;
+
+    let policy = model.valid();
+    let outcome: EvalOutcome = evaluate_policy(&policy, &cfg.env, &cfg.eval, seed, device)?;
+    write_json(&dir.join("eval.json"), &outcome)?;
+    summary.greedy = Some((&outcome.greedy).into());
+    summary.sampled = outcome.sampled.as_ref().map(Into::into);
+
+    let title = format!("{} on {} (seed {seed})", cfg.agent, cfg.env);
+    plot_learning_curve(
+        &dir.join("learning_curve.svg"),
+        Some(&dir.join("learning_curve.png")),
+        &title,
+        &curve,
+        Some(outcome.greedy.mean),
+    )?;
+    write_json(&dir.join("summary.json"), &summary)?;
+    Ok(summary)
+}

@@ -1,0 +1,357 @@
+//! State encoders `z: S -> R^k`.
+//!
+//! - [`MlpEncoder`]: vector observations, `in -> 2H -> H -> k` with ReLU between layers and
+//!   a linear output (the latent is not squashed).
+//! - [`CnnEncoder`]: image-like observations (mazes, pixels). It takes the observation
+//!   *flat*, `[b, C*H*W]` in channel-major order (how every [`Env`](xlvin_envs::Env) hands
+//!   out observations), reshapes it to `[b, C, H, W]`, applies the configured convolutions
+//!   with ReLU, flattens and projects linearly to `k`.
+//! - [`Encoder`] / [`EncoderConfig`]: either of the two, chosen at run time.
+
+use burn::nn::conv::{Conv2d, Conv2dConfig};
+use burn::nn::{Linear, LinearConfig, PaddingConfig2d};
+use burn::prelude::*;
+use burn::tensor::activation::relu;
+
+use crate::init::{derive_seed, seeded};
+
+/// Configuration of an [`MlpEncoder`].
+#[derive(Config, Debug)]
+pub struct MlpEncoderConfig {
+    /// Observation dimension.
+    pub input: usize,
+    /// Hidden width `H`: the layers are `input -> 2H -> H -> latent`.
+    pub hidden: usize,
+    /// Latent size `k`.
+    #[config(default = 50)]
+    pub latent: usize,
+    /// Seed of the initial weights (see [`crate::init::seeded`]).
+    #[config(default = 0)]
+    pub seed: u64,
+}
+
+impl MlpEncoderConfig {
+    /// Builds the encoder on `device`.
+    pub fn init(&self, device: &Device) -> MlpEncoder {
+        let encoder = MlpEncoder {
+            l1: LinearConfig::new(self.input, 2 * self.hidden).init(device),
+            l2: LinearConfig::new(2 * self.hidden, self.hidden).init(device),
+            l3: LinearConfig::new(self.hidden, self.latent).init(device),
+        };
+        seeded(encoder, self.seed)
+    }
+}
+
+/// MLP encoder for vector observations: `Linear -> ReLU -> Linear -> ReLU -> Linear`.
+#[derive(Module, Debug)]
+pub struct MlpEncoder {
+    l1: Linear,
+    l2: Linear,
+    l3: Linear,
+}
+
+impl MlpEncoder {
+    /// Encodes a batch of observations.
+    ///
+    /// `obs`: `[b, input]` -> `[b, latent]`.
+    pub fn forward(&self, obs: Tensor<2>) -> Tensor<2> {
+        let x = relu(self.l1.forward(obs)); // [b, 2H]
+        let x = relu(self.l2.forward(x)); // [b, H]
+        self.l3.forward(x) // [b, k]
+    }
+
+    /// Observation dimension this encoder expects.
+    pub fn input_dim(&self) -> usize {
+        self.l1.weight.lazy_shape()[0]
+    }
+
+    /// Latent size `k`.
+    pub fn latent(&self) -> usize {
+        self.l3.weight.lazy_shape()[1]
+    }
+}
+
+/// One convolution of a [`CnnEncoder`] (square kernel, symmetric zero padding).
+#[derive(Config, Debug)]
+pub struct ConvLayerConfig {
+    /// Output channels.
+    pub channels: usize,
+    /// Kernel size (square).
+    pub kernel: usize,
+    /// Stride.
+    #[config(default = 1)]
+    pub stride: usize,
+    /// Zero padding on every side.
+    #[config(default = 0)]
+    pub padding: usize,
+}
+
+/// Configuration of a [`CnnEncoder`].
+#[derive(Config, Debug)]
+pub struct CnnEncoderConfig {
+    /// Input channels `C`.
+    pub in_channels: usize,
+    /// Input height `H`.
+    pub height: usize,
+    /// Input width `W`.
+    pub width: usize,
+    /// The convolutions, in order (each followed by ReLU).
+    pub layers: Vec<ConvLayerConfig>,
+    /// Latent size `k` (output of the final linear layer).
+    pub latent: usize,
+    /// Seed of the initial weights.
+    #[config(default = 0)]
+    pub seed: u64,
+}
+
+impl CnnEncoderConfig {
+    /// The maze encoder: observation `3 x n x n` (walls, agent, goal), three 3x3
+    /// convolutions of 32 channels with padding 1 (spatial size kept), then a linear map of
+    /// the `32 n^2` features to `latent` (128 in the paper's maze experiments). The channel
+    /// count is this crate's choice (the paper gives only "three conv layers, 128 latent").
+    pub fn maze(n: usize, latent: usize) -> Self {
+        let conv = || ConvLayerConfig::new(32, 3).with_padding(1);
+        Self::new(3, n, n, vec![conv(), conv(), conv()], latent)
+    }
+
+    /// The DQN (Nature) pixel encoder for Atari: `4 x 84 x 84` stacked grey frames,
+    /// convolutions 32@8x8/4, 64@4x4/2, 64@3x3/1, then a linear map of the 3136 features.
+    pub fn atari(latent: usize) -> Self {
+        Self::new(
+            4,
+            84,
+            84,
+            vec![
+                ConvLayerConfig::new(32, 8).with_stride(4),
+                ConvLayerConfig::new(64, 4).with_stride(2),
+                ConvLayerConfig::new(64, 3),
+            ],
+            latent,
+        )
+    }
+
+    /// Spatial size and channels after the convolutions, or `None` when a layer does not
+    /// fit its input (kernel larger than the padded input, zero stride, no layers).
+    pub fn output_shape(&self) -> Option<[usize; 3]> {
+        let (mut c, mut h, mut w) = (self.in_channels, self.height, self.width);
+        if self.layers.is_empty() || c == 0 {
+            return None;
+        }
+        for layer in &self.layers {
+            if layer.stride == 0 || layer.kernel == 0 || layer.channels == 0 {
+                return None;
+            }
+            let (ph, pw) = (h + 2 * layer.padding, w + 2 * layer.padding);
+            if ph < layer.kernel || pw < layer.kernel {
+                return None;
+            }
+            h = (ph - layer.kernel) / layer.stride + 1;
+            w = (pw - layer.kernel) / layer.stride + 1;
+            c = layer.channels;
+        }
+        Some([c, h, w])
+    }
+
+    /// Builds the encoder on `device`.
+    ///
+    /// # Panics
+    /// If the layers do not fit the input (see [`CnnEncoderConfig::output_shape`]); check
+    /// with `output_shape` first to handle that as an error.
+    pub fn init(&self, device: &Device) -> CnnEncoder {
+        let [c, h, w] = self
+            .output_shape()
+            .unwrap_or_else(|| panic!("CNN layers do not fit a {}x{}x{} input: {self:?}", self.in_channels, self.height, self.width));
+        let mut convs = Vec::with_capacity(self.layers.len());
+        let mut channels = self.in_channels;
+        for layer in &self.layers {
+            let p = layer.padding;
+            convs.push(
+                Conv2dConfig::new([channels, layer.channels], [layer.kernel, layer.kernel])
+                    .with_stride([layer.stride, layer.stride])
+                    .with_padding(PaddingConfig2d::Explicit(p, p, p, p))
+                    .init(device),
+            );
+            channels = layer.channels;
+        }
+        let encoder = CnnEncoder {
+            convs,
+            head: LinearConfig::new(c * h * w, self.latent).init(device),
+            in_channels: self.in_channels,
+            height: self.height,
+            width: self.width,
+        };
+        seeded(encoder, derive_seed(self.seed, 0))
+    }
+}
+
+/// Convolutional encoder; see the module docs.
+#[derive(Module, Debug)]
+pub struct CnnEncoder {
+    convs: Vec<Conv2d>,
+    head: Linear,
+    in_channels: usize,
+    height: usize,
+    width: usize,
+}
+
+impl CnnEncoder {
+    /// Encodes a batch of flat image observations.
+    ///
+    /// `obs`: `[b, C*H*W]` (channel-major) -> `[b, latent]`.
+    pub fn forward(&self, obs: Tensor<2>) -> Tensor<2> {
+        let [b, _] = obs.dims();
+        let mut x: Tensor<4> = obs.reshape([b, self.in_channels, self.height, self.width]);
+        for conv in &self.convs {
+            x = relu(conv.forward(x)); // [b, c_l, h_l, w_l]
+        }
+        let x: Tensor<2> = x.flatten(1, 3); // [b, c*h*w]
+        self.head.forward(x) // [b, k]
+    }
+
+    /// Flat observation dimension `C*H*W` this encoder expects.
+    pub fn input_dim(&self) -> usize {
+        self.in_channels * self.height * self.width
+    }
+
+    /// Latent size `k`.
+    pub fn latent(&self) -> usize {
+        self.head.weight.lazy_shape()[1]
+    }
+}
+
+/// Configuration of an [`Encoder`]: an MLP or a CNN.
+#[derive(Config, Debug)]
+pub enum EncoderConfig {
+    /// Vector observations.
+    Mlp(MlpEncoderConfig),
+    /// Image-like observations (maze grids, pixels).
+    Cnn(CnnEncoderConfig),
+}
+
+impl EncoderConfig {
+    /// Builds the encoder on `device`.
+    pub fn init(&self, device: &Device) -> Encoder {
+        match self {
+            EncoderConfig::Mlp(c) => Encoder::Mlp(c.init(device)),
+            EncoderConfig::Cnn(c) => Encoder::Cnn(c.init(device)),
+        }
+    }
+
+    /// Flat observation dimension.
+    pub fn input_dim(&self) -> usize {
+        match self {
+            EncoderConfig::Mlp(c) => c.input,
+            EncoderConfig::Cnn(c) => c.in_channels * c.height * c.width,
+        }
+    }
+
+    /// Latent size `k`.
+    pub fn latent(&self) -> usize {
+        match self {
+            EncoderConfig::Mlp(c) => c.latent,
+            EncoderConfig::Cnn(c) => c.latent,
+        }
+    }
+
+    /// The same configuration with another weight seed.
+    pub fn with_seed(self, seed: u64) -> Self {
+        match self {
+            EncoderConfig::Mlp(c) => EncoderConfig::Mlp(c.with_seed(seed)),
+            EncoderConfig::Cnn(c) => EncoderConfig::Cnn(c.with_seed(seed)),
+        }
+    }
+}
+
+/// An encoder `z`: [`MlpEncoder`] or [`CnnEncoder`].
+#[derive(Module, Debug)]
+pub enum Encoder {
+    /// Vector observations.
+    Mlp(MlpEncoder),
+    /// Image-like observations.
+    Cnn(CnnEncoder),
+}
+
+impl Encoder {
+    /// Encodes a batch of flat observations: `[b, input]` -> `[b, latent]`.
+    pub fn forward(&self, obs: Tensor<2>) -> Tensor<2> {
+        match self {
+            Encoder::Mlp(e) => e.forward(obs),
+            Encoder::Cnn(e) => e.forward(obs),
+        }
+    }
+
+    /// Flat observation dimension the encoder expects.
+    pub fn input_dim(&self) -> usize {
+        match self {
+            Encoder::Mlp(e) => e.input_dim(),
+            Encoder::Cnn(e) => e.input_dim(),
+        }
+    }
+
+    /// Latent size `k`.
+    pub fn latent(&self) -> usize {
+        match self {
+            Encoder::Mlp(e) => e.latent(),
+            Encoder::Cnn(e) => e.latent(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mlp_maps_batch_to_latent() {
+        let device = Device::flex();
+        let enc = MlpEncoderConfig::new(4, 8).with_latent(5).init(&device);
+        let out = enc.forward(Tensor::zeros([3, 4], &device));
+        assert_eq!(out.dims(), [3, 5]);
+        assert_eq!((enc.input_dim(), enc.latent()), (4, 5));
+    }
+
+    #[test]
+    fn maze_cnn_keeps_spatial_size_and_maps_to_latent() {
+        let cfg = CnnEncoderConfig::maze(8, 128);
+        assert_eq!(cfg.output_shape(), Some([32, 8, 8]));
+        let device = Device::flex();
+        let enc = cfg.init(&device);
+        let out = enc.forward(Tensor::ones([2, 3 * 8 * 8], &device));
+        assert_eq!(out.dims(), [2, 128]);
+        assert_eq!(enc.input_dim(), 192);
+    }
+
+    #[test]
+    fn atari_cnn_has_dqn_feature_map() {
+        assert_eq!(CnnEncoderConfig::atari(50).output_shape(), Some([64, 7, 7]));
+    }
+
+    #[test]
+    fn cnn_that_does_not_fit_is_reported() {
+        let cfg = CnnEncoderConfig::new(1, 2, 2, vec![ConvLayerConfig::new(4, 3)], 8);
+        assert_eq!(cfg.output_shape(), None);
+        let no_layers = CnnEncoderConfig::new(1, 2, 2, vec![], 8);
+        assert_eq!(no_layers.output_shape(), None);
+    }
+
+    #[test]
+    fn cnn_reads_observations_channel_major() {
+        // A 1x1 convolution of one channel on a 2-channel 1x2 image: the output must depend
+        // on which flat entries belong to which channel. Compare with a hand computation.
+        let device = Device::flex();
+        let cfg = CnnEncoderConfig::new(2, 1, 2, vec![ConvLayerConfig::new(1, 1)], 1);
+        let enc = cfg.init(&device);
+        let w: Vec<f32> = enc.convs[0].weight.val().into_data().to_vec().unwrap(); // [1,2,1,1]
+        let cb: f32 = enc.convs[0].bias.as_ref().unwrap().val().into_scalar();
+        let hw: Vec<f32> = enc.head.weight.val().into_data().to_vec().unwrap(); // [2,1]
+        let hb: f32 = enc.head.bias.as_ref().unwrap().val().into_scalar();
+        // channel 0 = (1, 2), channel 1 = (3, 4)
+        let obs = [1.0f32, 2.0, 3.0, 4.0];
+        let pix = |i: usize| (w[0] * obs[i] + w[1] * obs[2 + i] + cb).max(0.0);
+        let expected = hw[0] * pix(0) + hw[1] * pix(1) + hb;
+        let got: f32 = enc
+            .forward(Tensor::from_data(TensorData::new(obs.to_vec(), [1, 4]), &device))
+            .into_scalar();
+        assert!((got - expected).abs() < 1e-5, "{got} vs {expected}");
+    }
+}

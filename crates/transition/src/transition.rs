@@ -1,0 +1,147 @@
+//! The TransE latent transition model `h' = h + T(h, a)`.
+//!
+//! `T` is an MLP on `[h ; onehot(a)]`:
+//! `Linear(k + |A| -> H) -> ReLU -> Linear(H -> H) -> LayerNorm(H) -> ReLU -> Linear(H -> k)`.
+//!
+//! [`Transition::expand_all`] applies every action to every latent at once. It splits the
+//! first layer's weight `W = [W_h ; W_a]` (rows for `h`, rows for the one-hot action): the
+//! pre-activation of `(h, a)` is `h W_h + W_a[a] + b`, so one `[n, k] x [k, H]` product
+//! serves all `|A|` actions and the `[n*|A|, k+|A|]` concatenated input is never built.
+
+use burn::nn::{LayerNorm, LayerNormConfig, Linear, LinearConfig};
+use burn::prelude::*;
+use burn::tensor::activation::relu;
+
+use crate::init::seeded;
+
+/// Configuration of a [`Transition`].
+#[derive(Config, Debug)]
+pub struct TransitionConfig {
+    /// Latent size `k`.
+    pub latent: usize,
+    /// Number of discrete actions `|A|`.
+    pub actions: usize,
+    /// Hidden width `H` (64 CartPole, 32 Acrobot, 16 MountainCar, 128 maze).
+    pub hidden: usize,
+    /// Seed of the initial weights.
+    #[config(default = 0)]
+    pub seed: u64,
+}
+
+impl TransitionConfig {
+    /// Builds the transition model on `device`.
+    pub fn init(&self, device: &Device) -> Transition {
+        let model = Transition {
+            l1: LinearConfig::new(self.latent + self.actions, self.hidden).init(device),
+            l2: LinearConfig::new(self.hidden, self.hidden).init(device),
+            norm: LayerNormConfig::new(self.hidden).init(device),
+            l3: LinearConfig::new(self.hidden, self.latent).init(device),
+            latent: self.latent,
+            actions: self.actions,
+        };
+        seeded(model, self.seed)
+    }
+}
+
+/// The TransE transition model; see the module docs.
+#[derive(Module, Debug)]
+pub struct Transition {
+    l1: Linear,
+    l2: Linear,
+    norm: LayerNorm,
+    l3: Linear,
+    latent: usize,
+    actions: usize,
+}
+
+impl Transition {
+    /// Latent size `k`.
+    pub fn latent(&self) -> usize {
+        self.latent
+    }
+
+    /// Number of actions `|A|`.
+    pub fn actions(&self) -> usize {
+        self.actions
+    }
+
+    /// Layers after the first linear one: `ReLU -> Linear -> LayerNorm -> ReLU -> Linear`.
+    ///
+    /// `pre`: `[m, H]` -> `[m, k]`.
+    fn tail(&self, pre: Tensor<2>) -> Tensor<2> {
+        let x = self.l2.forward(relu(pre)); // [m, H]
+        let x = relu(self.norm.forward(x)); // [m, H]
+        self.l3.forward(x) // [m, k]
+    }
+
+    /// The translation `T(h, a)` of a batch of latents by their actions.
+    ///
+    /// `h`: `[n, k]`, `actions`: `[n]` (values in `0..|A|`) -> `[n, k]`.
+    pub fn delta(&self, h: Tensor<2>, actions: Tensor<1, Int>) -> Tensor<2> {
+        let onehot: Tensor<2> = actions.one_hot::<2>(self.actions).float(); // [n, A]
+        let x = Tensor::cat(vec![h, onehot], 1); // [n, k + A]
+        self.tail(self.l1.forward(x))
+    }
+
+    /// The next latents `h + T(h, a)`.
+    ///
+    /// `h`: `[n, k]`, `actions`: `[n]` -> `[n, k]`.
+    pub fn forward(&self, h: Tensor<2>, actions: Tensor<1, Int>) -> Tensor<2> {
+        h.clone() + self.delta(h, actions)
+    }
+
+    /// Every action applied to every latent: `out[i, a] = h[i] + T(h[i], a)`.
+    ///
+    /// `h`: `[n, k]` -> `[n, |A|, k]`. Tensor ops only (no loop over nodes or actions).
+    pub fn expand_all(&self, h: Tensor<2>) -> Tensor<3> {
+        let [n, k] = h.dims();
+        let a = self.actions;
+        let w = self.l1.weight.val(); // [k + A, H]
+        let [_, hidden] = w.dims();
+        let w_h = w.clone().slice([0..k, 0..hidden]); // [k, H]
+        let w_a = w.slice([k..k + a, 0..hidden]); // [A, H]
+        let action_part = match &self.l1.bias {
+            Some(b) => w_a + b.val().unsqueeze_dim::<2>(0), // [A, H]
+            None => w_a,
+        };
+        let state_part: Tensor<3> = h.clone().matmul(w_h).unsqueeze_dim(1); // [n, 1, H]
+        let pre = state_part + action_part.unsqueeze_dim::<3>(0); // [n, A, H]
+        let delta: Tensor<3> = self.tail(pre.reshape([n * a, hidden])).reshape([n, a, k]);
+        delta + h.unsqueeze_dim::<3>(1) // [n, A, k]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ids(v: &[i64], device: &Device) -> Tensor<1, Int> {
+        Tensor::from_data(TensorData::new(v.to_vec(), [v.len()]), device)
+    }
+
+    #[test]
+    fn forward_is_residual_translation() {
+        let device = Device::flex();
+        let t = TransitionConfig::new(6, 3, 16).init(&device);
+        let h = Tensor::<2>::random([4, 6], burn::tensor::Distribution::Default, &device);
+        let a = ids(&[0, 1, 2, 1], &device);
+        let next = t.forward(h.clone(), a.clone());
+        let delta = t.delta(h.clone(), a);
+        assert_eq!(next.dims(), [4, 6]);
+        let diff: f32 = (next - h - delta).abs().max().into_scalar();
+        assert!(diff < 1e-6);
+    }
+
+    #[test]
+    fn expand_all_has_one_child_per_action() {
+        let device = Device::flex();
+        let t = TransitionConfig::new(5, 4, 8).init(&device);
+        let out = t.expand_all(Tensor::zeros([3, 5], &device));
+        assert_eq!(out.dims(), [3, 4, 5]);
+        // Different actions translate the same latent differently.
+        let a0 = out.clone().slice([0..1, 0..1, 0..5]);
+        let a1 = out.slice([0..1, 1..2, 0..5]);
+        let gap: f32 = (a0 - a1).abs().sum().into_scalar();
+        assert!(gap > 1e-4);
+    }
+}
