@@ -123,9 +123,8 @@ impl XlvinConfig {
     /// and an adapter from the 128 latents to the processor's latent (whatever it was
     /// pretrained with).
     pub fn maze(n: usize, actions: usize) -> Self {
-        let encoder = xlvin_transition::EncoderConfig::Cnn(
-            xlvin_transition::CnnEncoderConfig::maze(n, 128),
-        );
+        let encoder =
+            xlvin_transition::EncoderConfig::Cnn(xlvin_transition::CnnEncoderConfig::maze(n, 128));
         Self::new(LatentModelConfig::new(encoder, actions, 128))
             .with_depth(4)
             .with_adapter(true)
@@ -158,7 +157,11 @@ impl XlvinConfig {
         device: &Device,
     ) -> Result<XlvinPolicy, AgentError> {
         self.validate()?;
-        let model = self.model.clone().with_seed(derive_seed(self.seed, 11)).init(device);
+        let model = self
+            .model
+            .clone()
+            .with_seed(derive_seed(self.seed, 11))
+            .init(device);
         let latent = model.latent();
         let actions = model.actions();
         let (processor, adapter, head_in) = if self.planner {
@@ -198,12 +201,7 @@ impl XlvinConfig {
             derive_seed(self.seed, 15),
         );
         Ok(XlvinPolicy::from_parts(
-            model,
-            adapter,
-            processor,
-            actor,
-            critic,
-            self,
+            model, adapter, processor, actor, critic, self,
         ))
     }
 
@@ -223,7 +221,9 @@ impl XlvinConfig {
     /// Checks the ranges of the configuration.
     pub fn validate(&self) -> Result<(), AgentError> {
         if self.model.actions == 0 {
-            return Err(AgentError::Config("the agent needs at least one action".into()));
+            return Err(AgentError::Config(
+                "the agent needs at least one action".into(),
+            ));
         }
         if self.planner {
             if self.depth == 0 || self.depth > MAX_DEPTH {
@@ -235,11 +235,16 @@ impl XlvinConfig {
             TreeIndex::new(self.model.actions, self.depth)
                 .map_err(|e| AgentError::Config(e.to_string()))?;
             if self.steps() == 0 {
-                return Err(AgentError::Config("executor_steps must be at least 1".into()));
+                return Err(AgentError::Config(
+                    "executor_steps must be at least 1".into(),
+                ));
             }
         }
         if !(self.gamma.is_finite() && (0.0..=1.0).contains(&self.gamma)) {
-            return Err(AgentError::Config(format!("gamma must be in [0, 1], got {}", self.gamma)));
+            return Err(AgentError::Config(format!(
+                "gamma must be in [0, 1], got {}",
+                self.gamma
+            )));
         }
         if !(self.transe_coef.is_finite() && self.transe_coef >= 0.0) {
             return Err(AgentError::Config(format!(

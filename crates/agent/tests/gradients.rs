@@ -10,14 +10,16 @@ use xlvin_agent::{XlvinConfig, XlvinPolicy};
 use xlvin_ppo::{ActorCritic, TransitionBatch};
 
 fn to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
-    t.into_data().to_vec::<f32>().unwrap()
+    t.into_data().try_to_vec::<f32>().unwrap()
 }
 
 fn values(n: usize, seed: u64) -> Vec<f32> {
     let mut s = seed.wrapping_add(0x853c_49e6_748f_ea9b);
     (0..n)
         .map(|_| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
         })
         .collect()
@@ -30,7 +32,10 @@ fn obs(b: usize, d: usize, seed: u64, device: &Device) -> Tensor<2> {
 fn batch(device: &Device) -> TransitionBatch {
     TransitionBatch {
         obs: obs(8, 4, 1, device),
-        actions: Tensor::from_data(TensorData::new(vec![0i64, 1, 1, 0, 1, 0, 0, 1], [8]), device),
+        actions: Tensor::from_data(
+            TensorData::new(vec![0i64, 1, 1, 0, 1, 0, 0, 1], [8]),
+            device,
+        ),
         next_obs: obs(8, 4, 2, device),
         terminated: Tensor::zeros([8], device),
     }
@@ -40,7 +45,10 @@ fn batch(device: &Device) -> TransitionBatch {
 fn forward_loss(policy: &XlvinPolicy, o: Tensor<2>) -> Tensor<1> {
     let out = policy.forward(o);
     let [b, a] = out.logits.dims();
-    let w = Tensor::<2>::from_data(TensorData::new(values(b * a, 77), [b, a]), &out.logits.device());
+    let w = Tensor::<2>::from_data(
+        TensorData::new(values(b * a, 77), [b, a]),
+        &out.logits.device(),
+    );
     (out.logits * w).sum() + out.value.sum().mul_scalar(0.5)
 }
 
@@ -121,13 +129,23 @@ fn frozen_processor_gets_no_gradient_but_passes_one_to_the_transition() {
     let grads = forward_loss(&policy, obs(5, 4, 3, &device)).backward();
     let (with_grad, all) = grad_paths(&policy, &grads);
     assert!(all.iter().any(|p| p.starts_with("processor")));
-    assert!(!with_grad.iter().any(|p| p.starts_with("processor")), "{with_grad:?}");
+    assert!(
+        !with_grad.iter().any(|p| p.starts_with("processor")),
+        "{with_grad:?}"
+    );
     for prefix in ["model.encoder", "model.transition", "actor", "critic"] {
-        assert!(with_grad.iter().any(|p| p.starts_with(prefix)), "no gradient for {prefix}: {with_grad:?}");
+        assert!(
+            with_grad.iter().any(|p| p.starts_with(prefix)),
+            "no gradient for {prefix}: {with_grad:?}"
+        );
     }
     // Every non-processor parameter gets one.
     let expected: Vec<&String> = all.iter().filter(|p| !p.starts_with("processor")).collect();
-    assert_eq!(with_grad.len(), expected.len(), "{with_grad:?} vs {expected:?}");
+    assert_eq!(
+        with_grad.len(),
+        expected.len(),
+        "{with_grad:?} vs {expected:?}"
+    );
 }
 
 #[test]
@@ -154,7 +172,10 @@ fn optimizer_step_leaves_a_frozen_processor_unchanged() {
         }
     }
     for prefix in ["model.encoder", "model.transition", "actor", "critic"] {
-        assert!(changed.iter().any(|p| p.starts_with(prefix)), "{prefix} did not move: {changed:?}");
+        assert!(
+            changed.iter().any(|p| p.starts_with(prefix)),
+            "{prefix} did not move: {changed:?}"
+        );
     }
     // Still frozen after the step (train() does not undo no_grad either).
     let policy = policy.train();
@@ -174,14 +195,19 @@ fn fine_tuned_processor_learns() {
     let before = snapshot(&policy);
     let grads = forward_loss(&policy, obs(5, 4, 3, &device)).backward();
     let (with_grad, _) = grad_paths(&policy, &grads);
-    assert!(with_grad.iter().any(|p| p.starts_with("processor")), "{with_grad:?}");
+    assert!(
+        with_grad.iter().any(|p| p.starts_with("processor")),
+        "{with_grad:?}"
+    );
     let grads = GradientsParams::from_grads(grads, &policy);
     let policy = AdamConfig::new().init().step(1e-2, policy, grads);
     let after = snapshot(&policy);
-    assert!(before
-        .iter()
-        .zip(&after)
-        .any(|((p, v0), (_, v1))| p.starts_with("processor") && v0 != v1));
+    assert!(
+        before
+            .iter()
+            .zip(&after)
+            .any(|((p, v0), (_, v1))| p.starts_with("processor") && v0 != v1)
+    );
 }
 
 #[test]
@@ -207,6 +233,10 @@ fn autodiff_matches_finite_differences_through_the_frozen_planner() {
         down[i] -= eps;
         let numeric = (eval(&up) - eval(&down)) / (2.0 * eps as f64);
         let tol = 2e-2 * numeric.abs().max(1.0);
-        assert!((numeric - analytic[i] as f64).abs() < tol, "d/dx[{i}]: numeric {numeric}, autodiff {}", analytic[i]);
+        assert!(
+            (numeric - analytic[i] as f64).abs() < tol,
+            "d/dx[{i}]: numeric {numeric}, autodiff {}",
+            analytic[i]
+        );
     }
 }

@@ -8,19 +8,24 @@ use xlvin_ppo::{ActorCritic, TransitionBatch};
 use xlvin_transition::{LatentModelConfig, Negatives};
 
 fn to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
-    t.into_data().to_vec::<f32>().unwrap()
+    t.into_data().try_to_vec::<f32>().unwrap()
 }
 
 fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
     assert_eq!(a.len(), b.len());
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f32::max)
 }
 
 fn values(n: usize, seed: u64) -> Vec<f32> {
     let mut s = seed.wrapping_add(0x853c_49e6_748f_ea9b);
     (0..n)
         .map(|_| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
         })
         .collect()
@@ -58,7 +63,9 @@ fn forward_shapes_follow_the_action_space() {
 #[test]
 fn baseline_heads_read_the_state_embedding_alone() {
     let device = Device::flex();
-    let config = XlvinConfig::classic_control(4, 2, 16).for_variant(Variant::Ppo).with_seed(3);
+    let config = XlvinConfig::classic_control(4, 2, 16)
+        .for_variant(Variant::Ppo)
+        .with_seed(3);
     let policy = config.init(&device).unwrap();
     assert!(!policy.has_planner());
     assert!(policy.plan_parts(obs(2, 4, 1, &device)).chi.is_none());
@@ -79,7 +86,10 @@ fn baseline_heads_read_the_state_embedding_alone() {
 #[test]
 fn the_planner_changes_the_output_and_the_transition_matters() {
     let device = Device::flex();
-    let policy = XlvinConfig::classic_control(4, 2, 16).with_seed(3).init(&device).unwrap();
+    let policy = XlvinConfig::classic_control(4, 2, 16)
+        .with_seed(3)
+        .init(&device)
+        .unwrap();
     let o = obs(6, 4, 2, &device);
     let out = to_vec(policy.forward(o.clone()).logits);
     let mut other = policy.clone();
@@ -92,7 +102,10 @@ fn the_planner_changes_the_output_and_the_transition_matters() {
 fn batch(device: &Device) -> TransitionBatch {
     TransitionBatch {
         obs: obs(8, 4, 1, device),
-        actions: Tensor::from_data(TensorData::new(vec![0i64, 1, 1, 0, 1, 0, 0, 1], [8]), device),
+        actions: Tensor::from_data(
+            TensorData::new(vec![0i64, 1, 1, 0, 1, 0, 0, 1], [8]),
+            device,
+        ),
         next_obs: obs(8, 4, 2, device),
         terminated: Tensor::zeros([8], device),
     }
@@ -110,10 +123,18 @@ fn auxiliary_loss_is_weighted_transe() {
     let aux: f32 = policy.auxiliary_loss(&b).unwrap().into_scalar();
     let transe: f32 = policy
         .model
-        .transe_loss(b.obs.clone(), b.actions.clone(), b.next_obs.clone(), Negatives::Roll(3))
+        .transe_loss(
+            b.obs.clone(),
+            b.actions.clone(),
+            b.next_obs.clone(),
+            Negatives::Roll(3),
+        )
         .into_scalar();
     assert!(transe > 0.0);
-    assert!((aux - 0.25 * transe).abs() < 1e-6 * transe.max(1.0), "{aux} vs {transe}");
+    assert!(
+        (aux - 0.25 * transe).abs() < 1e-6 * transe.max(1.0),
+        "{aux} vs {transe}"
+    );
     let off = config.with_transe_coef(0.0).init(&device).unwrap();
     assert!(off.auxiliary_loss(&b).is_none());
 }
@@ -134,14 +155,37 @@ fn inconsistent_configurations_are_errors() {
     let device = Device::flex();
     let base = XlvinConfig::classic_control(4, 2, 8);
     let small = ProcessorConfig::new().with_latent(10);
-    let err = base.clone().with_processor(small.clone()).init(&device).unwrap_err();
-    assert!(matches!(err, AgentError::Config(ref m) if m.contains("adapter")), "{err}");
-    assert!(base.clone().with_processor(small).with_adapter(true).init(&device).is_ok());
+    let err = base
+        .clone()
+        .with_processor(small.clone())
+        .init(&device)
+        .unwrap_err();
+    assert!(
+        matches!(err, AgentError::Config(ref m) if m.contains("adapter")),
+        "{err}"
+    );
+    assert!(
+        base.clone()
+            .with_processor(small)
+            .with_adapter(true)
+            .init(&device)
+            .is_ok()
+    );
     let wide_edges = ProcessorConfig::new().with_edge_dim(3);
-    assert!(base.clone().with_processor(wide_edges).init(&device).is_err());
+    assert!(
+        base.clone()
+            .with_processor(wide_edges)
+            .init(&device)
+            .is_err()
+    );
     assert!(base.clone().with_depth(0).init(&device).is_err());
     assert!(base.clone().with_depth(99).init(&device).is_err());
-    assert!(base.clone().with_executor_steps(Some(0)).init(&device).is_err());
+    assert!(
+        base.clone()
+            .with_executor_steps(Some(0))
+            .init(&device)
+            .is_err()
+    );
     assert!(base.clone().with_gamma(1.5).init(&device).is_err());
     assert!(base.clone().with_transe_coef(-1.0).init(&device).is_err());
     let no_actions = XlvinConfig::new(LatentModelConfig::mlp(4, 0, 8, 50));
@@ -188,13 +232,22 @@ fn save_load_round_trip_restores_outputs_and_freezing() {
     assert!(max_abs_diff(&fresh, &want) > 1e-4);
     assert!(max_abs_diff(&to_vec(loaded.forward(o.clone()).logits), &want) < 1e-6);
     assert!(
-        max_abs_diff(&to_vec(loaded.forward(o.clone()).value), &to_vec(policy.forward(o).value))
-            < 1e-6
+        max_abs_diff(
+            &to_vec(loaded.forward(o.clone()).value),
+            &to_vec(policy.forward(o).value)
+        ) < 1e-6
     );
     // The loaded processor is still frozen.
-    let grads = loaded.forward(obs(2, 4, 6, &device)).logits.sum().backward();
+    let grads = loaded
+        .forward(obs(2, 4, 6, &device))
+        .logits
+        .sum()
+        .backward();
     let processor = loaded.processor.as_ref().unwrap();
-    let mut frozen = FrozenCheck { grads: &grads, any: false };
+    let mut frozen = FrozenCheck {
+        grads: &grads,
+        any: false,
+    };
     burn::module::Module::visit(processor, &mut frozen);
     assert!(!frozen.any);
     assert!(XlvinPolicy::load(&config, temp_path("absent.bpk"), &device).is_err());
@@ -212,7 +265,10 @@ fn pretrained_processor_is_loaded_from_an_executor_directory() {
     let loaded = config.init_pretrained(&dir, &device).unwrap();
     let direct = config.init_with_processor(processor, &device).unwrap();
     let o = obs(3, 4, 8, &device);
-    assert_eq!(to_vec(loaded.forward(o.clone()).logits), to_vec(direct.forward(o.clone()).logits));
+    assert_eq!(
+        to_vec(loaded.forward(o.clone()).logits),
+        to_vec(direct.forward(o.clone()).logits)
+    );
     // And it is not the untrained processor `init` would build.
     let untrained = to_vec(config.init(&device).unwrap().forward(o.clone()).logits);
     assert!(max_abs_diff(&untrained, &to_vec(direct.forward(o).logits)) > 1e-5);
@@ -241,6 +297,7 @@ fn forward_on(device: &Device) -> (Vec<f32>, Vec<f32>) {
 }
 
 #[test]
+#[allow(deprecated)] // NdArray is deprecated in burn 0.22 but kept selectable here
 fn flex_and_ndarray_agree() {
     let (l1, v1) = forward_on(&Device::flex());
     let (l2, v2) = forward_on(&Device::ndarray());

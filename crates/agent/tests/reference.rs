@@ -8,12 +8,15 @@ use xlvin_executor::{Aggregation, ProcessorConfig};
 use xlvin_ppo::ActorCritic;
 
 fn to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
-    t.into_data().to_vec::<f32>().unwrap()
+    t.into_data().try_to_vec::<f32>().unwrap()
 }
 
 fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
     assert_eq!(a.len(), b.len());
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f32::max)
 }
 
 /// Seeded values in [-1, 1) (a small LCG; burn's generator is process-global).
@@ -21,7 +24,9 @@ fn values(n: usize, seed: u64) -> Vec<f32> {
     let mut s = seed.wrapping_add(0x853c_49e6_748f_ea9b);
     (0..n)
         .map(|_| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
         })
         .collect()
@@ -53,7 +58,8 @@ fn reference_expand(policy: &XlvinPolicy, h_s: Tensor<2>, depth: usize) -> Refer
         for &parent in &level {
             for a in 0..actions {
                 let h = tree.nodes[parent].clone();
-                let action = Tensor::<1, Int>::from_data(TensorData::new(vec![a as i64], [1]), &device);
+                let action =
+                    Tensor::<1, Int>::from_data(TensorData::new(vec![a as i64], [1]), &device);
                 let child = policy.model.transition.forward(h, action);
                 tree.nodes.push(child);
                 tree.children.push(vec![]);
@@ -70,7 +76,12 @@ fn reference_expand(policy: &XlvinPolicy, h_s: Tensor<2>, depth: usize) -> Refer
 /// Algorithm 2, literally: neighbourhoods from the edges; at every step the executor runs
 /// on every node with its neighbourhood (one `Processor::step` call with n = 1 per node),
 /// all from the previous step's embeddings; chi_s is the root's final embedding.
-fn reference_execute(policy: &XlvinPolicy, tree: &ReferenceTree, steps: usize, gamma: f32) -> Vec<Tensor<2>> {
+fn reference_execute(
+    policy: &XlvinPolicy,
+    tree: &ReferenceTree,
+    steps: usize,
+    gamma: f32,
+) -> Vec<Tensor<2>> {
     let processor = policy.processor.as_ref().unwrap();
     let actions = policy.actions();
     let device = tree.nodes[0].device();
@@ -98,8 +109,10 @@ fn reference_execute(policy: &XlvinPolicy, tree: &ReferenceTree, steps: usize, g
                     Some(Tensor::zeros([1, actions], &device)),
                 )
             } else {
-                let senders: Vec<Tensor<3>> =
-                    neighbourhood.iter().map(|&j| x[j].clone().unsqueeze_dim(1)).collect();
+                let senders: Vec<Tensor<3>> = neighbourhood
+                    .iter()
+                    .map(|&j| x[j].clone().unsqueeze_dim(1))
+                    .collect();
                 processor.step(xi.clone(), Tensor::cat(senders, 1), edges.clone(), None)
             };
             next.push(out);
@@ -137,13 +150,19 @@ fn check_against_reference(config: XlvinConfig, batch: usize, tol: f32) {
         for (i, xi) in x.iter().enumerate() {
             let want = to_vec(xi.clone());
             let got = &executed[(row * n + i) * ke..(row * n + i + 1) * ke];
-            assert!(max_abs_diff(got, &want) < tol, "executed {row} node {i}: {got:?} vs {want:?}");
+            assert!(
+                max_abs_diff(got, &want) < tol,
+                "executed {row} node {i}: {got:?} vs {want:?}"
+            );
         }
         assert!(max_abs_diff(&chi[row * ke..(row + 1) * ke], &to_vec(x[0].clone())) < tol);
         // The heads read concat(h_s, chi_s).
         let features = Tensor::cat(
             vec![
-                Tensor::<2>::from_data(TensorData::new(h[row * k..(row + 1) * k].to_vec(), [1, k]), &device),
+                Tensor::<2>::from_data(
+                    TensorData::new(h[row * k..(row + 1) * k].to_vec(), [1, k]),
+                    &device,
+                ),
                 x[0].clone(),
             ],
             1,
@@ -162,7 +181,9 @@ fn depth_two_binary_tree_matches_algorithms_1_and_2() {
 #[test]
 fn every_depth_one_to_four_matches() {
     for depth in 1..=4 {
-        let config = XlvinConfig::classic_control(4, 2, 8).with_depth(depth).with_seed(depth as u64);
+        let config = XlvinConfig::classic_control(4, 2, 8)
+            .with_depth(depth)
+            .with_seed(depth as u64);
         check_against_reference(config, 2, 1e-5);
     }
 }
@@ -182,7 +203,9 @@ fn three_actions_with_sum_aggregation_and_extra_steps_match() {
 
 #[test]
 fn adapter_to_a_smaller_processor_matches() {
-    let processor = ProcessorConfig::new().with_latent(12).with_layer_norm(false);
+    let processor = ProcessorConfig::new()
+        .with_latent(12)
+        .with_layer_norm(false);
     let config = XlvinConfig::classic_control(4, 2, 8)
         .with_processor(processor)
         .with_adapter(true)

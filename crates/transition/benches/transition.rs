@@ -29,8 +29,12 @@ fn bench_transe_step(c: &mut Criterion) {
     let actions = Tensor::<1, Int>::zeros([64], &device);
     c.bench_function("transe_loss_backward_flex_b64", |b| {
         b.iter(|| {
-            let loss =
-                model.transe_loss(obs.clone(), actions.clone(), next.clone(), Negatives::Roll(1));
+            let loss = model.transe_loss(
+                obs.clone(),
+                actions.clone(),
+                next.clone(),
+                Negatives::Roll(1),
+            );
             loss.backward()
         })
     });

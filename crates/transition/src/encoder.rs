@@ -158,9 +158,12 @@ impl CnnEncoderConfig {
     /// If the layers do not fit the input (see [`CnnEncoderConfig::output_shape`]); check
     /// with `output_shape` first to handle that as an error.
     pub fn init(&self, device: &Device) -> CnnEncoder {
-        let [c, h, w] = self
-            .output_shape()
-            .unwrap_or_else(|| panic!("CNN layers do not fit a {}x{}x{} input: {self:?}", self.in_channels, self.height, self.width));
+        let [c, h, w] = self.output_shape().unwrap_or_else(|| {
+            panic!(
+                "CNN layers do not fit a {}x{}x{} input: {self:?}",
+                self.in_channels, self.height, self.width
+            )
+        });
         let mut convs = Vec::with_capacity(self.layers.len());
         let mut channels = self.in_channels;
         for layer in &self.layers {
@@ -263,6 +266,9 @@ impl EncoderConfig {
 }
 
 /// An encoder `z`: [`MlpEncoder`] or [`CnnEncoder`].
+// One encoder per model, built once: the size difference of the variants is irrelevant, and
+// burn's `Module` derive does not see through a `Box`.
+#[allow(clippy::large_enum_variant)]
 #[derive(Module, Debug)]
 pub enum Encoder {
     /// Vector observations.
@@ -341,16 +347,19 @@ mod tests {
         let device = Device::flex();
         let cfg = CnnEncoderConfig::new(2, 1, 2, vec![ConvLayerConfig::new(1, 1)], 1);
         let enc = cfg.init(&device);
-        let w: Vec<f32> = enc.convs[0].weight.val().into_data().to_vec().unwrap(); // [1,2,1,1]
+        let w: Vec<f32> = enc.convs[0].weight.val().into_data().try_to_vec().unwrap(); // [1,2,1,1]
         let cb: f32 = enc.convs[0].bias.as_ref().unwrap().val().into_scalar();
-        let hw: Vec<f32> = enc.head.weight.val().into_data().to_vec().unwrap(); // [2,1]
+        let hw: Vec<f32> = enc.head.weight.val().into_data().try_to_vec().unwrap(); // [2,1]
         let hb: f32 = enc.head.bias.as_ref().unwrap().val().into_scalar();
         // channel 0 = (1, 2), channel 1 = (3, 4)
         let obs = [1.0f32, 2.0, 3.0, 4.0];
         let pix = |i: usize| (w[0] * obs[i] + w[1] * obs[2 + i] + cb).max(0.0);
         let expected = hw[0] * pix(0) + hw[1] * pix(1) + hb;
         let got: f32 = enc
-            .forward(Tensor::from_data(TensorData::new(obs.to_vec(), [1, 4]), &device))
+            .forward(Tensor::from_data(
+                TensorData::new(obs.to_vec(), [1, 4]),
+                &device,
+            ))
             .into_scalar();
         assert!((got - expected).abs() < 1e-5, "{got} vs {expected}");
     }

@@ -94,14 +94,14 @@ mod tests {
         let a = seeded(LinearConfig::new(16, 4).init(&device), 7);
         let b = seeded(LinearConfig::new(16, 4).init(&device), 7);
         let c = seeded(LinearConfig::new(16, 4).init(&device), 8);
-        let wa: Vec<f32> = a.weight.val().into_data().to_vec().unwrap();
-        let wb: Vec<f32> = b.weight.val().into_data().to_vec().unwrap();
-        let wc: Vec<f32> = c.weight.val().into_data().to_vec().unwrap();
+        let wa: Vec<f32> = a.weight.val().into_data().try_to_vec().unwrap();
+        let wb: Vec<f32> = b.weight.val().into_data().try_to_vec().unwrap();
+        let wc: Vec<f32> = c.weight.val().into_data().try_to_vec().unwrap();
         assert_eq!(wa, wb);
         assert_ne!(wa, wc);
         // fan_in = 16 -> bound 0.25, for the weight and for the bias.
         assert!(wa.iter().all(|w| w.abs() <= 0.25));
-        let bias: Vec<f32> = a.bias.unwrap().val().into_data().to_vec().unwrap();
+        let bias: Vec<f32> = a.bias.unwrap().val().into_data().try_to_vec().unwrap();
         assert!(bias.iter().all(|w| w.abs() <= 0.25));
         assert!(bias.iter().any(|w| *w != 0.0));
     }

@@ -52,9 +52,7 @@ impl Negatives {
     /// The row index of the negative of each row of a batch of `b`.
     pub fn indices(&self, b: usize) -> Vec<i64> {
         match *self {
-            Negatives::Roll(shift) => (0..b)
-                .map(|i| ((i + shift) % b.max(1)) as i64)
-                .collect(),
+            Negatives::Roll(shift) => (0..b).map(|i| ((i + shift) % b.max(1)) as i64).collect(),
             Negatives::Permutation(seed) => {
                 let mut idx: Vec<i64> = (0..b as i64).collect();
                 idx.shuffle(&mut StdRng::seed_from_u64(seed));
@@ -124,8 +122,11 @@ mod tests {
         let cfg = TransELossConfig::new();
         let x = Tensor::<2>::from_data([[1.0, 2.0], [0.0, 0.0]], &device);
         let y = Tensor::<2>::from_data([[0.0, 0.0], [0.5, 0.0]], &device);
-        let e: Vec<f32> = cfg.energy(x, y).into_data().to_vec().unwrap();
+        let e: Vec<f32> = cfg.energy(x, y).into_data().try_to_vec().unwrap();
         // (1 + 4) / (2 * 0.25) = 10 ; 0.25 / 0.5 = 0.5
-        assert!((e[0] - 10.0).abs() < 1e-6 && (e[1] - 0.5).abs() < 1e-6, "{e:?}");
+        assert!(
+            (e[0] - 10.0).abs() < 1e-6 && (e[1] - 0.5).abs() < 1e-6,
+            "{e:?}"
+        );
     }
 }

@@ -215,7 +215,11 @@ pub fn pretrain(
             model.actions()
         )));
     }
-    if let Some(bad) = data.actions.iter().find(|&&a| a < 0 || a as usize >= model.actions()) {
+    if let Some(bad) = data
+        .actions
+        .iter()
+        .find(|&&a| a < 0 || a as usize >= model.actions())
+    {
         return Err(TransitionError::Shape(format!(
             "action {bad} is outside 0..{}",
             model.actions()
@@ -265,7 +269,11 @@ pub fn pretrain(
             batches += 1;
             report.updates += 1;
         }
-        let mean = if batches > 0 { total / batches as f64 } else { f64::NAN };
+        let mean = if batches > 0 {
+            total / batches as f64
+        } else {
+            f64::NAN
+        };
         bar.set_message(format!("loss {mean:.4}"));
         report.epoch_losses.push(mean);
     }

@@ -87,17 +87,33 @@ fn collection_records_consistent_transitions() {
     assert_eq!(data.len(), 4 * LIMIT);
     assert_eq!((data.obs_dim, data.num_actions, data.episodes), (N, 2, 4));
     for i in 0..data.len() {
-        let s = data.obs[i * N..(i + 1) * N].iter().position(|&x| x == 1.0).unwrap();
-        let s2 = data.next_obs[i * N..(i + 1) * N].iter().position(|&x| x == 1.0).unwrap();
-        let expected = if data.actions[i] == 0 { (s + N - 1) % N } else { (s + 1) % N };
+        let s = data.obs[i * N..(i + 1) * N]
+            .iter()
+            .position(|&x| x == 1.0)
+            .unwrap();
+        let s2 = data.next_obs[i * N..(i + 1) * N]
+            .iter()
+            .position(|&x| x == 1.0)
+            .unwrap();
+        let expected = if data.actions[i] == 0 {
+            (s + N - 1) % N
+        } else {
+            (s + 1) % N
+        };
         assert_eq!(s2, expected, "transition {i}");
         // Within an episode, s of step i+1 is s' of step i.
         if (i + 1) % LIMIT != 0 {
-            assert_eq!(data.next_obs[i * N..(i + 1) * N], data.obs[(i + 1) * N..(i + 2) * N]);
+            assert_eq!(
+                data.next_obs[i * N..(i + 1) * N],
+                data.obs[(i + 1) * N..(i + 2) * N]
+            );
         }
     }
     // Same seed, same data.
-    assert_eq!(data, collect_random_transitions(&mut Ring::new(), 4, None, 3).unwrap());
+    assert_eq!(
+        data,
+        collect_random_transitions(&mut Ring::new(), 4, None, 3).unwrap()
+    );
     let capped = collect_random_transitions(&mut Ring::new(), 3, Some(5), 3).unwrap();
     assert_eq!(capped.len(), 15);
 }
@@ -105,7 +121,9 @@ fn collection_records_consistent_transitions() {
 #[test]
 fn pretraining_lowers_the_transe_loss_and_counts_transitions() {
     let device = Device::flex().autodiff();
-    let model = LatentModelConfig::mlp(N, 2, 16, 4).with_seed(1).init(&device);
+    let model = LatentModelConfig::mlp(N, 2, 16, 4)
+        .with_seed(1)
+        .init(&device);
     let config = PretrainConfig::new()
         .with_episodes(8)
         .with_epochs(30)
@@ -116,9 +134,15 @@ fn pretraining_lowers_the_transe_loss_and_counts_transitions() {
     let data = collect_random_transitions(&mut env, 8, None, config.seed).unwrap();
     let (obs, actions, next) = data.batch(&(0..data.len()).collect::<Vec<_>>(), &device);
     let before: f32 = model
-        .transe_loss(obs.clone(), actions.clone(), next.clone(), Negatives::Roll(1))
+        .transe_loss(
+            obs.clone(),
+            actions.clone(),
+            next.clone(),
+            Negatives::Roll(1),
+        )
         .into_scalar();
-    let (trained, report) = pretrain_random_policy(model, &mut Ring::new(), &config, &device).unwrap();
+    let (trained, report) =
+        pretrain_random_policy(model, &mut Ring::new(), &config, &device).unwrap();
     let after: f32 = trained
         .transe_loss(obs, actions, next, Negatives::Roll(1))
         .into_scalar();
@@ -135,15 +159,30 @@ fn bad_inputs_are_errors() {
     let config = PretrainConfig::new().with_progress(false);
     let data = collect_random_transitions(&mut Ring::new(), 1, None, 0).unwrap();
     let wrong_obs = LatentModelConfig::mlp(N + 1, 2, 8, 4).init(&autodiff);
-    assert!(matches!(pretrain(wrong_obs, &data, &config, &autodiff), Err(TransitionError::Shape(_))));
+    assert!(matches!(
+        pretrain(wrong_obs, &data, &config, &autodiff),
+        Err(TransitionError::Shape(_))
+    ));
     let wrong_actions = LatentModelConfig::mlp(N, 3, 8, 4).init(&autodiff);
-    assert!(matches!(pretrain(wrong_actions, &data, &config, &autodiff), Err(TransitionError::Shape(_))));
+    assert!(matches!(
+        pretrain(wrong_actions, &data, &config, &autodiff),
+        Err(TransitionError::Shape(_))
+    ));
     let plain = Device::flex();
     let model = LatentModelConfig::mlp(N, 2, 8, 4).init(&plain);
-    assert!(matches!(pretrain(model, &data, &config, &plain), Err(TransitionError::NotAutodiff(_))));
+    assert!(matches!(
+        pretrain(model, &data, &config, &plain),
+        Err(TransitionError::NotAutodiff(_))
+    ));
     let model = LatentModelConfig::mlp(N, 2, 8, 4).init(&autodiff);
     let empty = collect_random_transitions(&mut Ring::new(), 0, None, 0).unwrap();
-    assert!(matches!(pretrain(model.clone(), &empty, &config, &autodiff), Err(TransitionError::Empty)));
+    assert!(matches!(
+        pretrain(model.clone(), &empty, &config, &autodiff),
+        Err(TransitionError::Empty)
+    ));
     let tiny_batch = config.clone().with_batch_size(1);
-    assert!(matches!(pretrain(model, &data, &tiny_batch, &autodiff), Err(TransitionError::Config(_))));
+    assert!(matches!(
+        pretrain(model, &data, &tiny_batch, &autodiff),
+        Err(TransitionError::Config(_))
+    ));
 }

@@ -5,17 +5,20 @@ use burn::module::{Module, ModuleVisitor, Param};
 use burn::prelude::*;
 use burn::tensor::{Distribution, Gradients};
 use xlvin_transition::{
-    CnnEncoderConfig, EncoderConfig, LatentModel, LatentModelConfig, Negatives,
-    TransELossConfig, TransitionConfig,
+    CnnEncoderConfig, EncoderConfig, LatentModel, LatentModelConfig, Negatives, TransELossConfig,
+    TransitionConfig,
 };
 
 fn to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
-    t.into_data().to_vec::<f32>().unwrap()
+    t.into_data().try_to_vec::<f32>().unwrap()
 }
 
 fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
     assert_eq!(a.len(), b.len());
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f32::max)
 }
 
 fn ids(v: &[i64], device: &Device) -> Tensor<1, Int> {
@@ -24,7 +27,9 @@ fn ids(v: &[i64], device: &Device) -> Tensor<1, Int> {
 
 fn random(shape: [usize; 2], seed: u64, device: &Device) -> Tensor<2> {
     // Plain seeded values (burn's generator is process-global).
-    let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    let mut state = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     let n = shape[0] * shape[1];
     let values: Vec<f32> = (0..n)
         .map(|_| {
@@ -70,20 +75,35 @@ fn transe_loss_matches_hand_computation() {
 #[test]
 fn model_loss_uses_the_rolled_batch_as_negatives() {
     let device = Device::flex();
-    let model = LatentModelConfig::mlp(3, 2, 8, 4).with_seed(5).init(&device);
+    let model = LatentModelConfig::mlp(3, 2, 8, 4)
+        .with_seed(5)
+        .init(&device);
     let obs = random([5, 3], 11, &device);
     let next = random([5, 3], 12, &device);
     let actions = [0i64, 1, 1, 0, 1];
     let got: f32 = model
-        .transe_loss(obs.clone(), ids(&actions, &device), next.clone(), Negatives::Roll(2))
+        .transe_loss(
+            obs.clone(),
+            ids(&actions, &device),
+            next.clone(),
+            Negatives::Roll(2),
+        )
         .into_scalar();
 
     // Reference: latents from the model, loss assembled in plain Rust.
     let z = to_vec(model.encode(obs.clone()));
     let zn = to_vec(model.encode(next));
-    let pred = to_vec(model.transition.forward(model.encode(obs), ids(&actions, &device)));
+    let pred = to_vec(
+        model
+            .transition
+            .forward(model.encode(obs), ids(&actions, &device)),
+    );
     let d = |x: &[f32], y: &[f32]| -> f64 {
-        x.iter().zip(y).map(|(a, b)| ((a - b) as f64).powi(2)).sum::<f64>() / (2.0 * 0.25)
+        x.iter()
+            .zip(y)
+            .map(|(a, b)| ((a - b) as f64).powi(2))
+            .sum::<f64>()
+            / (2.0 * 0.25)
     };
     let row = |v: &[f32], i: usize| v[i * 4..(i + 1) * 4].to_vec();
     let mut want = 0.0;
@@ -92,7 +112,10 @@ fn model_loss_uses_the_rolled_batch_as_negatives() {
         want += d(&row(&pred, i), &row(&zn, i)) + (1.0 - d(&row(&z, j), &row(&zn, i))).max(0.0);
     }
     want /= 5.0;
-    assert!((got as f64 - want).abs() < 1e-5 * want.max(1.0), "{got} vs {want}");
+    assert!(
+        (got as f64 - want).abs() < 1e-5 * want.max(1.0),
+        "{got} vs {want}"
+    );
 }
 
 #[test]
@@ -141,7 +164,9 @@ impl ModuleVisitor for GradCounter<'_> {
 #[test]
 fn gradients_reach_every_encoder_and_transition_parameter() {
     let device = Device::flex().autodiff();
-    let model = LatentModelConfig::mlp(3, 2, 8, 4).with_seed(9).init(&device);
+    let model = LatentModelConfig::mlp(3, 2, 8, 4)
+        .with_seed(9)
+        .init(&device);
     let loss = model.transe_loss(
         random([6, 3], 3, &device),
         ids(&[0, 1, 0, 1, 1, 0], &device),
@@ -156,9 +181,19 @@ fn gradients_reach_every_encoder_and_transition_parameter() {
         path: vec![],
     };
     model.visit(&mut counter);
-    assert_eq!(counter.with_grad.len(), counter.total, "{:?}", counter.with_grad);
+    assert_eq!(
+        counter.with_grad.len(),
+        counter.total,
+        "{:?}",
+        counter.with_grad
+    );
     assert!(counter.with_grad.iter().any(|p| p.starts_with("encoder")));
-    assert!(counter.with_grad.iter().any(|p| p.starts_with("transition")));
+    assert!(
+        counter
+            .with_grad
+            .iter()
+            .any(|p| p.starts_with("transition"))
+    );
 }
 
 fn temp_path(name: &str) -> std::path::PathBuf {
@@ -200,7 +235,9 @@ fn loading_a_missing_or_mismatched_file_is_an_error() {
 }
 
 fn outputs_on(device: &Device) -> (Vec<f32>, Vec<f32>) {
-    let model = LatentModelConfig::mlp(4, 3, 16, 6).with_seed(4).init(device);
+    let model = LatentModelConfig::mlp(4, 3, 16, 6)
+        .with_seed(4)
+        .init(device);
     let obs = random([5, 4], 8, device);
     let tree = to_vec(model.transition.expand_all(model.encode(obs)));
     let cnn = EncoderConfig::Cnn(CnnEncoderConfig::maze(4, 8)).init(device);
@@ -209,6 +246,7 @@ fn outputs_on(device: &Device) -> (Vec<f32>, Vec<f32>) {
 }
 
 #[test]
+#[allow(deprecated)] // NdArray is deprecated in burn 0.22 but kept selectable here
 fn flex_and_ndarray_agree() {
     let (tree_flex, maze_flex) = outputs_on(&Device::flex());
     let (tree_nd, maze_nd) = outputs_on(&Device::ndarray());
