@@ -55,8 +55,8 @@ pub fn run(args: Args) -> Result<()> {
     if args.steps == 0 {
         bail!("--steps must be at least 1");
     }
-    let (gamma, graphs) =
-        GraphFile::read(&args.graphs).with_context(|| format!("reading graph file {}", args.graphs.display()))?;
+    let (gamma, graphs) = GraphFile::read(&args.graphs)
+        .with_context(|| format!("reading graph file {}", args.graphs.display()))?;
     if graphs.is_empty() {
         bail!("{}: the file holds no graphs", args.graphs.display());
     }
@@ -64,13 +64,21 @@ pub fn run(args: Args) -> Result<()> {
     let (model, _) = xlvin_executor::load_model(&args.weights, &device)
         .with_context(|| format!("loading executor from {}", args.weights.display()))?;
     let rollouts = rollout_values(&model, &graphs, gamma, args.steps)?;
-    let exact_cfg = ViConfig { gamma, tol: 1e-4, max_steps: args.steps.max(10_000) };
+    let exact_cfg = ViConfig {
+        gamma,
+        tol: 1e-4,
+        max_steps: args.steps.max(10_000),
+    };
     let (mut se, mut agree, mut se_conv, mut agree_opt, mut n) = (0.0, 0.0, 0.0, 0.0, 0usize);
     let mut values = Vec::with_capacity(graphs.len());
     for (g, roll) in graphs.iter().zip(rollouts) {
         let v_hat = roll.last().cloned().unwrap_or_default();
         // Exact v_T: T steps from v_0 = 0 (no early stop), and the converged values.
-        let t_cfg = ViConfig { gamma, tol: 0.0, max_steps: args.steps };
+        let t_cfg = ViConfig {
+            gamma,
+            tol: 0.0,
+            max_steps: args.steps,
+        };
         let v_t = value_iteration(g, &t_cfg)?.last().to_vec();
         let v_star = value_iteration(g, &exact_cfg)?.last().to_vec();
         let s = g.num_states() as f64;

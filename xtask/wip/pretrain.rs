@@ -125,11 +125,18 @@ pub struct Args {
 
 /// The workspace root (configs are looked up there when a relative path does not exist).
 pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_default()
 }
 
 fn resolve(path: &Path) -> PathBuf {
-    if path.exists() || path.is_absolute() { path.to_path_buf() } else { workspace_root().join(path) }
+    if path.exists() || path.is_absolute() {
+        path.to_path_buf()
+    } else {
+        workspace_root().join(path)
+    }
 }
 
 /// Builds the effective config: the file, then the flags.
@@ -139,7 +146,8 @@ fn build_config(args: &Args) -> Result<PretrainConfig> {
         None => PathBuf::from(format!("configs/executor-{}.toml", args.graphs.name())),
     };
     let file = resolve(&file);
-    let mut cfg = PretrainConfig::from_toml_file(&file).with_context(|| format!("reading config {}", file.display()))?;
+    let mut cfg = PretrainConfig::from_toml_file(&file)
+        .with_context(|| format!("reading config {}", file.display()))?;
     match &mut cfg.graphs {
         GraphKind::Random(g) => {
             g.num_states = args.num_states.unwrap_or(g.num_states);
@@ -155,7 +163,9 @@ fn build_config(args: &Args) -> Result<PretrainConfig> {
     if args.depth.is_some() && !matches!(cfg.graphs, GraphKind::Cartpole(_)) {
         bail!("--depth applies to cartpole graphs only");
     }
-    if (args.num_states.is_some() || args.num_actions.is_some()) && matches!(cfg.graphs, GraphKind::Cartpole(_)) {
+    if (args.num_states.is_some() || args.num_actions.is_some())
+        && matches!(cfg.graphs, GraphKind::Cartpole(_))
+    {
         bail!("cartpole trees have 2 actions and a size set by --depth");
     }
     cfg.train_graphs = args.train_graphs.unwrap_or(cfg.train_graphs);
@@ -229,10 +239,22 @@ struct Summary<'a> {
 /// Runs `pretrain-executor`.
 pub fn run(args: Args) -> Result<()> {
     let cfg = build_config(&args)?;
-    let out = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("runs/executor-{}", args.graphs.name())));
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("runs/executor-{}", args.graphs.name())));
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    let run_cfg = RunConfig { command: "pretrain-executor", graphs: args.graphs, backend: args.backend, pretrain: &cfg };
-    std::fs::write(out.join("config.json"), serde_json::to_string_pretty(&run_cfg)?).context("writing config.json")?;
+    let run_cfg = RunConfig {
+        command: "pretrain-executor",
+        graphs: args.graphs,
+        backend: args.backend,
+        pretrain: &cfg,
+    };
+    std::fs::write(
+        out.join("config.json"),
+        serde_json::to_string_pretty(&run_cfg)?,
+    )
+    .context("writing config.json")?;
     if let Some(dump) = &args.dump {
         // The same held-out graphs `pretrain` evaluates on: drawn after the training set.
         let mut rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(cfg.seed);
@@ -245,10 +267,13 @@ pub fn run(args: Args) -> Result<()> {
     let device = device(args.backend);
     let bar = ProgressBar::new(0);
     bar.set_style(
-        ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} batches {msg}")
-            .context("progress style")?,
+        ProgressStyle::with_template(
+            "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} batches {msg}",
+        )
+        .context("progress style")?,
     );
-    let mut epochs_file = std::fs::File::create(out.join("epochs.jsonl")).context("creating epochs.jsonl")?;
+    let mut epochs_file =
+        std::fs::File::create(out.join("epochs.jsonl")).context("creating epochs.jsonl")?;
     let mut write_err = None;
     let (model, metrics) = xlvin_executor::pretrain(&cfg, &device, |p| match p {
         Progress::Start { total_batches } => bar.set_length(total_batches as u64),
@@ -274,7 +299,11 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(e) = write_err {
         return Err(e).context("writing epochs.jsonl");
     }
-    std::fs::write(out.join("metrics.json"), serde_json::to_string_pretty(&metrics)?).context("writing metrics.json")?;
+    std::fs::write(
+        out.join("metrics.json"),
+        serde_json::to_string_pretty(&metrics)?,
+    )
+    .context("writing metrics.json")?;
     xlvin_executor::plot::plot_losses(
         &out.join("loss.svg"),
         &metrics.epochs,
@@ -295,7 +324,11 @@ pub fn run(args: Args) -> Result<()> {
             100.0 * r.at_horizon.greedy_agreement
         );
     }
-    eprintln!("trained in {:.1} s; wrote {}", metrics.train_seconds, out.display());
+    eprintln!(
+        "trained in {:.1} s; wrote {}",
+        metrics.train_seconds,
+        out.display()
+    );
     if args.json {
         let last = metrics.epochs.last();
         print_json_line(&Summary {

@@ -52,7 +52,9 @@ fn bench_run_tree(c: &mut Criterion) {
         let p = ProcessorConfig::default().init(&device);
         let x = Tensor::<3>::ones([64, 31, 50], &device);
         let e = Tensor::<3>::ones([1, 30, 2], &device);
-        group.bench_function(name, |b| b.iter(|| black_box(p.run_tree(x.clone(), 2, 4, e.clone(), 4).into_data())));
+        group.bench_function(name, |b| {
+            b.iter(|| black_box(p.run_tree(x.clone(), 2, 4, e.clone(), 4).into_data()))
+        });
     }
     group.finish();
 }

@@ -29,20 +29,33 @@ pub const PROCESSOR_FILE: &str = "processor.bpk";
 pub const PROCESSOR_CONFIG_FILE: &str = "config.json";
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExecutorError + '_ {
-    move |source| ExecutorError::Io { path: path.display().to_string(), source }
+    move |source| ExecutorError::Io {
+        path: path.display().to_string(),
+        source,
+    }
 }
 
 fn record_err(path: &Path) -> impl FnOnce(burn::store::RecordError) -> ExecutorError + '_ {
-    move |e| ExecutorError::Record { path: path.display().to_string(), message: format!("{e:?}") }
+    move |e| ExecutorError::Record {
+        path: path.display().to_string(),
+        message: format!("{e:?}"),
+    }
 }
 
 fn read_config<C: Config>(path: &Path) -> Result<C, ExecutorError> {
     let text = std::fs::read_to_string(path).map_err(io_err(path))?;
-    serde_json::from_str(&text).map_err(|e| ExecutorError::Json { path: path.display().to_string(), source: e })
+    serde_json::from_str(&text).map_err(|e| ExecutorError::Json {
+        path: path.display().to_string(),
+        source: e,
+    })
 }
 
 /// Saves a processor and its config into `dir` (created if missing).
-pub fn save_processor(dir: &Path, processor: &Processor, config: &ProcessorConfig) -> Result<(), ExecutorError> {
+pub fn save_processor(
+    dir: &Path,
+    processor: &Processor,
+    config: &ProcessorConfig,
+) -> Result<(), ExecutorError> {
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
     let cfg_path = dir.join(PROCESSOR_CONFIG_FILE);
     config.save(&cfg_path).map_err(io_err(&cfg_path))?;
@@ -52,41 +65,71 @@ pub fn save_processor(dir: &Path, processor: &Processor, config: &ProcessorConfi
 
 /// Saves the whole pretraining model into `dir`, and its processor into
 /// `dir/processor/` (created if missing).
-pub fn save_model(dir: &Path, model: &ExecutorModel, config: &ExecutorModelConfig) -> Result<(), ExecutorError> {
+pub fn save_model(
+    dir: &Path,
+    model: &ExecutorModel,
+    config: &ExecutorModelConfig,
+) -> Result<(), ExecutorError> {
     std::fs::create_dir_all(dir).map_err(io_err(dir))?;
     let cfg_path = dir.join(MODEL_CONFIG_FILE);
     config.save(&cfg_path).map_err(io_err(&cfg_path))?;
     let w = dir.join(MODEL_FILE);
     model.clone().save_file(&w).map_err(record_err(&w))?;
-    save_processor(&dir.join(PROCESSOR_DIR), &model.processor, &config.processor)
+    save_processor(
+        &dir.join(PROCESSOR_DIR),
+        &model.processor,
+        &config.processor,
+    )
 }
 
 /// The processor directory: `dir` itself if it holds a processor, else `dir/processor`.
 fn processor_dir(dir: &Path) -> PathBuf {
-    if dir.join(PROCESSOR_FILE).exists() { dir.to_path_buf() } else { dir.join(PROCESSOR_DIR) }
+    if dir.join(PROCESSOR_FILE).exists() {
+        dir.to_path_buf()
+    } else {
+        dir.join(PROCESSOR_DIR)
+    }
 }
 
 /// Loads a pretrained processor for the agent: `dir` is a processor directory
 /// (`processor.bpk` + `config.json`) or a pretraining run directory containing one in
 /// `processor/`.
-pub fn load_processor(dir: &Path, device: &Device) -> Result<(Processor, ProcessorConfig), ExecutorError> {
+pub fn load_processor(
+    dir: &Path,
+    device: &Device,
+) -> Result<(Processor, ProcessorConfig), ExecutorError> {
     let pdir = processor_dir(dir);
     let w = pdir.join(PROCESSOR_FILE);
     if !w.exists() {
-        return Err(ExecutorError::Missing { path: w.display().to_string(), what: "processor weights (run `cargo xtask pretrain-executor` first)" });
+        return Err(ExecutorError::Missing {
+            path: w.display().to_string(),
+            what: "processor weights (run `cargo xtask pretrain-executor` first)",
+        });
     }
     let config: ProcessorConfig = read_config(&pdir.join(PROCESSOR_CONFIG_FILE))?;
-    let processor = config.init(device).try_load_file(&w).map_err(record_err(&w))?;
+    let processor = config
+        .init(device)
+        .try_load_file(&w)
+        .map_err(record_err(&w))?;
     Ok((processor, config))
 }
 
 /// Loads the whole pretraining model saved by [`save_model`].
-pub fn load_model(dir: &Path, device: &Device) -> Result<(ExecutorModel, ExecutorModelConfig), ExecutorError> {
+pub fn load_model(
+    dir: &Path,
+    device: &Device,
+) -> Result<(ExecutorModel, ExecutorModelConfig), ExecutorError> {
     let w = dir.join(MODEL_FILE);
     if !w.exists() {
-        return Err(ExecutorError::Missing { path: w.display().to_string(), what: "executor model weights" });
+        return Err(ExecutorError::Missing {
+            path: w.display().to_string(),
+            what: "executor model weights",
+        });
     }
     let config: ExecutorModelConfig = read_config(&dir.join(MODEL_CONFIG_FILE))?;
-    let model = config.init(device).try_load_file(&w).map_err(record_err(&w))?;
+    let model = config
+        .init(device)
+        .try_load_file(&w)
+        .map_err(record_err(&w))?;
     Ok((model, config))
 }

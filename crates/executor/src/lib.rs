@@ -36,7 +36,9 @@ pub mod processor;
 
 pub use io::{load_model, load_processor, save_model, save_processor};
 pub use model::{BatchTensors, ExecutorModel, ExecutorModelConfig, GraphBatch};
-pub use pretrain::{EvalReport, EvalSet, PretrainConfig, PretrainMetrics, Progress, ViDataset, evaluate, pretrain};
+pub use pretrain::{
+    EvalReport, EvalSet, PretrainConfig, PretrainMetrics, Progress, ViDataset, evaluate, pretrain,
+};
 pub use processor::{Aggregation, Processor, ProcessorConfig};
 
 /// Errors of this crate.

@@ -106,12 +106,19 @@ impl GraphBatch {
         let first = graphs.first().ok_or(ExecutorError::EmptyBatch)?;
         let a = first.num_actions();
         if let Some(g) = graphs.iter().find(|g| g.num_actions() != a) {
-            return Err(ExecutorError::Graph(xlvin_graph::MdpError::ActionMismatch {
-                expected: a,
-                got: g.num_actions(),
-            }));
+            return Err(ExecutorError::Graph(
+                xlvin_graph::MdpError::ActionMismatch {
+                    expected: a,
+                    got: g.num_actions(),
+                },
+            ));
         }
-        let f = graphs.iter().map(|g| g.max_fan_in()).max().unwrap_or(1).max(1);
+        let f = graphs
+            .iter()
+            .map(|g| g.max_fan_in())
+            .max()
+            .unwrap_or(1)
+            .max(1);
         let n: usize = graphs.iter().map(|g| g.num_states()).sum();
         let mut b = GraphBatch {
             num_states: n,
@@ -164,7 +171,10 @@ impl GraphBatch {
             rewards: Tensor::from_data(TensorData::new(self.rewards.clone(), [n * a, 1]), device),
             senders: Tensor::from_data(TensorData::new(self.senders.clone(), [n * a * f]), device),
             edges: Tensor::from_data(TensorData::new(self.edges.clone(), [n * a, f, 2]), device),
-            mask: self.mask.as_ref().map(|m| Tensor::from_data(TensorData::new(m.clone(), [n * a, f]), device)),
+            mask: self
+                .mask
+                .as_ref()
+                .map(|m| Tensor::from_data(TensorData::new(m.clone(), [n * a, f]), device)),
         }
     }
 }
@@ -205,8 +215,13 @@ impl ExecutorModel {
             x = relu(x);
         }
         for _ in 0..self.processor_steps {
-            let senders = x.clone().select(0, g.senders.clone()).reshape([n * a, f, k]); // [N*A, F, k]
-            x = self.processor.step(x, senders, g.edges.clone(), g.mask.clone()); // [N*A, k]
+            let senders = x
+                .clone()
+                .select(0, g.senders.clone())
+                .reshape([n * a, f, k]); // [N*A, F, k]
+            x = self
+                .processor
+                .step(x, senders, g.edges.clone(), g.mask.clone()); // [N*A, k]
         }
         let h: Tensor<2> = x.reshape([n, a, k]).max_dim(1).reshape([n, k]); // [N, k]
         let h = match &self.decoder_hidden {
@@ -231,5 +246,8 @@ impl ExecutorModel {
 
 /// Reads a tensor back as `f32`s.
 pub fn tensor_to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
-    t.into_data().convert::<f32>().try_into_vec::<f32>().expect("f32 data")
+    t.into_data()
+        .convert::<f32>()
+        .try_into_vec::<f32>()
+        .expect("f32 data")
 }

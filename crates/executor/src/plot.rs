@@ -7,14 +7,27 @@ use std::path::Path;
 
 /// Draws train and held-out loss per epoch (log scale) into an SVG file.
 pub fn plot_losses(path: &Path, epochs: &[EpochMetrics], title: &str) -> Result<(), ExecutorError> {
-    let err = |e: String| ExecutorError::Plot { path: path.display().to_string(), message: e };
+    let err = |e: String| ExecutorError::Plot {
+        path: path.display().to_string(),
+        message: e,
+    };
     let pts = |f: fn(&EpochMetrics) -> f64| -> Vec<(f64, f64)> {
-        epochs.iter().map(|m| (m.epoch as f64, f(m).max(1e-12).log10())).filter(|p| p.1.is_finite()).collect()
+        epochs
+            .iter()
+            .map(|m| (m.epoch as f64, f(m).max(1e-12).log10()))
+            .filter(|p| p.1.is_finite())
+            .collect()
     };
     let (train, val) = (pts(|m| m.train_loss), pts(|m| m.val_loss));
     let ys = train.iter().chain(&val).map(|p| p.1);
-    let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
-    let (lo, hi) = if lo.is_finite() { (lo - 0.1, hi + 0.1) } else { (-1.0, 1.0) };
+    let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+        (a.min(y), b.max(y))
+    });
+    let (lo, hi) = if lo.is_finite() {
+        (lo - 0.1, hi + 0.1)
+    } else {
+        (-1.0, 1.0)
+    };
     let x_max = (epochs.len().max(2)) as f64;
     let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
@@ -31,13 +44,21 @@ pub fn plot_losses(path: &Path, epochs: &[EpochMetrics], title: &str) -> Result<
         .y_desc("log10 MSE of v_{t+1} - v_t")
         .draw()
         .map_err(|e| err(e.to_string()))?;
-    for (data, color, label) in [(train, BLUE, "train"), (val, RED, "held-out (teacher forced)")] {
+    for (data, color, label) in [
+        (train, BLUE, "train"),
+        (val, RED, "held-out (teacher forced)"),
+    ] {
         chart
             .draw_series(LineSeries::new(data, color.stroke_width(2)))
             .map_err(|e| err(e.to_string()))?
             .label(label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
     }
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE).draw().map_err(|e| err(e.to_string()))?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .draw()
+        .map_err(|e| err(e.to_string()))?;
     root.present().map_err(|e| err(e.to_string()))
 }

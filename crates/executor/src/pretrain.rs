@@ -64,7 +64,12 @@ pub struct PretrainConfig {
 
 impl Default for PretrainConfig {
     fn default() -> Self {
-        let random = |n| GraphKind::Random(RandomDeterministic { num_states: n, num_actions: 8 });
+        let random = |n| {
+            GraphKind::Random(RandomDeterministic {
+                num_states: n,
+                num_actions: 8,
+            })
+        };
         Self {
             graphs: random(20),
             train_graphs: 200,
@@ -78,8 +83,16 @@ impl Default for PretrainConfig {
             seed: 0,
             model: ExecutorModelConfig::default(),
             eval: vec![
-                EvalSet { name: "random-50".into(), graphs: random(50), count: 50 },
-                EvalSet { name: "random-100".into(), graphs: random(100), count: 50 },
+                EvalSet {
+                    name: "random-50".into(),
+                    graphs: random(50),
+                    count: 50,
+                },
+                EvalSet {
+                    name: "random-100".into(),
+                    graphs: random(100),
+                    count: 50,
+                },
             ],
             horizon_factor: 2.0,
         }
@@ -89,15 +102,23 @@ impl Default for PretrainConfig {
 impl PretrainConfig {
     /// VI settings of this config.
     pub fn vi(&self) -> ViConfig {
-        ViConfig { gamma: self.gamma, tol: self.vi_tol, max_steps: self.max_vi_steps }
+        ViConfig {
+            gamma: self.gamma,
+            tol: self.vi_tol,
+            max_steps: self.max_vi_steps,
+        }
     }
 
     /// Reads a TOML config file (missing keys take the defaults of
     /// [`PretrainConfig::default`]; unknown keys are an error).
     pub fn from_toml_file(path: &std::path::Path) -> Result<Self, ExecutorError> {
         let p = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ExecutorError::Io { path: p.clone(), source })?;
-        let cfg: Self = toml::from_str(&text).map_err(|e| ExecutorError::Config(format!("{p}: {e}")))?;
+        let text = std::fs::read_to_string(path).map_err(|source| ExecutorError::Io {
+            path: p.clone(),
+            source,
+        })?;
+        let cfg: Self =
+            toml::from_str(&text).map_err(|e| ExecutorError::Config(format!("{p}: {e}")))?;
         cfg.validate()?;
         Ok(cfg)
     }
@@ -111,14 +132,17 @@ impl PretrainConfig {
         if self.train_graphs == 0 || self.batch_size == 0 || self.max_vi_steps == 0 {
             return bad("train_graphs, batch_size and max_vi_steps must be positive");
         }
-        if !(self.lr > 0.0 && self.lr.is_finite()) || !(self.vi_tol > 0.0) {
+        let positive = |x: f64| x > 0.0 && x.is_finite();
+        if !positive(self.lr) || !positive(self.vi_tol) {
             return bad("lr and vi_tol must be positive");
         }
-        if !(self.horizon_factor >= 1.0) {
+        if self.horizon_factor.is_nan() || self.horizon_factor < 1.0 {
             return bad("horizon_factor must be >= 1");
         }
         if self.model.processor.edge_dim != 2 {
-            return bad("the pretraining model uses edge features (P, gamma): processor.edge_dim must be 2");
+            return bad(
+                "the pretraining model uses edge features (P, gamma): processor.edge_dim must be 2",
+            );
         }
         Ok(())
     }
@@ -138,18 +162,34 @@ pub struct ViDataset {
 impl ViDataset {
     /// Solves `graphs` exactly.
     pub fn from_graphs(graphs: Vec<Mdp>, vi: &ViConfig) -> Result<Self, ExecutorError> {
-        let traces = graphs.iter().map(|g| value_iteration(g, vi)).collect::<Result<_, _>>()?;
-        Ok(Self { graphs, traces, gamma: vi.gamma })
+        let traces = graphs
+            .iter()
+            .map(|g| value_iteration(g, vi))
+            .collect::<Result<_, _>>()?;
+        Ok(Self {
+            graphs,
+            traces,
+            gamma: vi.gamma,
+        })
     }
 
     /// Draws `count` graphs of `kind` and solves them.
-    pub fn generate<R: Rng + ?Sized>(kind: &GraphKind, count: usize, vi: &ViConfig, rng: &mut R) -> Result<Self, ExecutorError> {
+    pub fn generate<R: Rng + ?Sized>(
+        kind: &GraphKind,
+        count: usize,
+        vi: &ViConfig,
+        rng: &mut R,
+    ) -> Result<Self, ExecutorError> {
         Self::from_graphs(kind.generate_many(count, rng)?, vi)
     }
 
     /// All supervised samples `(graph, t)`: input `v_t`, target `v_{t+1} - v_t`.
     pub fn samples(&self) -> Vec<(usize, usize)> {
-        self.traces.iter().enumerate().flat_map(|(g, tr)| (0..tr.steps()).map(move |t| (g, t))).collect()
+        self.traces
+            .iter()
+            .enumerate()
+            .flat_map(|(g, tr)| (0..tr.steps()).map(move |t| (g, t)))
+            .collect()
     }
 
     /// Most VI steps of any graph.
@@ -158,7 +198,10 @@ impl ViDataset {
     }
 
     /// Host arrays of a minibatch: the graph layout, `v_t` and the target delta.
-    pub fn batch(&self, samples: &[(usize, usize)]) -> Result<(GraphBatch, Vec<f32>, Vec<f32>), ExecutorError> {
+    pub fn batch(
+        &self,
+        samples: &[(usize, usize)],
+    ) -> Result<(GraphBatch, Vec<f32>, Vec<f32>), ExecutorError> {
         let refs: Vec<&Mdp> = samples.iter().map(|&(g, _)| &self.graphs[g]).collect();
         let gb = GraphBatch::new(&refs, self.gamma)?;
         let mut v = Vec::with_capacity(gb.num_states);
@@ -274,7 +317,11 @@ pub enum Progress {
 
 /// Trains a fresh model per `cfg` on `device` (a plain device: autodiff is enabled
 /// internally) and evaluates it. Returns the model (without autodiff) and the metrics.
-pub fn pretrain(cfg: &PretrainConfig, device: &Device, mut progress: impl FnMut(Progress)) -> Result<(ExecutorModel, PretrainMetrics), ExecutorError> {
+pub fn pretrain(
+    cfg: &PretrainConfig,
+    device: &Device,
+    mut progress: impl FnMut(Progress),
+) -> Result<(ExecutorModel, PretrainMetrics), ExecutorError> {
     cfg.validate()?;
     let vi = cfg.vi();
     let mut rng = StdRng::seed_from_u64(cfg.seed);
@@ -286,7 +333,9 @@ pub fn pretrain(cfg: &PretrainConfig, device: &Device, mut progress: impl FnMut(
     let mut optim = AdamConfig::new().init();
     let mut samples = train.samples();
     let per_epoch = samples.len().div_ceil(cfg.batch_size);
-    progress(Progress::Start { total_batches: per_epoch * cfg.epochs });
+    progress(Progress::Start {
+        total_batches: per_epoch * cfg.epochs,
+    });
     let start = Instant::now();
     let mut epochs = Vec::with_capacity(cfg.epochs);
     for epoch in 1..=cfg.epochs {
@@ -309,7 +358,12 @@ pub fn pretrain(cfg: &PretrainConfig, device: &Device, mut progress: impl FnMut(
             progress(Progress::Batch { loss: value });
         }
         let val_loss = teacher_forced_mse(&model.valid(), &val)?;
-        let m = EpochMetrics { epoch, train_loss: total / per_epoch as f64, val_loss, elapsed_s: start.elapsed().as_secs_f64() };
+        let m = EpochMetrics {
+            epoch,
+            train_loss: total / per_epoch as f64,
+            val_loss,
+            elapsed_s: start.elapsed().as_secs_f64(),
+        };
         progress(Progress::Epoch(m.clone()));
         epochs.push(m);
     }
@@ -324,7 +378,15 @@ pub fn pretrain(cfg: &PretrainConfig, device: &Device, mut progress: impl FnMut(
         let data = ViDataset::generate(&set.graphs, set.count, &vi, &mut rng)?;
         eval.push(evaluate(&model, &data, &set.name, cfg.horizon_factor)?);
     }
-    Ok((model, PretrainMetrics { epochs, train_seconds, train_samples: samples.len(), eval }))
+    Ok((
+        model,
+        PretrainMetrics {
+            epochs,
+            train_seconds,
+            train_samples: samples.len(),
+            eval,
+        },
+    ))
 }
 
 /// Samples per teacher-forced evaluation chunk.
@@ -338,15 +400,22 @@ pub fn teacher_forced_mse(model: &ExecutorModel, data: &ViDataset) -> Result<f64
 
 /// Per-step sums of squared errors, counts and trivial squared errors.
 #[allow(clippy::type_complexity)]
-fn teacher_forced(model: &ExecutorModel, data: &ViDataset) -> Result<(Vec<f64>, Vec<usize>, Vec<f64>, usize), ExecutorError> {
+fn teacher_forced(
+    model: &ExecutorModel,
+    data: &ViDataset,
+) -> Result<(Vec<f64>, Vec<usize>, Vec<f64>, usize), ExecutorError> {
     let device = model.device();
     let t_max = data.max_steps();
-    let (mut sq, mut count, mut trivial) = (vec![0.0; t_max], vec![0usize; t_max], vec![0.0; t_max]);
+    let (mut sq, mut count, mut trivial) =
+        (vec![0.0; t_max], vec![0usize; t_max], vec![0.0; t_max]);
     let samples = data.samples();
     for chunk in samples.chunks(EVAL_CHUNK) {
         let (gb, v, target) = data.batch(chunk)?;
         let bt = gb.to_tensors(&device);
-        let pred = tensor_to_vec(model.forward(&bt, Tensor::from_data(TensorData::new(v, [gb.num_states]), &device)));
+        let pred = tensor_to_vec(model.forward(
+            &bt,
+            Tensor::from_data(TensorData::new(v, [gb.num_states]), &device),
+        ));
         for (i, &(_, t)) in chunk.iter().enumerate() {
             let r = gb.state_offsets[i]..gb.state_offsets[i + 1];
             for (p, y) in pred[r.clone()].iter().zip(&target[r]) {
@@ -365,7 +434,12 @@ const ROLLOUT_GRAPHS: usize = 64;
 /// Evaluates `model` on `data`: teacher-forced one-step MSE per VI step (with the trivial
 /// predictor's), and the model's own rollout from `v_0 = 0` for
 /// `ceil(horizon_factor * T)` steps against exact VI (value MSE, greedy agreement).
-pub fn evaluate(model: &ExecutorModel, data: &ViDataset, name: &str, horizon_factor: f64) -> Result<EvalReport, ExecutorError> {
+pub fn evaluate(
+    model: &ExecutorModel,
+    data: &ViDataset,
+    name: &str,
+    horizon_factor: f64,
+) -> Result<EvalReport, ExecutorError> {
     let (sq, count, trivial, t_max) = teacher_forced(model, data)?;
     let horizon = ((t_max as f64 * horizon_factor).ceil() as usize).max(1);
     let rollouts = rollout_values(model, &data.graphs, data.gamma, horizon)?;
@@ -378,7 +452,11 @@ pub fn evaluate(model: &ExecutorModel, data: &ViDataset, name: &str, horizon_fac
             se += squared_error(vhat, tr.last());
             agree += greedy_agreement(m, vhat, tr.last(), data.gamma) * m.num_states() as f64;
         }
-        RolloutPoint { t, mse: se / total_states as f64, greedy_agreement: agree / total_states as f64 }
+        RolloutPoint {
+            t,
+            mse: se / total_states as f64,
+            greedy_agreement: agree / total_states as f64,
+        }
     };
     for t in 1..=horizon {
         let (mut se, mut agree) = (0.0, 0.0);
@@ -388,7 +466,12 @@ pub fn evaluate(model: &ExecutorModel, data: &ViDataset, name: &str, horizon_fac
             se += squared_error(vhat, exact);
             agree += greedy_agreement(m, vhat, exact, data.gamma) * m.num_states() as f64;
         }
-        let tf = (t <= t_max && count[t - 1] > 0).then(|| (sq[t - 1] / count[t - 1] as f64, trivial[t - 1] / count[t - 1] as f64));
+        let tf = (t <= t_max && count[t - 1] > 0).then(|| {
+            (
+                sq[t - 1] / count[t - 1] as f64,
+                trivial[t - 1] / count[t - 1] as f64,
+            )
+        });
         per_step.push(StepMetrics {
             t,
             teacher_forced_mse: tf.map(|x| x.0),
@@ -416,7 +499,12 @@ pub fn evaluate(model: &ExecutorModel, data: &ViDataset, name: &str, horizon_fac
 
 /// The executor's rollout values `v_1..=v_steps` for every graph: `out[g][t - 1][s]`.
 /// Graphs are grouped by action count and batched.
-pub fn rollout_values(model: &ExecutorModel, graphs: &[Mdp], gamma: f64, steps: usize) -> Result<Vec<Vec<Vec<f64>>>, ExecutorError> {
+pub fn rollout_values(
+    model: &ExecutorModel,
+    graphs: &[Mdp],
+    gamma: f64,
+    steps: usize,
+) -> Result<Vec<Vec<Vec<f64>>>, ExecutorError> {
     let device = model.device();
     let mut out = vec![Vec::new(); graphs.len()];
     let mut by_actions: Vec<(usize, Vec<usize>)> = Vec::new();
@@ -433,7 +521,10 @@ pub fn rollout_values(model: &ExecutorModel, graphs: &[Mdp], gamma: f64, steps: 
             let values = model.rollout(&gb.to_tensors(&device), steps);
             for (j, &gi) in group.iter().enumerate() {
                 let r = gb.state_offsets[j]..gb.state_offsets[j + 1];
-                out[gi] = values.iter().map(|v| v[r.clone()].iter().map(|&x| f64::from(x)).collect()).collect();
+                out[gi] = values
+                    .iter()
+                    .map(|v| v[r.clone()].iter().map(|&x| f64::from(x)).collect())
+                    .collect();
             }
         }
     }
@@ -458,15 +549,18 @@ mod tests {
     #[test]
     fn batch_targets_are_vi_differences() {
         let mut rng = StdRng::seed_from_u64(0);
-        let kind = GraphKind::Random(RandomDeterministic { num_states: 4, num_actions: 2 });
+        let kind = GraphKind::Random(RandomDeterministic {
+            num_states: 4,
+            num_actions: 2,
+        });
         let d = ViDataset::generate(&kind, 2, &ViConfig::default(), &mut rng).unwrap();
         let (gb, v, target) = d.batch(&[(1, 0), (0, 3)]).unwrap();
         assert_eq!(gb.num_states, 8);
         // Step 0: v_0 = 0 and the target is v_1 = max_a R(s, a).
         assert!(v[..4].iter().all(|&x| x == 0.0));
-        for s in 0..4 {
+        for (s, &y) in target.iter().take(4).enumerate() {
             let best = d.graphs[1].reward(s, 0).max(d.graphs[1].reward(s, 1));
-            assert!((f64::from(target[s]) - best).abs() < 1e-6);
+            assert!((f64::from(y) - best).abs() < 1e-6);
         }
         let tr = &d.traces[0];
         assert!((f64::from(target[5]) - (tr.iterate(4)[1] - tr.iterate(3)[1])).abs() < 1e-6);
@@ -474,7 +568,10 @@ mod tests {
 
     #[test]
     fn invalid_config_is_rejected() {
-        let cfg = PretrainConfig { gamma: 1.5, ..Default::default() };
+        let cfg = PretrainConfig {
+            gamma: 1.5,
+            ..Default::default()
+        };
         assert!(matches!(cfg.validate(), Err(ExecutorError::Config(_))));
     }
 }

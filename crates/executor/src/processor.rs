@@ -49,8 +49,19 @@ impl Default for ProcessorConfig {
 
 impl PartialEq for ProcessorConfig {
     fn eq(&self, o: &Self) -> bool {
-        (self.latent, self.edge_dim, self.aggregation, self.message_relu, self.layer_norm)
-            == (o.latent, o.edge_dim, o.aggregation, o.message_relu, o.layer_norm)
+        (
+            self.latent,
+            self.edge_dim,
+            self.aggregation,
+            self.message_relu,
+            self.layer_norm,
+        ) == (
+            o.latent,
+            o.edge_dim,
+            o.aggregation,
+            o.message_relu,
+            o.layer_norm,
+        )
     }
 }
 
@@ -61,8 +72,12 @@ impl ProcessorConfig {
         Processor {
             sender: LinearConfig::new(k, k).init(device),
             receiver: LinearConfig::new(k, k).with_bias(false).init(device),
-            edge: LinearConfig::new(self.edge_dim, k).with_bias(false).init(device),
-            norm: self.layer_norm.then(|| LayerNormConfig::new(k).init(device)),
+            edge: LinearConfig::new(self.edge_dim, k)
+                .with_bias(false)
+                .init(device),
+            norm: self
+                .layer_norm
+                .then(|| LayerNormConfig::new(k).init(device)),
             aggregation: self.aggregation,
             message_relu: self.message_relu,
         }
@@ -125,7 +140,13 @@ impl Processor {
         let [n, k] = receivers.dims();
         let [ns, f, ks] = senders.dims();
         let [ne, fe, _] = edges.dims();
-        assert!(ns == n && ne == n && fe == f && ks == k, "step: shapes {:?} {:?} {:?}", receivers.dims(), senders.dims(), edges.dims());
+        assert!(
+            ns == n && ne == n && fe == f && ks == k,
+            "step: shapes {:?} {:?} {:?}",
+            receivers.dims(),
+            senders.dims(),
+            edges.dims()
+        );
         if f == 0 {
             let zeros = receivers.zeros_like();
             return self.update(receivers, zeros);
@@ -133,7 +154,10 @@ impl Processor {
         // [n, f, k] = W_s x_j + b + W_e e_ij, plus W_r x_i broadcast over the fan-in.
         let mut m = self.sender.forward(senders)
             + self.edge.forward(edges)
-            + self.receiver.forward(receivers.clone()).unsqueeze_dim::<3>(1);
+            + self
+                .receiver
+                .forward(receivers.clone())
+                .unsqueeze_dim::<3>(1);
         if self.message_relu {
             m = relu(m);
         }
@@ -183,11 +207,21 @@ impl Processor {
         let tree = TreeIndex::new(arity, depth).expect("run_tree: invalid tree shape");
         let (n, i) = (tree.num_nodes(), tree.num_internal());
         let [b, nx, k] = x.dims();
-        assert_eq!(nx, n, "run_tree: x has {nx} nodes, a tree of arity {arity} and depth {depth} has {n}");
-        assert!(D == 3 || D == 4, "run_tree: edges must be [b, N-1, e] or [b, I, A, e]");
+        assert_eq!(
+            nx, n,
+            "run_tree: x has {nx} nodes, a tree of arity {arity} and depth {depth} has {n}"
+        );
+        assert!(
+            D == 3 || D == 4,
+            "run_tree: edges must be [b, N-1, e] or [b, I, A, e]"
+        );
         let ed = edges.dims();
         let (eb, e) = (ed[0], ed[D - 1]);
-        assert_eq!(edges.shape().num_elements(), eb * i * arity * e, "run_tree: edges shape {ed:?}");
+        assert_eq!(
+            edges.shape().num_elements(),
+            eb * i * arity * e,
+            "run_tree: edges shape {ed:?}"
+        );
         assert!(eb == b || eb == 1, "run_tree: edge batch {eb} vs {b}");
         let edges = if i == 0 {
             None
@@ -204,7 +238,9 @@ impl Processor {
                 Some(edges) => {
                     let receivers = x.clone().slice([0..b, 0..i, 0..k]).reshape([b * i, k]);
                     let senders = x.slice([0..b, 1..n, 0..k]).reshape([b * i, arity, k]);
-                    let internal = self.step(receivers, senders, edges.clone(), None).reshape([b, i, k]);
+                    let internal = self
+                        .step(receivers, senders, edges.clone(), None)
+                        .reshape([b, i, k]);
                     Tensor::cat(vec![internal, leaves], 1)
                 }
             };
@@ -219,12 +255,22 @@ mod tests {
     use burn::module::Param;
     use burn::tensor::TensorData;
 
-    fn weights(p: &mut Processor, ws: [f32; 4], wr: [f32; 4], we: [f32; 4], b: [f32; 2], device: &Device) {
+    fn weights(
+        p: &mut Processor,
+        ws: [f32; 4],
+        wr: [f32; 4],
+        we: [f32; 4],
+        b: [f32; 2],
+        device: &Device,
+    ) {
         let t = |v: [f32; 4]| Tensor::<2>::from_data(TensorData::new(v.to_vec(), [2, 2]), device);
         p.sender.weight = Param::from_tensor(t(ws));
         p.receiver.weight = Param::from_tensor(t(wr));
         p.edge.weight = Param::from_tensor(t(we));
-        p.sender.bias = Some(Param::from_tensor(Tensor::<1>::from_data(TensorData::new(b.to_vec(), [2]), device)));
+        p.sender.bias = Some(Param::from_tensor(Tensor::<1>::from_data(
+            TensorData::new(b.to_vec(), [2]),
+            device,
+        )));
     }
 
     fn vec2(t: Tensor<2>) -> Vec<f32> {
@@ -234,14 +280,41 @@ mod tests {
     /// Hand-computed messages on k = 2, e = 2, identity-like weights.
     fn hand_case(aggregation: Aggregation, mask: bool) -> Vec<f32> {
         let device = Device::flex();
-        let cfg = ProcessorConfig { latent: 2, edge_dim: 2, aggregation, message_relu: true, layer_norm: false };
+        let cfg = ProcessorConfig {
+            latent: 2,
+            edge_dim: 2,
+            aggregation,
+            message_relu: true,
+            layer_norm: false,
+        };
         let mut p = cfg.init(&device);
         // m = x_j + 2 x_i + [e0, -e1] + [0.5, -0.5], row-vector convention (x W).
-        weights(&mut p, [1., 0., 0., 1.], [2., 0., 0., 2.], [1., 0., 0., -1.], [0.5, -0.5], &device);
-        let receivers = Tensor::<2>::from_data(TensorData::new(vec![1.0f32, -1.0, 0.0, 0.0], [2, 2]), &device);
-        let senders = Tensor::<3>::from_data(TensorData::new(vec![1.0f32, 2.0, -3.0, 4.0, 0.5, 0.5, 9.0, 9.0], [2, 2, 2]), &device);
-        let edges = Tensor::<3>::from_data(TensorData::new(vec![1.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0], [2, 2, 2]), &device);
-        let m = mask.then(|| Tensor::<2>::from_data(TensorData::new(vec![1.0f32, 1.0, 1.0, 0.0], [2, 2]), &device));
+        weights(
+            &mut p,
+            [1., 0., 0., 1.],
+            [2., 0., 0., 2.],
+            [1., 0., 0., -1.],
+            [0.5, -0.5],
+            &device,
+        );
+        let receivers = Tensor::<2>::from_data(
+            TensorData::new(vec![1.0f32, -1.0, 0.0, 0.0], [2, 2]),
+            &device,
+        );
+        let senders = Tensor::<3>::from_data(
+            TensorData::new(vec![1.0f32, 2.0, -3.0, 4.0, 0.5, 0.5, 9.0, 9.0], [2, 2, 2]),
+            &device,
+        );
+        let edges = Tensor::<3>::from_data(
+            TensorData::new(vec![1.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0], [2, 2, 2]),
+            &device,
+        );
+        let m = mask.then(|| {
+            Tensor::<2>::from_data(
+                TensorData::new(vec![1.0f32, 1.0, 1.0, 0.0], [2, 2]),
+                &device,
+            )
+        });
         vec2(p.step(receivers, senders, edges, m))
     }
 
@@ -252,14 +325,20 @@ mod tests {
         //   max = (4.5, 0.5); x + max = (5.5, -0.5).
         // Receiver 1 = (0, 0): sender (.5, .5), e 0: m = (1, 0); sender (9, 9), e (1, 1): m = (10.5, 7.5)
         //   max = (10.5, 7.5).
-        assert_eq!(hand_case(Aggregation::Max, false), vec![5.5, -0.5, 10.5, 7.5]);
+        assert_eq!(
+            hand_case(Aggregation::Max, false),
+            vec![5.5, -0.5, 10.5, 7.5]
+        );
         // Masking the (9, 9) sender of receiver 1 leaves (1, 0).
         assert_eq!(hand_case(Aggregation::Max, true), vec![5.5, -0.5, 1.0, 0.0]);
     }
 
     #[test]
     fn sum_aggregation_matches_hand_computation() {
-        assert_eq!(hand_case(Aggregation::Sum, false), vec![5.5, -0.5, 11.5, 7.5]);
+        assert_eq!(
+            hand_case(Aggregation::Sum, false),
+            vec![5.5, -0.5, 11.5, 7.5]
+        );
         assert_eq!(hand_case(Aggregation::Sum, true), vec![5.5, -0.5, 1.0, 0.0]);
     }
 
@@ -267,9 +346,15 @@ mod tests {
     fn receiver_without_real_sender_aggregates_zero() {
         let device = Device::flex();
         for aggregation in [Aggregation::Max, Aggregation::Sum] {
-            let cfg = ProcessorConfig { latent: 3, aggregation, layer_norm: false, ..Default::default() };
+            let cfg = ProcessorConfig {
+                latent: 3,
+                aggregation,
+                layer_norm: false,
+                ..Default::default()
+            };
             let p = cfg.init(&device);
-            let x = Tensor::<2>::from_data(TensorData::new(vec![0.3f32, -0.2, 0.1], [1, 3]), &device);
+            let x =
+                Tensor::<2>::from_data(TensorData::new(vec![0.3f32, -0.2, 0.1], [1, 3]), &device);
             let s = Tensor::<3>::ones([1, 4, 3], &device) * 7.0;
             let e = Tensor::<3>::ones([1, 4, 2], &device);
             let out = p.step(x.clone(), s, e, Some(Tensor::zeros([1, 4], &device)));
@@ -280,8 +365,15 @@ mod tests {
     #[test]
     fn layer_norm_update_normalises() {
         let device = Device::flex();
-        let p = ProcessorConfig { latent: 4, ..Default::default() }.init(&device);
-        let x = Tensor::<2>::from_data(TensorData::new(vec![1.0f32, 2.0, 3.0, 10.0], [1, 4]), &device);
+        let p = ProcessorConfig {
+            latent: 4,
+            ..Default::default()
+        }
+        .init(&device);
+        let x = Tensor::<2>::from_data(
+            TensorData::new(vec![1.0f32, 2.0, 3.0, 10.0], [1, 4]),
+            &device,
+        );
         let y = vec2(p.update(x.clone(), x.zeros_like()));
         let mean = y.iter().sum::<f32>() / 4.0;
         let var = y.iter().map(|v| (v - mean).powi(2)).sum::<f32>() / 4.0;

@@ -6,7 +6,9 @@
 use burn::module::Param;
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::{SeedableRng, rngs::StdRng};
-use xlvin_executor::{Aggregation, ExecutorModel, ExecutorModelConfig, GraphBatch, ProcessorConfig};
+use xlvin_executor::{
+    Aggregation, ExecutorModel, ExecutorModelConfig, GraphBatch, ProcessorConfig,
+};
 use xlvin_graph::{Mdp, RandomDeterministic, ViConfig, bellman_update, value_iteration};
 
 const GAMMA: f64 = 0.9;
@@ -29,7 +31,13 @@ fn vec1(v: Vec<f32>, d: &Device) -> Param<Tensor<1>> {
 /// update and max over actions dim 2 = max_a Q + OFFSET, dim 0 = v(s); the decoder
 /// returns dim2 - dim0 - OFFSET. Row-vector convention: `y = x W + b`, `W` is `[in, out]`.
 fn vi_model(d: &Device) -> ExecutorModel {
-    let pc = ProcessorConfig { latent: 4, edge_dim: 2, aggregation: Aggregation::Max, message_relu: true, layer_norm: false };
+    let pc = ProcessorConfig {
+        latent: 4,
+        edge_dim: 2,
+        aggregation: Aggregation::Max,
+        message_relu: true,
+        layer_norm: false,
+    };
     let mut m = ExecutorModelConfig::new(pc).init(d);
     m.encoder.weight = mat(2, 4, &[(0, 0, 1.0), (1, 1, 1.0)], d);
     m.encoder.bias = Some(vec1(vec![0.0; 4], d));
@@ -44,9 +52,26 @@ fn vi_model(d: &Device) -> ExecutorModel {
 
 fn graphs() -> Vec<Mdp> {
     let mut rng = StdRng::seed_from_u64(3);
-    let mut gs: Vec<Mdp> = (0..3).map(|_| RandomDeterministic { num_states: 5, num_actions: 3 }.generate(&mut rng).unwrap()).collect();
+    let mut gs: Vec<Mdp> = (0..3)
+        .map(|_| {
+            RandomDeterministic {
+                num_states: 5,
+                num_actions: 3,
+            }
+            .generate(&mut rng)
+            .unwrap()
+        })
+        .collect();
     // A hand-solved chain: 0 -a0,r=1-> 1 (absorbing, r=2); 0 -a1,r=0-> 0; a2 like a0 with r=-1.
-    gs.push(Mdp::deterministic(2, 3, &[1, 0, 1, 1, 1, 1], vec![1.0, 0.0, -1.0, 2.0, 2.0, 2.0]).unwrap());
+    gs.push(
+        Mdp::deterministic(
+            2,
+            3,
+            &[1, 0, 1, 1, 1, 1],
+            vec![1.0, 0.0, -1.0, 2.0, 2.0, 2.0],
+        )
+        .unwrap(),
+    );
     gs
 }
 
@@ -58,19 +83,40 @@ fn hand_set_model_computes_one_exact_vi_step() {
     let refs: Vec<&Mdp> = gs.iter().collect();
     let gb = GraphBatch::new(&refs, GAMMA).unwrap();
     let bt = gb.to_tensors(&d);
-    let traces: Vec<_> = gs.iter().map(|g| value_iteration(g, &ViConfig::default()).unwrap()).collect();
+    let traces: Vec<_> = gs
+        .iter()
+        .map(|g| value_iteration(g, &ViConfig::default()).unwrap())
+        .collect();
     for t in [0, 1, 5] {
-        let v: Vec<f32> = traces.iter().flat_map(|tr| tr.iterate(t.min(tr.steps())).iter().map(|&x| x as f32)).collect();
+        let v: Vec<f32> = traces
+            .iter()
+            .flat_map(|tr| tr.iterate(t.min(tr.steps())).iter().map(|&x| x as f32))
+            .collect();
         let n = v.len();
-        let pred: Vec<f32> = model.forward(&bt, Tensor::from_data(TensorData::new(v.clone(), [n]), &d)).into_data().convert::<f32>().try_into_vec().unwrap();
+        let pred: Vec<f32> = model
+            .forward(&bt, Tensor::from_data(TensorData::new(v.clone(), [n]), &d))
+            .into_data()
+            .convert::<f32>()
+            .try_into_vec()
+            .unwrap();
         let mut i = 0;
         for (g, tr) in gs.iter().zip(&traces) {
-            let now: Vec<f64> = v[i..i + g.num_states()].iter().map(|&x| f64::from(x)).collect();
-            let (mut q, mut next) = (vec![0.0; g.num_states() * g.num_actions()], vec![0.0; g.num_states()]);
+            let now: Vec<f64> = v[i..i + g.num_states()]
+                .iter()
+                .map(|&x| f64::from(x))
+                .collect();
+            let (mut q, mut next) = (
+                vec![0.0; g.num_states() * g.num_actions()],
+                vec![0.0; g.num_states()],
+            );
             bellman_update(g, &now, GAMMA, &mut q, &mut next);
             for s in 0..g.num_states() {
                 let want = next[s] - now[s];
-                assert!((f64::from(pred[i + s]) - want).abs() < 1e-3, "t {t} state {s}: {} vs {want}", pred[i + s]);
+                assert!(
+                    (f64::from(pred[i + s]) - want).abs() < 1e-3,
+                    "t {t} state {s}: {} vs {want}",
+                    pred[i + s]
+                );
             }
             i += g.num_states();
             assert!(t > tr.steps() || tr.iterate(t).len() == g.num_states());
@@ -88,7 +134,15 @@ fn hand_set_model_rollout_reproduces_value_iteration() {
     let roll = model.rollout(&gb.to_tensors(&d), 30);
     let mut i = 0;
     for g in &gs {
-        let tr = value_iteration(g, &ViConfig { gamma: GAMMA, tol: 0.0, max_steps: 30 }).unwrap();
+        let tr = value_iteration(
+            g,
+            &ViConfig {
+                gamma: GAMMA,
+                tol: 0.0,
+                max_steps: 30,
+            },
+        )
+        .unwrap();
         for t in [1, 10, 30] {
             for s in 0..g.num_states() {
                 let (got, want) = (f64::from(roll[t - 1][i + s]), tr.iterate(t)[s]);

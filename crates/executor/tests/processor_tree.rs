@@ -11,7 +11,13 @@ fn vals<const D: usize>(t: Tensor<D>) -> Vec<f32> {
 
 /// Reference: for every tree and every node separately, gather its children via
 /// `TreeIndex::children` and call `step` with a single receiver.
-fn reference(p: &Processor, x: &Tensor<3>, tree: &TreeIndex, edges: &Tensor<3>, steps: usize) -> Vec<f32> {
+fn reference(
+    p: &Processor,
+    x: &Tensor<3>,
+    tree: &TreeIndex,
+    edges: &Tensor<3>,
+    steps: usize,
+) -> Vec<f32> {
     let [b, n, k] = x.dims();
     let e = edges.dims()[2];
     let mut cur = x.clone();
@@ -19,16 +25,25 @@ fn reference(p: &Processor, x: &Tensor<3>, tree: &TreeIndex, edges: &Tensor<3>, 
         let mut rows = Vec::with_capacity(b * n);
         for tb in 0..b {
             for node in 0..n {
-                let recv = cur.clone().slice([tb..tb + 1, node..node + 1, 0..k]).reshape([1, k]);
+                let recv = cur
+                    .clone()
+                    .slice([tb..tb + 1, node..node + 1, 0..k])
+                    .reshape([1, k]);
                 let kids = tree.children(node);
                 let out = if kids.is_empty() {
                     p.update(recv.clone(), recv.zeros_like())
                 } else {
                     let f = kids.len();
-                    let senders = cur.clone().slice([tb..tb + 1, kids.clone(), 0..k]).reshape([1, f, k]);
+                    let senders = cur
+                        .clone()
+                        .slice([tb..tb + 1, kids.clone(), 0..k])
+                        .reshape([1, f, k]);
                     // Edge into child c sits at position c - 1.
                     let eb = if edges.dims()[0] == 1 { 0 } else { tb };
-                    let ed = edges.clone().slice([eb..eb + 1, kids.start - 1..kids.end - 1, 0..e]).reshape([1, f, e]);
+                    let ed = edges
+                        .clone()
+                        .slice([eb..eb + 1, kids.start - 1..kids.end - 1, 0..e])
+                        .reshape([1, f, e]);
                     p.step(recv, senders, ed, None)
                 };
                 rows.push(out);
@@ -39,11 +54,24 @@ fn reference(p: &Processor, x: &Tensor<3>, tree: &TreeIndex, edges: &Tensor<3>, 
     vals(cur)
 }
 
-fn check(device: &Device, arity: usize, depth: usize, aggregation: Aggregation, layer_norm: bool, steps: usize) {
+fn check(
+    device: &Device,
+    arity: usize,
+    depth: usize,
+    aggregation: Aggregation,
+    layer_norm: bool,
+    steps: usize,
+) {
     let tree = TreeIndex::new(arity, depth).unwrap();
     let (b, k, n) = (3, 6, tree.num_nodes());
     device.seed(7);
-    let cfg = ProcessorConfig { latent: k, edge_dim: 2, aggregation, message_relu: true, layer_norm };
+    let cfg = ProcessorConfig {
+        latent: k,
+        edge_dim: 2,
+        aggregation,
+        message_relu: true,
+        layer_norm,
+    };
     let p = cfg.init(device);
     let x = Tensor::<3>::random([b, n, k], Distribution::Normal(0.0, 1.0), device);
     let edges = Tensor::<3>::random([b, n - 1, 2], Distribution::Uniform(0.0, 1.0), device);
@@ -51,7 +79,10 @@ fn check(device: &Device, arity: usize, depth: usize, aggregation: Aggregation, 
     let want = reference(&p, &x, &tree, &edges, steps);
     assert_eq!(got.len(), want.len());
     for (i, (g, w)) in got.iter().zip(&want).enumerate() {
-        assert!((g - w).abs() < 1e-4, "arity {arity} depth {depth} {aggregation:?}: [{i}] {g} vs {w}");
+        assert!(
+            (g - w).abs() < 1e-4,
+            "arity {arity} depth {depth} {aggregation:?}: [{i}] {g} vs {w}"
+        );
     }
     // The same edges as [b, I, A, e] give the same result.
     let e4 = edges.reshape([b, tree.num_internal(), arity, 2]);
@@ -77,7 +108,11 @@ fn run_tree_matches_node_by_node_reference_on_ndarray() {
 #[test]
 fn shared_edges_broadcast_over_the_batch() {
     let d = Device::flex();
-    let p = ProcessorConfig { latent: 4, ..Default::default() }.init(&d);
+    let p = ProcessorConfig {
+        latent: 4,
+        ..Default::default()
+    }
+    .init(&d);
     let x = Tensor::<3>::random([2, 7, 4], Distribution::Normal(0.0, 1.0), &d);
     let shared = Tensor::<3>::random([1, 6, 2], Distribution::Uniform(0.0, 1.0), &d);
     let a = vals(p.run_tree(x.clone(), 2, 2, shared.clone(), 2));
@@ -90,9 +125,15 @@ fn root_only_sees_depth_within_step_count() {
     // After one step the root depends on its children only: changing a grandchild leaves
     // it unchanged, and after two steps it does not.
     let d = Device::flex();
-    let p = ProcessorConfig { latent: 4, ..Default::default() }.init(&d);
+    let p = ProcessorConfig {
+        latent: 4,
+        ..Default::default()
+    }
+    .init(&d);
     let x = Tensor::<3>::random([1, 7, 4], Distribution::Normal(0.0, 1.0), &d);
-    let bumped = x.clone().slice_assign([0..1, 6..7, 0..4], Tensor::ones([1, 1, 4], &d) * 5.0);
+    let bumped = x
+        .clone()
+        .slice_assign([0..1, 6..7, 0..4], Tensor::ones([1, 1, 4], &d) * 5.0);
     let e = Tensor::<3>::ones([1, 6, 2], &d);
     let root = |x: Tensor<3>, s| vals(p.run_tree(x, 2, 2, e.clone(), s).slice([0..1, 0..1, 0..4]));
     assert_eq!(root(x.clone(), 1), root(bumped.clone(), 1));

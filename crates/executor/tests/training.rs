@@ -2,7 +2,9 @@
 //! predictor's, and the metrics are consistent. Kept to a few seconds.
 
 use burn::tensor::Device;
-use xlvin_executor::{EvalSet, ExecutorModelConfig, PretrainConfig, ProcessorConfig, Progress, pretrain};
+use xlvin_executor::{
+    EvalSet, ExecutorModelConfig, PretrainConfig, ProcessorConfig, Progress, pretrain,
+};
 use xlvin_graph::{GraphKind, RandomDeterministic};
 
 fn small(kind: GraphKind) -> PretrainConfig {
@@ -14,10 +16,17 @@ fn small(kind: GraphKind) -> PretrainConfig {
         batch_size: 16,
         lr: 3e-3,
         max_vi_steps: 40,
-        model: ExecutorModelConfig::new(ProcessorConfig { latent: 16, layer_norm: false, ..Default::default() }),
+        model: ExecutorModelConfig::new(ProcessorConfig {
+            latent: 16,
+            layer_norm: false,
+            ..Default::default()
+        }),
         eval: vec![EvalSet {
             name: "bigger".into(),
-            graphs: GraphKind::Random(RandomDeterministic { num_states: 15, num_actions: 3 }),
+            graphs: GraphKind::Random(RandomDeterministic {
+                num_states: 15,
+                num_actions: 3,
+            }),
             count: 3,
         }],
         ..Default::default()
@@ -26,7 +35,10 @@ fn small(kind: GraphKind) -> PretrainConfig {
 
 #[test]
 fn short_pretraining_beats_the_trivial_predictor() {
-    let cfg = small(GraphKind::Random(RandomDeterministic { num_states: 8, num_actions: 3 }));
+    let cfg = small(GraphKind::Random(RandomDeterministic {
+        num_states: 8,
+        num_actions: 3,
+    }));
     let mut batches = 0;
     let mut total = None;
     let (_, m) = pretrain(&cfg, &Device::flex(), |p| match p {
@@ -40,10 +52,17 @@ fn short_pretraining_beats_the_trivial_predictor() {
     let held_out = &m.eval[0];
     // Trivial MSE is independent of the model: recompute its definition's ordering.
     assert!(held_out.trivial_mse > 0.0);
-    assert!(m.epochs[2].val_loss < m.epochs[0].val_loss, "{:?}", m.epochs);
+    assert!(
+        m.epochs[2].val_loss < m.epochs[0].val_loss,
+        "{:?}",
+        m.epochs
+    );
     assert!(held_out.improvement_over_trivial > 2.0, "{held_out:?}");
     assert_eq!(m.eval.len(), 2);
-    assert_eq!(held_out.per_step.len(), (held_out.exact_steps as f64 * cfg.horizon_factor).ceil() as usize);
+    assert_eq!(
+        held_out.per_step.len(),
+        (held_out.exact_steps as f64 * cfg.horizon_factor).ceil() as usize
+    );
     for s in &held_out.per_step {
         assert!((0.0..=1.0).contains(&s.greedy_agreement) && s.rollout_mse.is_finite());
     }
@@ -53,8 +72,16 @@ fn short_pretraining_beats_the_trivial_predictor() {
 fn cartpole_and_stochastic_graphs_train_without_error() {
     use xlvin_graph::{CartPoleTree, ErdosRenyi};
     for kind in [
-        GraphKind::Cartpole(CartPoleTree { depth: 4, ..Default::default() }),
-        GraphKind::ErdosRenyi(ErdosRenyi { num_states: 6, num_actions: 2, edge_prob: 0.4, ..Default::default() }),
+        GraphKind::Cartpole(CartPoleTree {
+            depth: 4,
+            ..Default::default()
+        }),
+        GraphKind::ErdosRenyi(ErdosRenyi {
+            num_states: 6,
+            num_actions: 2,
+            edge_prob: 0.4,
+            ..Default::default()
+        }),
     ] {
         let mut cfg = small(kind);
         cfg.epochs = 1;
@@ -67,13 +94,20 @@ fn cartpole_and_stochastic_graphs_train_without_error() {
 #[test]
 fn config_files_in_the_repository_parse() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs");
-    for name in ["executor-random.toml", "executor-cartpole.toml", "executor-erdos-renyi.toml"] {
-        let cfg = PretrainConfig::from_toml_file(&root.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+    for name in [
+        "executor-random.toml",
+        "executor-cartpole.toml",
+        "executor-erdos-renyi.toml",
+    ] {
+        let cfg = PretrainConfig::from_toml_file(&root.join(name))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(cfg.train_graphs > 0 && !cfg.eval.is_empty(), "{name}");
     }
     let bad = std::env::temp_dir().join(format!("xlvin-exec-bad-{}.toml", std::process::id()));
     std::fs::write(&bad, "epocs = 3\n").unwrap();
-    let err = PretrainConfig::from_toml_file(&bad).unwrap_err().to_string();
+    let err = PretrainConfig::from_toml_file(&bad)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("epocs"), "{err}");
     std::fs::remove_file(&bad).ok();
 }
