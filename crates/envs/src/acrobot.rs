@@ -252,11 +252,7 @@ impl Env for Acrobot {
     }
 
     fn reset(&mut self, seed: Option<u64>) -> Result<&[f32], EnvError> {
-        let rng = match (seed, &mut self.rng) {
-            (Some(s), slot) => slot.insert(NumpyRng::from_seed(s)),
-            (None, Some(rng)) => rng,
-            (None, slot @ None) => slot.insert(NumpyRng::from_entropy()),
-        };
+        let rng = NumpyRng::for_reset(&mut self.rng, seed);
         for s in &mut self.state {
             // `.astype(np.float32)`; the state becomes float64 after the first step.
             *s = f64::from(rng.uniform(RESET_LOW, RESET_HIGH) as f32);

@@ -132,11 +132,7 @@ impl Env for MountainCar {
     }
 
     fn reset(&mut self, seed: Option<u64>) -> Result<&[f32], EnvError> {
-        let rng = match (seed, &mut self.rng) {
-            (Some(s), slot) => slot.insert(NumpyRng::from_seed(s)),
-            (None, Some(rng)) => rng,
-            (None, slot @ None) => slot.insert(NumpyRng::from_entropy()),
-        };
+        let rng = NumpyRng::for_reset(&mut self.rng, seed);
         self.state = [rng.uniform(RESET_LOW, RESET_HIGH), 0.0];
         self.status = EpisodeStatus::Running;
         self.write_obs();

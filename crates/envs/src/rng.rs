@@ -144,6 +144,17 @@ impl NumpyRng {
         rng
     }
 
+    /// The generator an environment's `reset(seed)` draws from, kept in `slot`: `Some(seed)`
+    /// reseeds it (Gymnasium's `reset(seed=...)`), `None` continues its stream, and a first
+    /// `reset()` without a seed seeds it from the operating system's entropy.
+    pub fn for_reset(slot: &mut Option<NumpyRng>, seed: Option<u64>) -> &mut NumpyRng {
+        match (seed, slot) {
+            (Some(s), slot) => slot.insert(NumpyRng::from_seed(s)),
+            (None, Some(rng)) => rng,
+            (None, slot @ None) => slot.insert(NumpyRng::from_entropy()),
+        }
+    }
+
     /// A generator seeded from the operating system's entropy (Gymnasium's behaviour for a
     /// first `reset()` without a seed).
     pub fn from_entropy() -> Self {
