@@ -7,9 +7,13 @@
 use clap::{Parser, Subcommand};
 
 mod env_throughput;
+mod eval_executor;
 mod lunar;
 mod mazes;
+mod pretrain;
 mod replay;
+mod reproduce;
+mod train;
 mod util;
 
 /// Project commands of xlvin-rs.
@@ -22,6 +26,14 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Train an agent (default: XLVIN-R on CartPole-v0 from 10 trajectories), evaluate, report.
+    Train(train::Args),
+    /// Reproduce a table of the paper (classic-control) and write docs/results.md.
+    Reproduce(reproduce::Args),
+    /// Pretrain the GNN executor to run value iteration on synthetic MDPs.
+    PretrainExecutor(pretrain::Args),
+    /// Evaluate a pretrained executor on MDPs from a JSON file against exact value iteration.
+    EvalExecutor(eval_executor::Args),
     /// Replay Gymnasium reference trajectories and report the largest deviations.
     ReplayReference(replay::Args),
     /// Measure environment steps per second with random actions.
@@ -35,6 +47,10 @@ enum Command {
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Train(args) => train::run(args),
+        Command::PretrainExecutor(args) => pretrain::run(args),
+        Command::Reproduce(args) => reproduce::run(args),
+        Command::EvalExecutor(args) => eval_executor::run(args),
         Command::ReplayReference(args) => replay::run(args),
         Command::EnvThroughput(args) => env_throughput::run(args),
         Command::LunarHeuristic(args) => lunar::run(args),

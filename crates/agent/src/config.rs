@@ -192,14 +192,14 @@ impl XlvinConfig {
         } else {
             (None, None, latent)
         };
-        let actor = seeded(
-            LinearConfig::new(head_in, actions).init(device),
-            derive_seed(self.seed, 14),
-        );
-        let critic = seeded(
-            LinearConfig::new(head_in, 1).init(device),
-            derive_seed(self.seed, 15),
-        );
+        // Heads as CleanRL's: orthogonal weights, zero biases, gain 0.01 on the actor (the
+        // initial policy is near uniform, so PPO starts from exploration) and 1 on the critic.
+        let mut head_rng =
+            <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(derive_seed(self.seed, 14));
+        let actor =
+            xlvin_ppo::init::orthogonal_linear(head_in, actions, 0.01, 0.0, &mut head_rng, device);
+        let critic =
+            xlvin_ppo::init::orthogonal_linear(head_in, 1, 1.0, 0.0, &mut head_rng, device);
         Ok(XlvinPolicy::from_parts(
             model, adapter, processor, actor, critic, self,
         ))

@@ -24,6 +24,8 @@
 //!   the greedy action with exact VI per step.
 //! - [`io`]: burnpack save/load of the whole model and of the processor alone with its
 //!   `config.json`; [`load_processor`] is what the agent uses.
+//! - [`run`]: [`pretrain_to_dir`], a whole pretraining run written to a directory
+//!   (config, per-epoch losses, metrics, loss plot, weights).
 //!
 //! Every model runs on any burn device: Flex and NdArray on the CPU, wgpu on GPUs.
 #![deny(missing_docs)]
@@ -33,6 +35,7 @@ pub mod model;
 pub mod plot;
 pub mod pretrain;
 pub mod processor;
+pub mod run;
 
 pub use io::{load_model, load_processor, save_model, save_processor};
 pub use model::{BatchTensors, ExecutorModel, ExecutorModelConfig, GraphBatch};
@@ -40,6 +43,7 @@ pub use pretrain::{
     EvalReport, EvalSet, PretrainConfig, PretrainMetrics, Progress, ViDataset, evaluate, pretrain,
 };
 pub use processor::{Aggregation, Processor, ProcessorConfig};
+pub use run::pretrain_to_dir;
 
 /// Errors of this crate.
 #[derive(Debug, thiserror::Error)]

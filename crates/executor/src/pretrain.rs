@@ -49,8 +49,11 @@ pub struct PretrainConfig {
     pub epochs: usize,
     /// (graph, VI step) samples per minibatch.
     pub batch_size: usize,
-    /// Adam learning rate.
+    /// Adam learning rate (at the start).
     pub lr: f64,
+    /// Learning rate at the end of training, reached by cosine decay over all minibatches
+    /// (`None`: constant `lr`).
+    pub lr_final: Option<f64>,
     /// Seed of graph generation, initialisation order and shuffling.
     pub seed: u64,
     /// The model.
@@ -72,14 +75,15 @@ impl Default for PretrainConfig {
         };
         Self {
             graphs: random(20),
-            train_graphs: 200,
+            train_graphs: 150,
             val_graphs: 50,
             gamma: 0.9,
             vi_tol: 1e-4,
             max_vi_steps: 500,
-            epochs: 10,
+            epochs: 8,
             batch_size: 32,
-            lr: 1e-3,
+            lr: 3e-3,
+            lr_final: Some(1e-5),
             seed: 0,
             model: ExecutorModelConfig::default(),
             eval: vec![
@@ -100,6 +104,18 @@ impl Default for PretrainConfig {
 }
 
 impl PretrainConfig {
+    /// The learning rate of minibatch `step` of `total`: cosine decay from `lr` to
+    /// `lr_final` (constant without `lr_final`).
+    pub fn lr_at(&self, step: usize, total: usize) -> f64 {
+        match self.lr_final {
+            None => self.lr,
+            Some(end) => {
+                let frac = step as f64 / total.saturating_sub(1).max(1) as f64;
+                end + 0.5 * (self.lr - end) * (1.0 + (std::f64::consts::PI * frac.min(1.0)).cos())
+            }
+        }
+    }
+
     /// VI settings of this config.
     pub fn vi(&self) -> ViConfig {
         ViConfig {
@@ -135,6 +151,9 @@ impl PretrainConfig {
         let positive = |x: f64| x > 0.0 && x.is_finite();
         if !positive(self.lr) || !positive(self.vi_tol) {
             return bad("lr and vi_tol must be positive");
+        }
+        if self.lr_final.is_some_and(|f| !positive(f)) {
+            return bad("lr_final must be positive");
         }
         if self.horizon_factor.is_nan() || self.horizon_factor < 1.0 {
             return bad("horizon_factor must be >= 1");
@@ -337,6 +356,8 @@ pub fn pretrain(
         total_batches: per_epoch * cfg.epochs,
     });
     let start = Instant::now();
+    let total_batches = per_epoch * cfg.epochs;
+    let mut step = 0usize;
     let mut epochs = Vec::with_capacity(cfg.epochs);
     for epoch in 1..=cfg.epochs {
         samples.shuffle(&mut rng);
@@ -354,7 +375,8 @@ pub fn pretrain(
             }
             total += value;
             let grads = GradientsParams::from_grads(loss.backward(), &model);
-            model = optim.step(cfg.lr, model, grads);
+            model = optim.step(cfg.lr_at(step, total_batches), model, grads);
+            step += 1;
             progress(Progress::Batch { loss: value });
         }
         let val_loss = teacher_forced_mse(&model.valid(), &val)?;
@@ -564,6 +586,23 @@ mod tests {
         }
         let tr = &d.traces[0];
         assert!((f64::from(target[5]) - (tr.iterate(4)[1] - tr.iterate(3)[1])).abs() < 1e-6);
+    }
+
+    #[test]
+    fn cosine_schedule_runs_from_lr_to_lr_final() {
+        let cfg = PretrainConfig {
+            lr: 1e-2,
+            lr_final: Some(1e-4),
+            ..Default::default()
+        };
+        assert!((cfg.lr_at(0, 11) - 1e-2).abs() < 1e-12);
+        assert!((cfg.lr_at(5, 11) - 0.5 * (1e-2 + 1e-4)).abs() < 1e-12);
+        assert!((cfg.lr_at(10, 11) - 1e-4).abs() < 1e-12);
+        let constant = PretrainConfig {
+            lr_final: None,
+            ..Default::default()
+        };
+        assert_eq!(constant.lr_at(7, 11), constant.lr);
     }
 
     #[test]

@@ -123,10 +123,14 @@ fn shared_edges_broadcast_over_the_batch() {
 #[test]
 fn root_only_sees_depth_within_step_count() {
     // After one step the root depends on its children only: changing a grandchild leaves
-    // it unchanged, and after two steps it does not.
+    // it unchanged, and after two steps it does not. (Sum aggregation of linear messages,
+    // so that the change cannot hide behind a max or a ReLU.)
     let d = Device::flex();
+    burn::tensor::Device::seed(&d, 7);
     let p = ProcessorConfig {
         latent: 4,
+        aggregation: xlvin_executor::Aggregation::Sum,
+        message_relu: false,
         ..Default::default()
     }
     .init(&d);

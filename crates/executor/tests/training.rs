@@ -12,9 +12,10 @@ fn small(kind: GraphKind) -> PretrainConfig {
         graphs: kind,
         train_graphs: 24,
         val_graphs: 6,
-        epochs: 3,
+        epochs: 6,
         batch_size: 16,
         lr: 3e-3,
+        lr_final: None,
         max_vi_steps: 40,
         model: ExecutorModelConfig::new(ProcessorConfig {
             latent: 16,
@@ -48,12 +49,12 @@ fn short_pretraining_beats_the_trivial_predictor() {
     })
     .unwrap();
     assert_eq!(Some(batches), total);
-    assert_eq!(m.epochs.len(), 3);
+    assert_eq!(m.epochs.len(), 6);
     let held_out = &m.eval[0];
     // Trivial MSE is independent of the model: recompute its definition's ordering.
     assert!(held_out.trivial_mse > 0.0);
     assert!(
-        m.epochs[2].val_loss < m.epochs[0].val_loss,
+        m.epochs[5].val_loss < m.epochs[0].val_loss,
         "{:?}",
         m.epochs
     );

@@ -176,6 +176,14 @@ pub struct PpoConfig {
     /// Stop an update's epochs early once the epoch's mean approximate KL exceeds this.
     #[serde(default)]
     pub target_kl: Option<f32>,
+    /// Before every update after the first on the same rollout, recompute `pi_old`, `V_old`
+    /// and the advantages with the current networks, so that each of the low-data regime's
+    /// `ppo_updates` is a full PPO iteration on the stored episodes (a trust-region step
+    /// from the current policy) instead of drifting ever further from the collecting
+    /// policy, where the clipped objective has no gradient left. No effect with one update
+    /// per rollout. Default false (plain PPO).
+    #[serde(default)]
+    pub refresh_before_update: bool,
 }
 
 impl Default for PpoConfig {
@@ -197,6 +205,7 @@ impl Default for PpoConfig {
             value_coef: d_vf(),
             max_grad_norm: d_mgn(),
             target_kl: None,
+            refresh_before_update: false,
         }
     }
 }

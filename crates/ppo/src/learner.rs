@@ -12,7 +12,6 @@
 use std::path::Path;
 use std::time::Instant;
 
-use burn::module::Module;
 use burn::tensor::activation::log_softmax;
 use burn::tensor::{Device, Tensor, TensorData, Transaction};
 use rand::rngs::StdRng;
@@ -246,34 +245,22 @@ impl<M: ActorCritic> Learner<M> {
             .count();
 
         // 2. Bootstrap values of truncated episodes and rollout cuts, then advantages.
-        self.bootstrap_values(&policy)?;
-        let inputs = AdvantageInputs {
-            rewards: &self.buffer.rewards[..self.buffer.used_slots()],
-            values: &self.buffer.values[..self.buffer.used_slots()],
-            next_values: &self.buffer.next_values[..self.buffer.used_slots()],
-            terminated: &self.buffer.terminated[..self.buffer.used_slots()],
-            ends: &self.buffer.ends[..self.buffer.used_slots()],
-            valid: Some(&self.buffer.valid[..self.buffer.used_slots()]),
-            lanes: self.buffer.lanes,
-        };
-        let n = self.buffer.used_slots();
-        compute_advantages(
-            self.config.advantage,
-            self.config.gamma,
-            self.config.gae_lambda,
-            &inputs,
-            &mut self.buffer.advantages[..n],
-            &mut self.buffer.returns[..n],
-        )?;
-        self.host.fill_from(&self.buffer);
+        self.estimate_advantages(&policy)?;
         let ev = explained_variance(&self.host.values, &self.host.returns);
         let collect_s = t0.elapsed().as_secs_f64();
 
         // 3. Updates on this rollout's data.
         let t1 = Instant::now();
-        let batch = self.host.upload(&self.device.clone().without_autodiff());
+        let inner = self.device.clone().without_autodiff();
+        let mut batch = self.host.upload(&inner);
         let mut updates = Vec::with_capacity(self.config.regime.updates_per_iteration());
-        for _ in 0..self.config.regime.updates_per_iteration() {
+        for u in 0..self.config.regime.updates_per_iteration() {
+            if u > 0 && self.config.refresh_before_update {
+                let current = self.model.valid();
+                self.refresh_old_policy(&current)?;
+                self.estimate_advantages(&current)?;
+                batch = self.host.upload(&inner);
+            }
             let lr = self.config.learning_rate_at(self.progress.updates);
             let model = self.model.clone();
             let (model, mut stats) =
@@ -304,6 +291,55 @@ impl<M: ActorCritic> Learner<M> {
         })
     }
 
+    /// Bootstraps the values of truncated episodes and rollout cuts, estimates advantages
+    /// and returns, and copies the rollout into the host batch.
+    fn estimate_advantages(&mut self, policy: &M) -> Result<(), PpoError> {
+        self.bootstrap_values(policy)?;
+        let n = self.buffer.used_slots();
+        let inputs = AdvantageInputs {
+            rewards: &self.buffer.rewards[..n],
+            values: &self.buffer.values[..n],
+            next_values: &self.buffer.next_values[..n],
+            terminated: &self.buffer.terminated[..n],
+            ends: &self.buffer.ends[..n],
+            valid: Some(&self.buffer.valid[..n]),
+            lanes: self.buffer.lanes,
+        };
+        compute_advantages(
+            self.config.advantage,
+            self.config.gamma,
+            self.config.gae_lambda,
+            &inputs,
+            &mut self.buffer.advantages[..n],
+            &mut self.buffer.returns[..n],
+        )?;
+        self.host.fill_from(&self.buffer);
+        Ok(())
+    }
+
+    /// Recomputes `log pi_old(a_t | s_t)` and `V_old(s_t)` of every stored transition with
+    /// `policy` (see [`PpoConfig::refresh_before_update`]).
+    fn refresh_old_policy(&mut self, policy: &M) -> Result<(), PpoError> {
+        const CHUNK: usize = 4096;
+        let d = self.buffer.obs_dim;
+        let n = self.buffer.used_slots();
+        let rows: Vec<usize> = (0..n).filter(|&i| self.buffer.valid[i]).collect();
+        let a_n = self.pool.num_actions();
+        for chunk in rows.chunks(CHUNK) {
+            self.scratch_obs.clear();
+            for &i in chunk {
+                self.scratch_obs
+                    .extend_from_slice(&self.buffer.obs[i * d..(i + 1) * d]);
+            }
+            let (log_probs, values) = self.act(policy, chunk.len())?;
+            for (j, &i) in chunk.iter().enumerate() {
+                self.buffer.log_probs[i] = log_probs[j * a_n + self.buffer.actions[i]];
+                self.buffer.values[i] = values[j];
+            }
+        }
+        Ok(())
+    }
+
     /// Log-probabilities `[lanes * actions]` and values `[lanes]` of the current observations.
     fn act(&mut self, policy: &M, rows: usize) -> Result<(Vec<f32>, Vec<f32>), PpoError> {
         let d = self.pool.obs_dim();
@@ -320,7 +356,7 @@ impl<M: ActorCritic> Learner<M> {
             .try_execute()
             .map_err(|e| PpoError::Readback(format!("{e:?}")))?;
         let read = |d: &TensorData| {
-            d.to_vec::<f32>()
+            d.try_to_vec::<f32>()
                 .map_err(|e| PpoError::Readback(format!("{e:?}")))
         };
         Ok((read(&data[0])?, read(&data[1])?))

@@ -33,6 +33,9 @@ pub struct LossSettings {
     pub normalize_advantages: bool,
 }
 
+/// Bound on `|log pi - log pi_old|` before it is exponentiated (see [`ppo_loss`]).
+pub const LOG_RATIO_LIMIT: f64 = 20.0;
+
 /// The parts of the PPO loss for one minibatch.
 ///
 /// `total` carries the autodiff graph; the other fields are detached copies on the inner
@@ -80,7 +83,11 @@ pub fn ppo_loss(
         .neg()
         .mean(); // [1]
 
-    let log_ratio = new_log_probs - old_log_probs; // [b]
+    // The log-ratio is clamped to +-LOG_RATIO_LIMIT before `exp`: a nearly deterministic
+    // policy can put -60 or less on an old action, and `exp` of that difference overflows
+    // f32 to inf, turning the surrogate into inf - inf = NaN. Inside the limit nothing
+    // changes (a ratio of e^20 is clipped by the surrogate anyway).
+    let log_ratio = (new_log_probs - old_log_probs).clamp(-LOG_RATIO_LIMIT, LOG_RATIO_LIMIT); // [b]
     let ratio = log_ratio.clone().exp(); // [b]
 
     let mut adv = advantages; // [b]

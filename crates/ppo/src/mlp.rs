@@ -131,7 +131,7 @@ mod tests {
         let out = net.forward(obs);
         assert_eq!(out.logits.dims(), [2, 3]);
         assert_eq!(out.value.dims(), [2]);
-        let logits = out.logits.into_data().to_vec::<f32>().unwrap();
+        let logits = out.logits.into_data().try_to_vec::<f32>().unwrap();
         // Output gain 0.01 keeps logits tiny, so the policy starts close to uniform.
         assert!(logits.iter().all(|l| l.abs() < 0.05), "{logits:?}");
     }
@@ -149,9 +149,14 @@ mod tests {
             .forward(obs.clone())
             .value
             .into_data()
-            .to_vec::<f32>()
+            .try_to_vec::<f32>()
             .unwrap();
-        let b = relu.forward(obs).value.into_data().to_vec::<f32>().unwrap();
+        let b = relu
+            .forward(obs)
+            .value
+            .into_data()
+            .try_to_vec::<f32>()
+            .unwrap();
         assert_ne!(a, b);
     }
 }

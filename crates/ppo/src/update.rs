@@ -113,7 +113,7 @@ impl PpoUpdater {
             let mut epoch_kl: Option<Tensor<1>> = None;
             for j in 0..k {
                 let (start, end) = (j * n / k, (j + 1) * n / k);
-                let idx = perm.clone().slice([start..end]); // [mb]
+                let idx = perm.clone().slice(start..end); // [mb]
                 let obs = batch.obs.clone().select(0, idx.clone()); // [mb, obs_dim]
                 let actions = batch.actions.clone().select(0, idx.clone()); // [mb]
                 let out = model.forward(obs.clone());

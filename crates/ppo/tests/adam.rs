@@ -26,7 +26,7 @@ fn params(l: &Linear) -> Vec<f64> {
         .weight
         .val()
         .into_data()
-        .to_vec::<f32>()
+        .try_to_vec::<f32>()
         .unwrap()
         .iter()
         .map(|&x| x as f64)
@@ -37,7 +37,7 @@ fn params(l: &Linear) -> Vec<f64> {
             .unwrap()
             .val()
             .into_data()
-            .to_vec::<f32>()
+            .try_to_vec::<f32>()
             .unwrap()[0] as f64,
     );
     p
@@ -99,7 +99,7 @@ fn adam_with_global_norm_clipping_matches_torch_semantics() {
         model = next;
         let g = grad_by_hand(&p, *x);
         let want_norm = g.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let got_norm = norm.unwrap().into_data().to_vec::<f32>().unwrap()[0] as f64;
+        let got_norm = norm.unwrap().into_data().try_to_vec::<f32>().unwrap()[0] as f64;
         assert!(
             (got_norm - want_norm).abs() < 1e-4 * want_norm.max(1.0),
             "step {k}: norm {got_norm} vs {want_norm}"

@@ -23,7 +23,12 @@ fn corridors(n: usize, length: usize, limit: usize) -> Vec<Box<dyn Env + Send>> 
 fn values_of(policy: &MlpActorCritic, obs: &[f32], device: &Device) -> Vec<f32> {
     let n = obs.len() / 2;
     let x = Tensor::<2>::from_data(TensorData::new(obs.to_vec(), [n, 2]), device);
-    policy.forward(x).value.into_data().to_vec::<f32>().unwrap()
+    policy
+        .forward(x)
+        .value
+        .into_data()
+        .try_to_vec::<f32>()
+        .unwrap()
 }
 
 #[test]
@@ -170,13 +175,13 @@ fn resuming_an_episode_regime_run_reproduces_the_uninterrupted_run() {
         .weight
         .val()
         .into_data()
-        .to_vec::<f32>()
+        .try_to_vec::<f32>()
         .unwrap();
     let wb = resumed.model().actor[0]
         .weight
         .val()
         .into_data()
-        .to_vec::<f32>()
+        .try_to_vec::<f32>()
         .unwrap();
     assert_eq!(wa, wb);
 }

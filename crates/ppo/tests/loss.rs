@@ -26,11 +26,11 @@ fn settings(clip_value_loss: bool, normalize_advantages: bool) -> LossSettings {
 }
 
 fn scalar(t: Tensor<1>) -> f64 {
-    t.into_data().to_vec::<f32>().unwrap()[0] as f64
+    t.into_data().try_to_vec::<f32>().unwrap()[0] as f64
 }
 
 fn vec2(t: Tensor<2>) -> Vec<f32> {
-    t.into_data().to_vec::<f32>().unwrap()
+    t.into_data().try_to_vec::<f32>().unwrap()
 }
 
 struct Leaves {
@@ -87,7 +87,7 @@ fn gradient_flows_only_through_the_unclipped_branches() {
         .grad(&grads)
         .unwrap()
         .into_data()
-        .to_vec::<f32>()
+        .try_to_vec::<f32>()
         .unwrap();
     let d_ent = 0.102_995_f32 * 0.01;
     let want = [0.0, 0.0, -0.46875 + d_ent, 0.46875 - d_ent];
@@ -117,7 +117,7 @@ fn unclipped_value_loss_and_normalised_advantages() {
         .grad(&grads)
         .unwrap()
         .into_data()
-        .to_vec::<f32>()
+        .try_to_vec::<f32>()
         .unwrap();
     // d/dv of 0.5 * 0.5 * mean((v - R)^2) = 0.5 * (v - R) / 2 per sample.
     assert!(

@@ -69,7 +69,7 @@ fn update_on(device: &Device, host: &HostBatch) -> (Vec<Vec<f32>>, UpdateStats, 
         .forward(probe)
         .logits
         .into_data()
-        .to_vec::<f32>()
+        .try_to_vec::<f32>()
         .unwrap();
     (common::parameters(&model), stats, logits)
 }

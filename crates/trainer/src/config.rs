@@ -22,12 +22,19 @@ use crate::error::TrainerError;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum AgentKind {
-    /// PPO with separate MLP actor and critic (the baseline).
+    /// PPO with separate MLP actor and critic (CleanRL's baseline).
     Ppo,
+    /// PPO with XLVIN's encoder and TransE loss but no planner: the paper's comparison,
+    /// differing from XLVIN in the planner alone.
+    PpoLatent,
+    /// XLVIN with an executor pretrained on random deterministic graphs.
+    XlvinR,
+    /// XLVIN with an executor pretrained on CartPole-style binary trees.
+    XlvinCp,
 }
 
-/// The agent trained when none is named (becomes XLVIN-R once `xlvin-agent` exists).
-pub const DEFAULT_AGENT: AgentKind = AgentKind::Ppo;
+/// The agent trained when none is named: XLVIN-R, the paper's main agent.
+pub const DEFAULT_AGENT: AgentKind = AgentKind::XlvinR;
 /// The environment trained on when none is named.
 pub const DEFAULT_ENV: &str = "CartPole-v0";
 
@@ -36,12 +43,20 @@ impl AgentKind {
     pub fn as_str(self) -> &'static str {
         match self {
             AgentKind::Ppo => "ppo",
+            AgentKind::PpoLatent => "ppo-latent",
+            AgentKind::XlvinR => "xlvin-r",
+            AgentKind::XlvinCp => "xlvin-cp",
         }
     }
 
     /// Every agent, for help messages.
     pub fn all() -> &'static [AgentKind] {
-        &[AgentKind::Ppo]
+        &[
+            AgentKind::Ppo,
+            AgentKind::PpoLatent,
+            AgentKind::XlvinR,
+            AgentKind::XlvinCp,
+        ]
     }
 }
 
@@ -373,6 +388,6 @@ mod tests {
             env: "CartPole-v1".into(),
             ..ExperimentConfig::default()
         };
-        assert_eq!(cfg.run_name(), "ppo-cartpole-v1");
+        assert_eq!(cfg.run_name(), "xlvin-r-cartpole-v1");
     }
 }

@@ -151,6 +151,27 @@ pub fn markdown_table(s: &ExperimentSummary) -> String {
     out
 }
 
+/// With `--resume`, a seed whose run finished under the same config is not trained again:
+/// its `summary.json` is reused.
+fn finished_run(
+    cfg: &ExperimentConfig,
+    dir: &std::path::Path,
+    opts: &RunOptions,
+) -> Option<SeedSummary> {
+    if !opts.resume {
+        return None;
+    }
+    let summary: SeedSummary =
+        serde_json::from_str(&fs::read_to_string(dir.join("summary.json")).ok()?).ok()?;
+    let old: Value =
+        serde_json::from_str(&fs::read_to_string(dir.join("config.json")).ok()?).ok()?;
+    let now = serde_json::to_value(cfg).ok()?;
+    let same = ["agent", "env", "model", "ppo", "eval"]
+        .iter()
+        .all(|k| old["config"][*k] == now[*k]);
+    (summary.finished && same && dir.join("eval.json").exists()).then_some(summary)
+}
+
 /// Runs every seed of `cfg` (on `cfg.backend`) and writes the aggregate.
 pub fn run_experiment(
     cfg: &ExperimentConfig,
@@ -163,8 +184,11 @@ pub fn run_experiment(
     let mut sampled = Vec::new();
     for &seed in &cfg.seeds {
         let dir = seed_dir(cfg, &opts.out_dir, seed);
-        let summary = train_agent(cfg, seed, &dir, &device, opts)
-            .with_context(|| format!("seed {seed} in {}", dir.display()))?;
+        let summary = match finished_run(cfg, &dir, opts) {
+            Some(done) => done,
+            None => train_agent(cfg, seed, &dir, &device, opts)
+                .with_context(|| format!("seed {seed} in {}", dir.display()))?,
+        };
         if summary.finished {
             let eval: Value = serde_json::from_str(&fs::read_to_string(dir.join("eval.json"))?)?;
             let returns = |key: &str| -> Vec<f64> {

@@ -169,7 +169,7 @@ fn a_run_writes_its_directory_and_resumes_after_interruption() {
 fn the_step_regime_runs_and_overwrite_starts_over() {
     let out = tmp("steps");
     let cfg = ExperimentConfig::from_toml_str(
-        "env = \"CartPole-v1\"\n[model]\nhidden = [8]\n[ppo.regime]\nkind = \"steps\"\nnum_envs = 2\nnum_steps = 32\ntotal_steps = 128\n[eval]\nepisodes = 4\nsampled = false\n",
+        "agent = \"ppo\"\nenv = \"CartPole-v1\"\n[model]\nhidden = [8]\n[ppo.regime]\nkind = \"steps\"\nnum_envs = 2\nnum_steps = 32\ntotal_steps = 128\n[eval]\nepisodes = 4\nsampled = false\n",
         &[],
     )
     .unwrap();
@@ -201,4 +201,97 @@ fn a_bad_environment_or_model_table_is_a_clear_error() {
     let err = format!("{:#}", run_experiment(&cfg, &opts(&out)).unwrap_err());
     assert!(err.contains("width"), "{err}");
     let _ = std::fs::remove_dir_all(&out);
+}
+
+/// A processor saved the way `pretrain-executor` saves one (untrained: the agent's wiring,
+/// not the executor's quality, is under test).
+fn saved_processor(dir: &Path) {
+    let device = burn::tensor::Device::flex();
+    let cfg = xlvin_executor::ExecutorModelConfig::new(xlvin_executor::ProcessorConfig {
+        latent: 8,
+        ..Default::default()
+    });
+    let model = cfg.init(&device);
+    xlvin_executor::save_model(dir, &model, &cfg).unwrap();
+}
+
+#[test]
+fn xlvin_r_and_its_baseline_train_from_a_saved_executor_and_resume() {
+    let out = tmp("xlvin");
+    let exec = out.join("executor");
+    saved_processor(&exec);
+    let tiny = format!(
+        "agent = \"xlvin-r\"\nenv = \"CartPole-v0\"\nseeds = [3]\n[model]\nhidden = 8\nlatent = 8\ndepth = 2\nexecutor_dir = {:?}\n[ppo]\nnum_minibatches = 2\nupdate_epochs = 1\nrefresh_before_update = true\n[ppo.regime]\nkind = \"episodes\"\nnum_envs = 2\nrollouts = 2\nepisodes_per_rollout = 2\nppo_updates = 2\n[eval]\nepisodes = 4\nlanes = 2\n[run]\ncheckpoint_every = 1\n",
+        exec.display().to_string()
+    );
+    let cfg = ExperimentConfig::from_toml_str(&tiny, &[]).unwrap();
+    // Interrupted after one of two rollouts, then resumed: same result as in one go.
+    let part = run_experiment(
+        &cfg,
+        &RunOptions {
+            stop_after: Some(1),
+            ..opts(&out)
+        },
+    )
+    .unwrap();
+    assert!(!part.runs[0].finished);
+    let resumed = run_experiment(
+        &cfg,
+        &RunOptions {
+            resume: true,
+            ..opts(&out)
+        },
+    )
+    .unwrap();
+    assert!(resumed.runs[0].finished);
+    assert_eq!(resumed.runs[0].updates, 4);
+    let model: Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("xlvin-r-cartpole-v0/seed-3/model.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(model["module"], "xlvin_agent::XlvinPolicy");
+    let metrics = lines(&out.join("xlvin-r-cartpole-v0/seed-3/metrics.jsonl"));
+    assert_eq!(metrics.len(), 4);
+    assert!(
+        metrics.iter().all(|m| m["aux_loss"].as_f64().is_some()),
+        "TransE is the auxiliary loss"
+    );
+    let straight = run_experiment(
+        &cfg,
+        &RunOptions {
+            overwrite: true,
+            ..opts(&out)
+        },
+    )
+    .unwrap();
+    assert_eq!(
+        straight.eval_mean, resumed.eval_mean,
+        "resuming changes nothing"
+    );
+    // The same-encoder baseline needs no executor.
+    let base = ExperimentConfig::from_toml_str(
+        &tiny.replace("agent = \"xlvin-r\"", "agent = \"ppo-latent\""),
+        &[],
+    )
+    .unwrap();
+    let b = run_experiment(&base, &opts(&out)).unwrap();
+    assert!(b.runs[0].finished);
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+#[test]
+fn a_missing_executor_directory_is_a_clear_error() {
+    let out = tmp("noexec");
+    std::fs::create_dir_all(out.join("empty")).unwrap();
+    let cfg = ExperimentConfig::from_toml_str(
+        &format!(
+            "agent = \"xlvin-r\"\n[model]\nexecutor_dir = {:?}\n",
+            out.join("empty").display().to_string()
+        ),
+        &[],
+    )
+    .unwrap();
+    let err = format!("{:#}", run_experiment(&cfg, &opts(&out)).unwrap_err());
+    assert!(err.contains("holds no pretrained processor"), "{err}");
+    std::fs::remove_dir_all(&out).unwrap();
 }

@@ -132,7 +132,11 @@ fn pretraining_lowers_the_transe_loss_and_counts_transitions() {
         .with_progress(false);
     let mut env = Ring::new();
     let data = collect_random_transitions(&mut env, 8, None, config.seed).unwrap();
-    let (obs, actions, next) = data.batch(&(0..data.len()).collect::<Vec<_>>(), &device);
+    // Evaluate in a scrambled order: in collection order the rolled negative of sample i is
+    // sample i + 1, whose state *is* s'_i, and the hinge could never be satisfied.
+    // 7 is coprime to the 120 transitions, so this visits each one once.
+    let order: Vec<usize> = (0..data.len()).map(|i| (7 * i) % data.len()).collect();
+    let (obs, actions, next) = data.batch(&order, &device);
     let before: f32 = model
         .transe_loss(
             obs.clone(),

@@ -10,11 +10,9 @@
 use crate::util::print_json_line;
 use anyhow::{Context, Result, bail};
 use burn::tensor::Device;
-use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
-use std::io::Write;
 use std::path::{Path, PathBuf};
-use xlvin_executor::pretrain::{EvalReport, PretrainConfig, Progress, ViDataset};
+use xlvin_executor::pretrain::{EvalReport, PretrainConfig, ViDataset};
 use xlvin_graph::{GraphFile, GraphKind};
 
 /// Which synthetic graphs to train on.
@@ -97,6 +95,9 @@ pub struct Args {
     /// Adam learning rate.
     #[arg(long)]
     pub lr: Option<f64>,
+    /// Final learning rate of a cosine decay over all minibatches.
+    #[arg(long)]
+    pub lr_final: Option<f64>,
     /// Cap on VI steps per graph.
     #[arg(long)]
     pub max_vi_steps: Option<usize>,
@@ -118,6 +119,9 @@ pub struct Args {
     /// Also write the held-out graphs to this JSON graph file (for `eval-executor`).
     #[arg(long)]
     pub dump: Option<PathBuf>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
     /// Print a one-line JSON summary as the last stdout line.
     #[arg(long)]
     pub json: bool,
@@ -173,6 +177,9 @@ fn build_config(args: &Args) -> Result<PretrainConfig> {
     cfg.epochs = args.epochs.unwrap_or(cfg.epochs);
     cfg.batch_size = args.batch_size.unwrap_or(cfg.batch_size);
     cfg.lr = args.lr.unwrap_or(cfg.lr);
+    if args.lr_final.is_some() {
+        cfg.lr_final = args.lr_final;
+    }
     cfg.max_vi_steps = args.max_vi_steps.unwrap_or(cfg.max_vi_steps);
     cfg.seed = args.seed.unwrap_or(cfg.seed);
     if let Some(k) = args.latent {
@@ -186,11 +193,10 @@ fn build_config(args: &Args) -> Result<PretrainConfig> {
 }
 
 #[derive(Serialize)]
-struct RunConfig<'a> {
+struct RunConfig {
     command: &'static str,
     graphs: Graphs,
     backend: Backend,
-    pretrain: &'a PretrainConfig,
 }
 
 #[derive(Serialize)]
@@ -248,13 +254,7 @@ pub fn run(args: Args) -> Result<()> {
         command: "pretrain-executor",
         graphs: args.graphs,
         backend: args.backend,
-        pretrain: &cfg,
     };
-    std::fs::write(
-        out.join("config.json"),
-        serde_json::to_string_pretty(&run_cfg)?,
-    )
-    .context("writing config.json")?;
     if let Some(dump) = &args.dump {
         // The same held-out graphs `pretrain` evaluates on: drawn after the training set.
         let mut rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(cfg.seed);
@@ -265,51 +265,14 @@ pub fn run(args: Args) -> Result<()> {
         eprintln!("wrote {} held-out graphs to {}", val.len(), dump.display());
     }
     let device = device(args.backend);
-    let bar = ProgressBar::new(0);
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} batches {msg}",
-        )
-        .context("progress style")?,
-    );
-    let mut epochs_file =
-        std::fs::File::create(out.join("epochs.jsonl")).context("creating epochs.jsonl")?;
-    let mut write_err = None;
-    let (model, metrics) = xlvin_executor::pretrain(&cfg, &device, |p| match p {
-        Progress::Start { total_batches } => bar.set_length(total_batches as u64),
-        Progress::Batch { loss } => {
-            bar.inc(1);
-            if bar.position() % 20 == 0 {
-                bar.set_message(format!("loss {loss:.2e}"));
-            }
-        }
-        Progress::Epoch(m) => {
-            bar.println(format!(
-                "epoch {:>3}: train {:.3e}  held-out {:.3e}  ({:.0} s)",
-                m.epoch, m.train_loss, m.val_loss, m.elapsed_s
-            ));
-            let line = serde_json::to_string(&m).map(|s| writeln!(epochs_file, "{s}"));
-            if let Err(e) | Ok(Err(e)) = line.map_err(std::io::Error::other) {
-                write_err.get_or_insert(e);
-            }
-        }
-        Progress::Evaluating(name) => bar.set_message(format!("evaluating {name}")),
-    })?;
-    bar.finish_and_clear();
-    if let Some(e) = write_err {
-        return Err(e).context("writing epochs.jsonl");
-    }
-    std::fs::write(
-        out.join("metrics.json"),
-        serde_json::to_string_pretty(&metrics)?,
-    )
-    .context("writing metrics.json")?;
-    xlvin_executor::plot::plot_losses(
-        &out.join("loss.svg"),
-        &metrics.epochs,
+    let (_model, metrics) = xlvin_executor::pretrain_to_dir(
+        &cfg,
+        serde_json::to_value(&run_cfg)?,
+        &device,
+        &out,
         &format!("executor pretraining on {} graphs", args.graphs.name()),
+        !args.quiet,
     )?;
-    xlvin_executor::save_model(&out, &model, &cfg.model)?;
     for r in &metrics.eval {
         eprintln!(
             "{:<45} one-step MSE {:.3e} (trivial {:.3e}, x{:.0})  rollout@T={} MSE {:.3e} greedy {:.1}%  @{} greedy {:.1}%",
