@@ -7,7 +7,7 @@
 //! the weights (`model.bpk` + `model.json`, `processor/processor.bpk` +
 //! `processor/config.json`, which the agent loads with `xlvin_executor::load_processor`).
 
-use crate::util::print_json_line;
+use crate::util::{print_json_line, workspace_root};
 use anyhow::{Context, Result, bail};
 use burn::tensor::Device;
 use serde::Serialize;
@@ -125,14 +125,6 @@ pub struct Args {
     /// Print a one-line JSON summary as the last stdout line.
     #[arg(long)]
     pub json: bool,
-}
-
-/// The workspace root (configs are looked up there when a relative path does not exist).
-pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .map(Path::to_path_buf)
-        .unwrap_or_default()
 }
 
 fn resolve(path: &Path) -> PathBuf {

@@ -19,7 +19,7 @@ use serde_json::Value;
 use xlvin_trainer::experiment::ExperimentSummary;
 use xlvin_trainer::{AgentKind, ExperimentConfig, RunOptions, parse_seeds, run_experiment};
 
-use crate::util::print_json_line;
+use crate::util::{print_json_line, workspace_root};
 
 /// Which table to reproduce.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -101,13 +101,6 @@ struct Row {
     transe_pretrain_steps_per_seed: f64,
     wall_s: f64,
     paper: Option<&'static str>,
-}
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| PathBuf::from("."))
 }
 
 /// Runs `cargo xtask reproduce`.

@@ -12,7 +12,7 @@
 //! "wall_s", "steps_per_s"}` (greedy evaluation pooled over all seeds' episodes; training
 //! wall time and steps summed over seeds).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::Context;
 use xlvin_trainer::experiment::markdown_table;
@@ -21,7 +21,7 @@ use xlvin_trainer::{
     parse_seeds, run_experiment,
 };
 
-use crate::util::print_json_line;
+use crate::util::{print_json_line, workspace_root};
 
 /// Arguments of `cargo xtask train`.
 #[derive(Debug, clap::Args)]
@@ -65,13 +65,6 @@ pub struct Args {
     /// Print one JSON object as the last line of stdout.
     #[arg(long)]
     pub json: bool,
-}
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| PathBuf::from("."))
 }
 
 /// The config file used when `--config` is absent, if any.
