@@ -13,7 +13,6 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use plotters::prelude::*;
 use serde::Serialize;
 use serde_json::Value;
 use xlvin_trainer::experiment::ExperimentSummary;
@@ -158,7 +157,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut plots = Vec::new();
     for (env, series) in &curves {
         let file = plot_dir.join(format!("{}.svg", env.to_ascii_lowercase()));
-        plot_curves(&file, &format!("{env}: training episode returns"), series)?;
+        xlvin_trainer::plot::plot_comparison(
+            &file,
+            &format!("{env}: training episode returns"),
+            series,
+        )?;
         plots.push((env.clone(), file));
     }
     // Hand-written analysis below the marker survives regeneration.
@@ -229,53 +232,6 @@ fn pooled_curve(root: &Path, seeds: &[u64]) -> anyhow::Result<Vec<(f64, f64)>> {
         &pts,
         20 * seeds.len().max(1),
     ))
-}
-
-fn plot_curves(path: &Path, title: &str, series: &[Series]) -> anyhow::Result<()> {
-    let root = SVGBackend::new(path, (900, 540)).into_drawing_area();
-    let e = |err: DrawingAreaErrorKind<std::io::Error>| anyhow::anyhow!("plot: {err:?}");
-    root.fill(&WHITE).map_err(e)?;
-    let all = series.iter().flat_map(|s| s.1.iter());
-    let x_max = all.clone().map(|p| p.0).fold(1.0, f64::max);
-    let y_min = all.clone().map(|p| p.1).fold(f64::INFINITY, f64::min);
-    let y_max = all.map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-    let (y_min, y_max) = if y_min.is_finite() && y_max > y_min {
-        (y_min, y_max)
-    } else {
-        (0.0, 1.0)
-    };
-    let pad = 0.05 * (y_max - y_min);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(55)
-        .build_cartesian_2d(0.0..x_max * 1.02, (y_min - pad)..(y_max + pad))
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc("environment steps (per seed)")
-        .y_desc("training return, moving mean over seeds")
-        .draw()
-        .map_err(e)?;
-    let colors = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
-    for (i, (name, pts)) in series.iter().enumerate() {
-        let c = colors[i % colors.len()];
-        chart
-            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
-            .map_err(e)?
-            .label(name.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(e)?;
-    root.present().map_err(e)?;
-    Ok(())
 }
 
 fn markdown(rows: &[Row], plots: &[(String, PathBuf)], report: &Path, args: &Args) -> String {

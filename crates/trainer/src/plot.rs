@@ -23,6 +23,78 @@ pub fn moving_average(points: &[CurvePoint], window: usize) -> Vec<CurvePoint> {
     out
 }
 
+/// A chart over (environment steps, return).
+type Chart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// A chart with the learning-curve axes: environment steps `0..x_max` against returns in
+/// `y` (padded by 5%).
+fn axes<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    x_max: f64,
+    (y_min, y_max): (f64, f64),
+    y_desc: &str,
+) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let pad = 0.05 * (y_max - y_min);
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0.0..x_max * 1.02, (y_min - pad)..(y_max + pad))?;
+    chart
+        .configure_mesh()
+        .x_desc("environment steps")
+        .y_desc(y_desc)
+        .draw()?;
+    Ok(chart)
+}
+
+/// Several named curves on one chart (e.g. one per agent), as SVG.
+pub fn plot_comparison(
+    svg: &Path,
+    title: &str,
+    series: &[(String, Vec<CurvePoint>)],
+) -> anyhow::Result<()> {
+    let root = SVGBackend::new(svg, (900, 540)).into_drawing_area();
+    let e = |err: DrawingAreaErrorKind<std::io::Error>| {
+        anyhow::anyhow!("plotting {}: {err:?}", svg.display())
+    };
+    root.fill(&WHITE).map_err(e)?;
+    let all = series.iter().flat_map(|s| s.1.iter());
+    let x_max = all.clone().map(|p| p.0).fold(1.0, f64::max);
+    let y_min = all.clone().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let y_max = all.map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    let y = if y_min.is_finite() && y_max > y_min {
+        (y_min, y_max)
+    } else {
+        (y_min.clamp(-1e9, 0.0) - 1.0, y_max.clamp(0.0, 1e9) + 1.0)
+    };
+    let mut chart = axes(&root, title, x_max, y, "training return (moving mean)").map_err(e)?;
+    let colors = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
+    for (i, (name, pts)) in series.iter().enumerate() {
+        let c = colors[i % colors.len()];
+        chart
+            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+            .map_err(e)?
+            .label(name.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(e)?;
+    root.present().map_err(e)?;
+    Ok(())
+}
+
 fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     title: &str,
@@ -48,20 +120,14 @@ where
         y_max += 1.0;
         y_min -= 1.0;
     }
-    let pad = 0.05 * (y_max - y_min);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(55)
-        .build_cartesian_2d(0.0..x_max * 1.02, (y_min - pad)..(y_max + pad))
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc("environment steps")
-        .y_desc("training episode return")
-        .draw()
-        .map_err(e)?;
+    let mut chart = axes(
+        &root,
+        title,
+        x_max,
+        (y_min, y_max),
+        "training episode return",
+    )
+    .map_err(e)?;
     chart
         .draw_series(
             points
