@@ -155,3 +155,44 @@ fn hand_set_model_rollout_reproduces_value_iteration() {
     let last = &roll[29];
     assert!((f64::from(last[i - 1]) - 20.0 * (1.0 - 0.9f64.powi(30))).abs() < 1e-2);
 }
+
+#[test]
+fn graphs_written_by_hand_in_the_file_format_run_like_value_iteration() {
+    // The eval-executor path: a JSON file in the documented format (not produced by any
+    // generator; irregular sizes, self-loops), read with `GraphFile`, executed with
+    // `rollout_values`, compared with exact VI.
+    let json = r#"{"gamma": 0.9, "graphs": [
+        {"num_states": 3, "num_actions": 2,
+         "transitions": [[0,0,1,1.0],[0,1,2,1.0],[1,0,0,1.0],[1,1,1,1.0],[2,0,2,1.0],[2,1,0,1.0]],
+         "rewards": [[0.0, 1.0], [0.5, -1.0], [0.2, 0.0]]},
+        {"num_states": 1, "num_actions": 2,
+         "transitions": [[0,0,0,1.0],[0,1,0,1.0]],
+         "rewards": [[-0.5, 0.25]]}]}"#;
+    let dir = std::env::temp_dir().join(format!("xlvin-graphfile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("graphs.json");
+    std::fs::write(&path, json).unwrap();
+    let (gamma, graphs) = xlvin_graph::GraphFile::read(&path).unwrap();
+    assert_eq!(graphs.len(), 2);
+    let d = Device::flex();
+    let values =
+        xlvin_executor::pretrain::rollout_values(&vi_model(&d), &graphs, gamma, 25).unwrap();
+    for (g, v) in graphs.iter().zip(&values) {
+        let exact = value_iteration(
+            g,
+            &ViConfig {
+                gamma,
+                tol: 0.0,
+                max_steps: 25,
+            },
+        )
+        .unwrap();
+        for (got, want) in v[24].iter().zip(exact.iterate(25)) {
+            assert!((got - want).abs() < 1e-3, "{got} vs {want}");
+        }
+    }
+    // The single state's fixed point by hand: v = 0.25 / (1 - 0.9) = 2.5 (after 25 steps,
+    // 2.5 (1 - 0.9^25)).
+    assert!((values[1][24][0] - 2.5 * (1.0 - 0.9f64.powi(25))).abs() < 1e-3);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
