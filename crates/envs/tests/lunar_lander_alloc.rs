@@ -2,8 +2,10 @@
 //! on the ground: heuristic landings (contacts, sleeping) and random-action crashes (time
 //! of impact). Resets build a new world and may allocate; they are not counted.
 //!
-//! dhat's counters are process-global: this file holds a single test, so libtest's main
-//! thread only waits while it runs.
+//! dhat's counters are process-global, so this file runs without libtest's harness
+//! (`harness = false` in Cargo.toml, like `no_alloc.rs`): libtest's main thread allocated
+//! at random moments during the measured steps on a loaded CI machine (4 blocks counted in
+//! one run of 1963 steps, none in any other).
 
 use xlvin_envs::lunar_lander::heuristic::{HeuristicAction, heuristic};
 use xlvin_envs::lunar_lander::{LunarLander, LunarLanderConfig};
@@ -12,7 +14,11 @@ use xlvin_envs::{Action, Env};
 #[global_allocator]
 static ALLOC: dhat::Alloc = dhat::Alloc;
 
-#[test]
+fn main() {
+    stepping_allocates_nothing();
+    println!("lunar_lander_alloc: stepping allocated nothing");
+}
+
 fn stepping_allocates_nothing() {
     let _profiler = dhat::Profiler::builder().testing().build();
     let mut steps = 0;

@@ -1,5 +1,7 @@
 //! Stepping the maze environment never allocates (checked with dhat's heap counters).
-//! One test per file: dhat's profiler is process-global.
+//! dhat's counters are process-global, so this file runs without libtest's harness
+//! (`harness = false` in Cargo.toml): libtest's own threads could allocate during the
+//! measured loop.
 
 use std::sync::Arc;
 use xlvin_envs::{Action, Env};
@@ -8,7 +10,11 @@ use xlvin_maze::{Dataset, DatasetConfig, MazeEnv, MazeEnvConfig, Sampling, Split
 #[global_allocator]
 static ALLOC: dhat::Alloc = dhat::Alloc;
 
-#[test]
+fn main() {
+    env_steps_and_dataset_resets_do_not_allocate();
+    println!("no_alloc: maze steps and dataset resets allocated nothing");
+}
+
 fn env_steps_and_dataset_resets_do_not_allocate() {
     let ds = Arc::new(
         Dataset::generate(&DatasetConfig {
