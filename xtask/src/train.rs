@@ -26,7 +26,7 @@ use crate::util::{print_json_line, workspace_root};
 /// Arguments of `cargo xtask train`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Agent: `ppo` (default: the trainer's default agent).
+    /// Agent: `ppo`, `ppo-latent`, `xlvin-r` (default) or `xlvin-cp`.
     #[arg(long)]
     pub agent: Option<String>,
     /// Gymnasium environment id, e.g. `CartPole-v1`.
