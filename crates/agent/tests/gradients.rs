@@ -7,39 +7,10 @@ use burn::optim::{AdamConfig, GradientsParams};
 use burn::prelude::*;
 use burn::tensor::Gradients;
 use xlvin_agent::{XlvinConfig, XlvinPolicy};
-use xlvin_ppo::{ActorCritic, TransitionBatch};
+use xlvin_ppo::ActorCritic;
 
-fn to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
-    t.into_data().try_to_vec::<f32>().unwrap()
-}
-
-fn values(n: usize, seed: u64) -> Vec<f32> {
-    let mut s = seed.wrapping_add(0x853c_49e6_748f_ea9b);
-    (0..n)
-        .map(|_| {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
-        })
-        .collect()
-}
-
-fn obs(b: usize, d: usize, seed: u64, device: &Device) -> Tensor<2> {
-    Tensor::from_data(TensorData::new(values(b * d, seed), [b, d]), device)
-}
-
-fn batch(device: &Device) -> TransitionBatch {
-    TransitionBatch {
-        obs: obs(8, 4, 1, device),
-        actions: Tensor::from_data(
-            TensorData::new(vec![0i64, 1, 1, 0, 1, 0, 0, 1], [8]),
-            device,
-        ),
-        next_obs: obs(8, 4, 2, device),
-        terminated: Tensor::zeros([8], device),
-    }
-}
+mod common;
+use common::{batch, obs, to_vec, values};
 
 /// A scalar of the forward pass touching logits and values.
 fn forward_loss(policy: &XlvinPolicy, o: Tensor<2>) -> Tensor<1> {

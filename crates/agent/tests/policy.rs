@@ -4,36 +4,11 @@
 use burn::prelude::*;
 use xlvin_agent::{AgentError, Variant, XlvinConfig, XlvinPolicy};
 use xlvin_executor::ProcessorConfig;
-use xlvin_ppo::{ActorCritic, TransitionBatch};
+use xlvin_ppo::ActorCritic;
 use xlvin_transition::{LatentModelConfig, Negatives};
 
-fn to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
-    t.into_data().try_to_vec::<f32>().unwrap()
-}
-
-fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
-    assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f32::max)
-}
-
-fn values(n: usize, seed: u64) -> Vec<f32> {
-    let mut s = seed.wrapping_add(0x853c_49e6_748f_ea9b);
-    (0..n)
-        .map(|_| {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
-        })
-        .collect()
-}
-
-fn obs(b: usize, d: usize, seed: u64, device: &Device) -> Tensor<2> {
-    Tensor::from_data(TensorData::new(values(b * d, seed), [b, d]), device)
-}
+mod common;
+use common::{batch, max_abs_diff, obs, to_vec};
 
 fn temp_path(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("xlvin-agent-tests-{}", std::process::id()));
@@ -97,18 +72,6 @@ fn the_planner_changes_the_output_and_the_transition_matters() {
         .with_seed(99)
         .init(&device);
     assert!(max_abs_diff(&to_vec(other.forward(o).logits), &out) > 1e-4);
-}
-
-fn batch(device: &Device) -> TransitionBatch {
-    TransitionBatch {
-        obs: obs(8, 4, 1, device),
-        actions: Tensor::from_data(
-            TensorData::new(vec![0i64, 1, 1, 0, 1, 0, 0, 1], [8]),
-            device,
-        ),
-        next_obs: obs(8, 4, 2, device),
-        terminated: Tensor::zeros([8], device),
-    }
 }
 
 #[test]

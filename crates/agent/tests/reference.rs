@@ -7,34 +7,8 @@ use xlvin_agent::{XlvinConfig, XlvinPolicy};
 use xlvin_executor::{Aggregation, ProcessorConfig};
 use xlvin_ppo::ActorCritic;
 
-fn to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
-    t.into_data().try_to_vec::<f32>().unwrap()
-}
-
-fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
-    assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f32::max)
-}
-
-/// Seeded values in [-1, 1) (a small LCG; burn's generator is process-global).
-fn values(n: usize, seed: u64) -> Vec<f32> {
-    let mut s = seed.wrapping_add(0x853c_49e6_748f_ea9b);
-    (0..n)
-        .map(|_| {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
-        })
-        .collect()
-}
-
-fn obs(b: usize, d: usize, seed: u64, device: &Device) -> Tensor<2> {
-    Tensor::from_data(TensorData::new(values(b * d, seed), [b, d]), device)
-}
+mod common;
+use common::{max_abs_diff, obs, to_vec};
 
 /// A tree built one node at a time: node embeddings (each `[1, k]`) in creation order and
 /// the edges `(parent, child, action)` as created.

@@ -91,6 +91,12 @@ fn processor_dir(dir: &Path) -> PathBuf {
     }
 }
 
+/// Whether `dir` holds a processor that [`load_processor`] can load (a processor
+/// directory, or a pretraining run directory with one in `processor/`).
+pub fn has_processor(dir: &Path) -> bool {
+    processor_dir(dir).join(PROCESSOR_FILE).exists()
+}
+
 /// Loads a pretrained processor for the agent: `dir` is a processor directory
 /// (`processor.bpk` + `config.json`) or a pretraining run directory containing one in
 /// `processor/`.

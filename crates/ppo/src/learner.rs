@@ -24,7 +24,9 @@ use crate::error::PpoError;
 use crate::gae::{AdvantageInputs, compute_advantages, explained_variance};
 use crate::optim::Adam;
 use crate::policy::ActorCritic;
-use crate::rollout::{EnvPool, EpisodeStats, HostBatch, RolloutBuffer, sample_categorical};
+use crate::rollout::{
+    EnvPool, EpisodeStats, HostBatch, LaneStep, RolloutBuffer, sample_categorical,
+};
 use crate::update::{PpoUpdater, UpdateStats};
 
 /// Training resets of run `seed` use seeds `seed * 1_000_000 + k`, `k < 1_000_000`.
@@ -370,7 +372,6 @@ impl<M: ActorCritic> Learner<M> {
         episodes: &mut Vec<EpisodeStats>,
     ) -> Result<(), PpoError> {
         let lanes = self.buffer.lanes;
-        let d = self.pool.obs_dim();
         let a_n = self.pool.num_actions();
         if !self.lanes_live {
             // Gymnasium's VecEnv seeds lane i with seed + i; after a resume, fresh seeds.
@@ -395,19 +396,9 @@ impl<M: ActorCritic> Learner<M> {
             for lane in 0..lanes {
                 let i = t * lanes + lane;
                 let lp = &log_probs[lane * a_n..(lane + 1) * a_n];
-                let a = sample_categorical(lp, rng.random::<f64>());
-                self.buffer.obs[i * d..(i + 1) * d].copy_from_slice(self.pool.observation(lane));
-                let s = self
-                    .pool
-                    .step(lane, a, &mut self.buffer.next_obs[i * d..(i + 1) * d])?;
-                self.buffer.actions[i] = a;
-                self.buffer.log_probs[i] = lp[a];
-                self.buffer.values[i] = values[lane];
-                self.buffer.rewards[i] = s.reward as f32;
-                self.buffer.terminated[i] = s.terminated;
-                self.buffer.truncated[i] = s.truncated;
-                self.buffer.ends[i] = s.terminated || s.truncated || t + 1 == steps;
-                self.buffer.valid[i] = true;
+                let s = self.record_step(i, lane, lp, values[lane], rng.random::<f64>())?;
+                // The rollout's last step cuts every lane's trajectory.
+                self.buffer.ends[i] |= t + 1 == steps;
                 if let Some(ep) = s.episode {
                     episodes.push(ep);
                     self.pool.reset(lane, None)?;
@@ -416,6 +407,34 @@ impl<M: ActorCritic> Learner<M> {
         }
         self.buffer.used_steps = steps;
         Ok(())
+    }
+
+    /// Samples lane `lane`'s action from its log-probabilities `lp` (with the uniform draw
+    /// `u`), steps it, and records the transition in slot `i` (`ends` marks the episode's
+    /// end; the caller adds rollout cuts).
+    fn record_step(
+        &mut self,
+        i: usize,
+        lane: usize,
+        lp: &[f32],
+        value: f32,
+        u: f64,
+    ) -> Result<LaneStep, PpoError> {
+        let d = self.buffer.obs_dim;
+        let a = sample_categorical(lp, u);
+        self.buffer.obs[i * d..(i + 1) * d].copy_from_slice(self.pool.observation(lane));
+        let s = self
+            .pool
+            .step(lane, a, &mut self.buffer.next_obs[i * d..(i + 1) * d])?;
+        self.buffer.actions[i] = a;
+        self.buffer.log_probs[i] = lp[a];
+        self.buffer.values[i] = value;
+        self.buffer.rewards[i] = s.reward as f32;
+        self.buffer.terminated[i] = s.terminated;
+        self.buffer.truncated[i] = s.truncated;
+        self.buffer.ends[i] = s.terminated || s.truncated;
+        self.buffer.valid[i] = true;
+        Ok(s)
     }
 
     /// The episode regime: exactly `quota` whole episodes, each reset with its own seed.
@@ -427,7 +446,6 @@ impl<M: ActorCritic> Learner<M> {
         episodes: &mut Vec<EpisodeStats>,
     ) -> Result<(), PpoError> {
         let lanes = self.buffer.lanes;
-        let d = self.pool.obs_dim();
         let a_n = self.pool.num_actions();
         let first_episode = (self.progress.iteration * quota) as u64;
         let mut started = 0usize;
@@ -468,19 +486,7 @@ impl<M: ActorCritic> Learner<M> {
             for (r, &lane) in rows.iter().enumerate() {
                 let i = t * lanes + lane;
                 let lp = &log_probs[r * a_n..(r + 1) * a_n];
-                let a = sample_categorical(lp, rng.random::<f64>());
-                self.buffer.obs[i * d..(i + 1) * d].copy_from_slice(self.pool.observation(lane));
-                let s = self
-                    .pool
-                    .step(lane, a, &mut self.buffer.next_obs[i * d..(i + 1) * d])?;
-                self.buffer.actions[i] = a;
-                self.buffer.log_probs[i] = lp[a];
-                self.buffer.values[i] = values[r];
-                self.buffer.rewards[i] = s.reward as f32;
-                self.buffer.terminated[i] = s.terminated;
-                self.buffer.truncated[i] = s.truncated;
-                self.buffer.ends[i] = s.terminated || s.truncated;
-                self.buffer.valid[i] = true;
+                let s = self.record_step(i, lane, lp, values[r], rng.random::<f64>())?;
                 if let Some(ep) = s.episode {
                     episodes.push(ep);
                     if started < quota {

@@ -196,9 +196,7 @@ pub fn ensure_executor(
     progress: bool,
 ) -> anyhow::Result<PathBuf> {
     let (dir, cfg, source) = executor_location(m, graphs, out)?;
-    let has_processor =
-        dir.join("processor").join("processor.bpk").exists() || dir.join("processor.bpk").exists();
-    if has_processor {
+    if xlvin_executor::io::has_processor(&dir) {
         return Ok(dir);
     }
     if m.executor_dir.is_some() && dir.exists() {

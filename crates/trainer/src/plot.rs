@@ -54,6 +54,20 @@ fn axes<'a, DB: DrawingBackend>(
     Ok(chart)
 }
 
+/// Draws the legend (lower right) and writes the chart out.
+fn legend_and_present<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    root: &DrawingArea<DB, Shift>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+    root.present()
+}
+
 /// Several named curves on one chart (e.g. one per agent), as SVG.
 pub fn plot_comparison(
     svg: &Path,
@@ -84,15 +98,7 @@ pub fn plot_comparison(
             .label(name.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(e)?;
-    root.present().map_err(e)?;
-    Ok(())
+    legend_and_present(&mut chart, &root).map_err(e)
 }
 
 fn draw<DB: DrawingBackend>(
@@ -155,15 +161,7 @@ where
             .label(format!("greedy evaluation mean {m:.1}"))
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREEN.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(e)?;
-    root.present().map_err(e)?;
-    Ok(())
+    legend_and_present(&mut chart, &root).map_err(e)
 }
 
 /// Writes the learning curve as SVG (always) and PNG (`png` path, when given).
