@@ -66,8 +66,8 @@ fn maze_envs_in_a_vec_env_keep_the_final_observation_of_reaching_the_goal() {
 
 /// LunarLander built by the registry (`make`, as the trainer will) and stepped in a
 /// `VecEnv` by Gymnasium's heuristic lands on seeds 0 and 1 with Gymnasium's returns
-/// (`/work/shared/refs/lunarlander_heuristic.json`, gymnasium 1.4.0: 297.353 in 152 steps
-/// and 260.944 in 205 steps, both ending asleep on the pad).
+/// (`lunarlander_heuristic.json` of the Gymnasium reference set, gymnasium 1.4.0: 297.353
+/// in 152 steps and 260.944 in 205 steps, both ending asleep on the pad).
 #[test]
 fn lunar_lander_from_the_registry_lands_like_gymnasium_under_its_heuristic() {
     const GYMNASIUM: [(f64, usize); 2] = [(297.35305860799826, 152), (260.9438325461483, 205)];

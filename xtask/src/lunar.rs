@@ -3,19 +3,21 @@
 //! seeds `S .. S+N` (each episode until it terminates or hits the 1000-step limit) and
 //! reports the mean, standard deviation (ddof 0), minimum and the fraction of returns of
 //! at least 200. Gymnasium 1.4.0 scores (seeds 0..99) mean 252.8 / std 78.5 / 91% ≥ 200
-//! discrete and 280.3 / 48.4 / 99% continuous (`/work/shared/refs/lunarlander_heuristic.json`).
+//! discrete and 280.3 / 48.4 / 99% continuous (`lunarlander_heuristic.json` of the Gymnasium
+//! reference set, gymnasium 1.4.0 with pybox2d 2.3.10; trimmed copy in
+//! `crates/envs/tests/fixtures/lunar_heuristic.json`).
 //!
 //! With `--out DIR` it writes `DIR/lunar_heuristic.json` (the summary and every episode)
 //! and `DIR/lunar_heuristic_returns.svg` (returns per seed, with the 200 line); with
 //! `--render FILE.svg` a picture of the last state of the first episode. With `--json`
-//! the last stdout line is `{"episodes", "mean", "std", "min", "frac_ge_200"}`.
+//! the last stdout line is `{"episodes", "mean", "std", "min", "frac_ge_200"}`. The run,
+//! its report and the chart are `xlvin_envs::lunar_lander::heuristic`'s; this command
+//! parses the arguments, shows progress, prints and writes the files.
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use serde::Serialize;
-use xlvin_envs::lunar_lander::heuristic::{self, EpisodeResult, HeuristicStats};
+use xlvin_envs::lunar_lander::heuristic::{self, HeuristicReport};
 use xlvin_envs::lunar_lander::render::render_svg;
 use xlvin_envs::lunar_lander::{LunarLander, LunarLanderConfig};
 
@@ -42,18 +44,6 @@ pub struct Args {
     pub json: bool,
 }
 
-#[derive(Debug, Serialize)]
-struct FullReport<'a> {
-    continuous: bool,
-    first_seed: u64,
-    #[serde(flatten)]
-    stats: HeuristicStats,
-    mean_length: f64,
-    terminated: usize,
-    truncated: usize,
-    episodes_detail: &'a [EpisodeResult],
-}
-
 /// Runs the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.episodes > 0, "--episodes must be at least 1");
@@ -75,14 +65,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     bar.finish_and_clear();
     let elapsed = start.elapsed().as_secs_f64();
 
-    let returns: Vec<f64> = results.iter().map(|r| r.episode_return).collect();
-    let stats = HeuristicStats::from_returns(&returns).context("no episodes")?;
-    let steps: usize = results.iter().map(|r| r.length).sum();
-    let kind = if args.continuous {
-        "continuous"
-    } else {
-        "discrete"
-    };
+    let report =
+        HeuristicReport::new(args.continuous, args.seed, results).context("no episodes")?;
+    let (stats, steps, kind) = (report.stats, report.steps(), report.kind());
     println!(
         "LunarLander-v3 ({kind}) heuristic, seeds {}..{}: mean {:.2}, std {:.2}, min {:.2}, \
          {:.0}% >= 200; mean length {:.1} ({steps} steps in {elapsed:.2} s, {:.0} steps/s)",
@@ -92,26 +77,17 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         stats.std,
         stats.min,
         100.0 * stats.frac_ge_200,
-        steps as f64 / results.len() as f64,
+        report.mean_length,
         steps as f64 / elapsed.max(1e-9),
     );
 
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        let report = FullReport {
-            continuous: args.continuous,
-            first_seed: args.seed,
-            stats,
-            mean_length: steps as f64 / results.len() as f64,
-            terminated: results.iter().filter(|r| r.terminated).count(),
-            truncated: results.iter().filter(|r| r.truncated).count(),
-            episodes_detail: &results,
-        };
         let path = dir.join("lunar_heuristic.json");
         std::fs::write(&path, serde_json::to_string_pretty(&report)?)
             .with_context(|| format!("writing {}", path.display()))?;
         let plot = dir.join("lunar_heuristic_returns.svg");
-        std::fs::write(&plot, returns_svg(&results, kind))
+        std::fs::write(&plot, report.returns_svg())
             .with_context(|| format!("writing {}", plot.display()))?;
         eprintln!("wrote {} and {}", path.display(), plot.display());
     }
@@ -136,60 +112,4 @@ fn render_first_episode(config: LunarLanderConfig, seed: u64, path: &Path) -> an
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
     std::fs::write(path, svg).with_context(|| format!("writing {}", path.display()))
-}
-
-/// A bar chart of the returns per seed (green ≥ 200, red below), with the 200 line.
-fn returns_svg(results: &[EpisodeResult], kind: &str) -> String {
-    let (w, h, m) = (900.0, 400.0, 50.0);
-    let lo = results
-        .iter()
-        .map(|r| r.episode_return)
-        .fold(0.0f64, f64::min)
-        .min(-100.0);
-    let hi = results
-        .iter()
-        .map(|r| r.episode_return)
-        .fold(0.0f64, f64::max)
-        .max(300.0);
-    let y = |v: f64| m + (hi - v) / (hi - lo) * (h - 2.0 * m);
-    let bw = (w - 2.0 * m) / results.len() as f64;
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
-    );
-    let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
-    let _ = writeln!(
-        s,
-        r#"<text x="{m}" y="20">LunarLander-v3 ({kind}) heuristic: return per episode</text>"#
-    );
-    for (i, r) in results.iter().enumerate() {
-        let x = m + i as f64 * bw;
-        let (y0, y1) = (y(0.0), y(r.episode_return));
-        let colour = if r.episode_return >= 200.0 {
-            "rgb(60,160,80)"
-        } else {
-            "rgb(200,60,60)"
-        };
-        let _ = writeln!(
-            s,
-            r#"<rect x="{x:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="{colour}"><title>seed {} return {:.1}</title></rect>"#,
-            y0.min(y1),
-            (bw * 0.9).max(0.5),
-            (y1 - y0).abs(),
-            r.seed,
-            r.episode_return
-        );
-    }
-    for (v, colour) in [(0.0, "black"), (200.0, "rgb(40,40,200)")] {
-        let yy = y(v);
-        let _ = writeln!(
-            s,
-            r#"<line x1="{m}" y1="{yy:.2}" x2="{:.2}" y2="{yy:.2}" stroke="{colour}" stroke-dasharray="4 2"/><text x="5" y="{:.2}">{v}</text>"#,
-            w - m,
-            yy + 4.0,
-        );
-    }
-    s.push_str("</svg>\n");
-    s
 }

@@ -9,16 +9,21 @@
 //! see `xlvin_maze::dataset` and `docs/maze.md`. `--input FILE` loads a dataset instead
 //! of generating one (to inspect or render it). With `--json` the last stdout line is one
 //! summary object: counts, the histogram and the files written.
+//!
+//! The options, their defaults, the file names and the summary are `xlvin_maze::dataset`'s
+//! ([`DatasetOptions`], [`DatasetSummary`]); this command parses the arguments, shows
+//! progress and prints.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, bail};
+use anyhow::Context;
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use indicatif::{ProgressBar, ProgressStyle};
-use serde::Serialize;
+use xlvin_maze::dataset::{default_dataset_path, histogram_svg_path, rendered_maze_path};
 use xlvin_maze::render::{ascii, write_histogram_svg, write_png};
 use xlvin_maze::{
-    Dataset, DatasetConfig, Generator, LevelCount, Moves, Sampling, Split, shortest_path,
+    Dataset, DatasetOptions, DatasetSummary, GeneratorKind, Moves, Split, shortest_path,
 };
 
 /// Arguments of `mazes`.
@@ -40,8 +45,13 @@ pub struct Args {
     #[arg(long)]
     pub input: Option<PathBuf>,
     /// Layout generator: `gppn` (backtracker + decimation) or `vin` (random rectangles).
-    #[arg(long, default_value = "gppn", value_parser = ["gppn", "vin"])]
-    pub generator: String,
+    #[arg(
+        long,
+        default_value = "gppn",
+        value_parser = PossibleValuesParser::new(GeneratorKind::NAMES)
+            .try_map(|name| name.parse::<GeneratorKind>()),
+    )]
+    pub generator: GeneratorKind,
     /// GPPN: lower end of the per-maze decimation probability.
     #[arg(long, default_value_t = 0.0)]
     pub decimation_min: f64,
@@ -88,63 +98,24 @@ pub struct Args {
     pub json: bool,
 }
 
-#[derive(Debug, Serialize)]
-struct Summary {
-    size: usize,
-    moves: usize,
-    generator: Option<String>,
-    seed: Option<u64>,
-    mazes: usize,
-    train: usize,
-    test: usize,
-    histogram: Vec<LevelCount>,
-    out: PathBuf,
-    png: PathBuf,
-    histogram_svg: PathBuf,
-    rendered: usize,
-    rendered_difficulty: u32,
-    seconds: f64,
-}
-
-fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    path.with_file_name(format!("{stem}{suffix}"))
-}
-
-fn config(args: &Args) -> anyhow::Result<DatasetConfig> {
+/// The dataset options of the arguments.
+fn options(args: &Args) -> anyhow::Result<DatasetOptions> {
     let moves = Moves::from_n(args.moves as usize).context("--moves must be 4 or 8")?;
-    let generator = match args.generator.as_str() {
-        "gppn" => Generator::gppn(args.decimation_min, args.decimation_max),
-        // Defaults as `Generator::vin_default`.
-        "vin" => Generator::Vin {
-            max_obstacles: args.max_obstacles.unwrap_or(args.size),
-            max_obstacle_size: args
-                .max_obstacle_size
-                .unwrap_or(args.size.div_ceil(4).max(1)),
-        },
-        other => bail!("unknown generator {other:?} (gppn or vin)"),
-    };
-    let sampling = if args.natural {
-        Sampling::Natural { count: args.count }
-    } else {
-        Sampling::PerLevel {
-            min_difficulty: args.min_difficulty,
-            max_difficulty: args.max_difficulty.unwrap_or(args.size as u32),
-            per_level: args.count,
-        }
-    };
-    Ok(DatasetConfig {
+    Ok(DatasetOptions {
         size: args.size,
+        count: args.count,
+        seed: args.seed,
+        generator: args.generator,
+        decimation_min: args.decimation_min,
+        decimation_max: args.decimation_max,
+        max_obstacles: args.max_obstacles,
+        max_obstacle_size: args.max_obstacle_size,
         moves,
-        generator,
-        sampling,
+        min_difficulty: args.min_difficulty,
+        max_difficulty: args.max_difficulty,
+        natural: args.natural,
         test_fraction: args.test_fraction,
         distinct_layouts: !args.allow_repeated_layouts,
-        seed: args.seed,
-        ..DatasetConfig::new(args.size)
     })
 }
 
@@ -157,13 +128,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             (ds, input.clone())
         }
         None => {
-            let cfg = config(&args)?;
-            let out = args.out.clone().unwrap_or_else(|| {
-                PathBuf::from(format!(
-                    "runs/mazes/mazes_{0}x{0}_seed{1}.json",
-                    args.size, args.seed
-                ))
-            });
+            let cfg = options(&args)?.config();
+            let out = args
+                .out
+                .clone()
+                .unwrap_or_else(|| default_dataset_path(args.size, args.seed));
             let bar = ProgressBar::new(0);
             bar.set_style(
                 ProgressStyle::with_template(
@@ -202,14 +171,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     for c in &histogram {
         println!("{:>10}  {:>5}  {:>4}", c.difficulty, c.train, c.test);
     }
-    let render = match args.render {
-        Some(i) => i,
-        None => dataset
-            .levels(Split::Test)
-            .last()
-            .map(|&d| dataset.indices(Split::Test, d)[0])
-            .unwrap_or(0),
-    };
+    let render = args
+        .render
+        .unwrap_or_else(|| dataset.default_render_index());
     let entry = dataset.entries().get(render).with_context(|| {
         format!(
             "--render {render} is out of range: the dataset has {} mazes",
@@ -229,10 +193,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let png = args
         .png
         .clone()
-        .unwrap_or_else(|| with_suffix(&out, &format!("_maze{render}.png")));
+        .unwrap_or_else(|| rendered_maze_path(&out, render));
     write_png(maze, Some(&path), args.scale, &png)
         .with_context(|| format!("writing {}", png.display()))?;
-    let svg = with_suffix(&out, "_histogram.svg");
+    let svg = histogram_svg_path(&out);
     let title = format!(
         "{0}x{0} maze difficulties ({1})",
         dataset.size(),
@@ -247,22 +211,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         svg.display()
     );
     if args.json {
-        let summary = Summary {
-            size: dataset.size(),
-            moves: dataset.moves().n_actions(),
-            generator: dataset.config().map(|c| c.generator.name().to_string()),
-            seed: dataset.config().map(|c| c.seed),
-            mazes: dataset.len(),
-            train: dataset.count(Split::Train),
-            test: dataset.count(Split::Test),
-            histogram,
-            out,
-            png,
-            histogram_svg: svg,
-            rendered: render,
-            rendered_difficulty: maze.difficulty(),
-            seconds: t0.elapsed().as_secs_f64(),
-        };
+        let summary =
+            DatasetSummary::new(&dataset, out, png, svg, render, t0.elapsed().as_secs_f64())
+                .context("rendered maze out of range")?;
         crate::util::print_json_line(&summary)?;
     }
     Ok(())

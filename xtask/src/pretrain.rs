@@ -1,70 +1,28 @@
 //! `cargo xtask pretrain-executor`: pretrain the GNN executor to perform value iteration
 //! on synthetic MDPs, evaluate it on held-out and larger graphs, and save it.
 //!
-//! Defaults come from `configs/executor-<graphs>.toml` (or `--config FILE`); flags
-//! override. Writes into `--out` (default `runs/executor-<graphs>`): `config.json` (first),
-//! `epochs.jsonl` (one line per epoch, as training goes), `metrics.json`, `loss.svg`, and
+//! Defaults come from `configs/executor/<graphs>.toml` (or `--config FILE`); flags
+//! override. Writes into `--out` (default `runs/executor-<graphs>` in the workspace root):
+//! `config.json` (first), `epochs.jsonl` (one line per epoch, as training goes),
+//! `metrics.json`, `loss.svg`, and
 //! the weights (`model.bpk` + `model.json`, `processor/processor.bpk` +
 //! `processor/config.json`, which the agent loads with `xlvin_executor::load_processor`).
 
 use crate::util::{print_json_line, workspace_root};
 use anyhow::{Context, Result, bail};
-use burn::tensor::Device;
 use serde::Serialize;
-use std::path::{Path, PathBuf};
-use xlvin_executor::pretrain::{EvalReport, PretrainConfig, ViDataset};
-use xlvin_graph::{GraphFile, GraphKind};
-
-/// Which synthetic graphs to train on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Graphs {
-    /// Random deterministic graphs (XLVIN-R).
-    Random,
-    /// CartPole-style binary trees (XLVIN-CP).
-    Cartpole,
-    /// Erdős–Rényi stochastic graphs.
-    ErdosRenyi,
-}
-
-impl Graphs {
-    fn name(self) -> &'static str {
-        match self {
-            Self::Random => "random",
-            Self::Cartpole => "cartpole",
-            Self::ErdosRenyi => "erdos-renyi",
-        }
-    }
-}
-
-/// Tensor backend.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Backend {
-    /// burn's pure-Rust Flex CPU backend.
-    Cpu,
-    /// burn's NdArray CPU backend (deprecated upstream).
-    Ndarray,
-    /// wgpu (any GPU; WGSL).
-    Wgpu,
-}
-
-/// The burn device of a backend.
-pub fn device(backend: Backend) -> Device {
-    match backend {
-        Backend::Cpu => Device::flex(),
-        #[allow(deprecated)]
-        Backend::Ndarray => Device::ndarray(),
-        Backend::Wgpu => Device::wgpu(Default::default()),
-    }
-}
+use std::path::PathBuf;
+use xlvin_executor::{PretrainConfig, PretrainSummary};
+use xlvin_graph::{GraphFamily, GraphFile, GraphKind};
+use xlvin_trainer::{BackendChoice, ConfigDir};
 
 /// Arguments of `pretrain-executor`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Graph family; selects `configs/executor-<graphs>.toml` unless `--config` is given.
-    #[arg(long, value_enum, default_value = "random")]
-    pub graphs: Graphs,
+    /// Graph family (`random`, `cartpole` or `erdos-renyi`); selects
+    /// `configs/executor/<graphs>.toml` unless `--config` is given.
+    #[arg(long, default_value = "random")]
+    pub graphs: GraphFamily,
     /// Config file (TOML) to start from.
     #[arg(long)]
     pub config: Option<PathBuf>,
@@ -110,9 +68,9 @@ pub struct Args {
     /// Skip the evaluation sets of the config (larger graphs); the held-out set stays.
     #[arg(long)]
     pub no_extra_eval: bool,
-    /// Backend.
-    #[arg(long, value_enum, default_value = "cpu")]
-    pub backend: Backend,
+    /// Backend: `cpu` (the faster CPU backend), `flex`, `ndarray` or `wgpu`.
+    #[arg(long, default_value = "cpu")]
+    pub backend: BackendChoice,
     /// Output directory (default `runs/executor-<graphs>`).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -127,23 +85,21 @@ pub struct Args {
     pub json: bool,
 }
 
-fn resolve(path: &Path) -> PathBuf {
-    if path.exists() || path.is_absolute() {
-        path.to_path_buf()
-    } else {
-        workspace_root().join(path)
-    }
-}
-
 /// Builds the effective config: the file, then the flags.
 fn build_config(args: &Args) -> Result<PretrainConfig> {
+    let configs = ConfigDir::workspace();
     let file = match &args.config {
         Some(p) => p.clone(),
-        None => PathBuf::from(format!("configs/executor-{}.toml", args.graphs.name())),
+        None => configs.executor(args.graphs).with_context(|| {
+            format!(
+                "no pretraining config for {} graphs in {}",
+                args.graphs,
+                configs.path().join("executor").display()
+            )
+        })?,
     };
-    let file = resolve(&file);
-    let mut cfg = PretrainConfig::from_toml_file(&file)
-        .with_context(|| format!("reading config {}", file.display()))?;
+    let mut cfg =
+        PretrainConfig::from_toml_file(&file).context("reading the pretraining config")?;
     match &mut cfg.graphs {
         GraphKind::Random(g) => {
             g.num_states = args.num_states.unwrap_or(g.num_states);
@@ -187,51 +143,8 @@ fn build_config(args: &Args) -> Result<PretrainConfig> {
 #[derive(Serialize)]
 struct RunConfig {
     command: &'static str,
-    graphs: Graphs,
-    backend: Backend,
-}
-
-#[derive(Serialize)]
-struct SetSummary<'a> {
-    name: &'a str,
-    mean_states: f64,
-    one_step_mse: f64,
-    trivial_mse: f64,
-    improvement_over_trivial: f64,
-    exact_steps: usize,
-    rollout_mse_at_exact_steps: f64,
-    greedy_agreement_at_exact_steps: f64,
-    horizon: usize,
-    greedy_agreement_at_horizon: f64,
-}
-
-impl<'a> From<&'a EvalReport> for SetSummary<'a> {
-    fn from(r: &'a EvalReport) -> Self {
-        Self {
-            name: &r.name,
-            mean_states: r.mean_states,
-            one_step_mse: r.one_step_mse,
-            trivial_mse: r.trivial_mse,
-            improvement_over_trivial: r.improvement_over_trivial,
-            exact_steps: r.exact_steps,
-            rollout_mse_at_exact_steps: r.at_exact_steps.mse,
-            greedy_agreement_at_exact_steps: r.at_exact_steps.greedy_agreement,
-            horizon: r.at_horizon.t,
-            greedy_agreement_at_horizon: r.at_horizon.greedy_agreement,
-        }
-    }
-}
-
-#[derive(Serialize)]
-struct Summary<'a> {
-    out: String,
-    backend: Backend,
-    graphs: Graphs,
-    epochs: usize,
-    train_seconds: f64,
-    final_train_loss: f64,
-    final_val_loss: f64,
-    eval: Vec<SetSummary<'a>>,
+    graphs: GraphFamily,
+    backend: BackendChoice,
 }
 
 /// Runs `pretrain-executor`.
@@ -240,7 +153,7 @@ pub fn run(args: Args) -> Result<()> {
     let out = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from(format!("runs/executor-{}", args.graphs.name())));
+        .unwrap_or_else(|| workspace_root().join(format!("runs/executor-{}", args.graphs)));
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let run_cfg = RunConfig {
         command: "pretrain-executor",
@@ -248,36 +161,25 @@ pub fn run(args: Args) -> Result<()> {
         backend: args.backend,
     };
     if let Some(dump) = &args.dump {
-        // The same held-out graphs `pretrain` evaluates on: drawn after the training set.
-        let mut rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(cfg.seed);
-        let vi = cfg.vi();
-        let _train = ViDataset::generate(&cfg.graphs, cfg.train_graphs, &vi, &mut rng)?;
-        let val = cfg.graphs.generate_many(cfg.val_graphs, &mut rng)?;
-        GraphFile::from_mdps(cfg.gamma, &val).write(dump)?;
-        eprintln!("wrote {} held-out graphs to {}", val.len(), dump.display());
+        let held_out = cfg.held_out_graphs()?;
+        GraphFile::from_mdps(cfg.gamma, &held_out).write(dump)?;
+        eprintln!(
+            "wrote {} held-out graphs to {}",
+            held_out.len(),
+            dump.display()
+        );
     }
-    let device = device(args.backend);
+    let device = args.backend.device()?;
     let (_model, metrics) = xlvin_executor::pretrain_to_dir(
         &cfg,
         serde_json::to_value(&run_cfg)?,
         &device,
         &out,
-        &format!("executor pretraining on {} graphs", args.graphs.name()),
+        &format!("executor pretraining on {} graphs", args.graphs),
         !args.quiet,
     )?;
     for r in &metrics.eval {
-        eprintln!(
-            "{:<45} one-step MSE {:.3e} (trivial {:.3e}, x{:.0})  rollout@T={} MSE {:.3e} greedy {:.1}%  @{} greedy {:.1}%",
-            r.name,
-            r.one_step_mse,
-            r.trivial_mse,
-            r.improvement_over_trivial,
-            r.exact_steps,
-            r.at_exact_steps.mse,
-            100.0 * r.at_exact_steps.greedy_agreement,
-            r.at_horizon.t,
-            100.0 * r.at_horizon.greedy_agreement
-        );
+        eprintln!("{r}");
     }
     eprintln!(
         "trained in {:.1} s; wrote {}",
@@ -285,17 +187,12 @@ pub fn run(args: Args) -> Result<()> {
         out.display()
     );
     if args.json {
-        let last = metrics.epochs.last();
-        print_json_line(&Summary {
-            out: out.display().to_string(),
-            backend: args.backend,
-            graphs: args.graphs,
-            epochs: metrics.epochs.len(),
-            train_seconds: metrics.train_seconds,
-            final_train_loss: last.map_or(f64::NAN, |m| m.train_loss),
-            final_val_loss: last.map_or(f64::NAN, |m| m.val_loss),
-            eval: metrics.eval.iter().map(SetSummary::from).collect(),
-        })?;
+        print_json_line(&PretrainSummary::new(
+            &out,
+            args.backend.as_str(),
+            args.graphs,
+            &metrics,
+        ))?;
     }
     Ok(())
 }

@@ -1,10 +1,12 @@
 //! `cargo xtask train`: train an agent on an environment, evaluate it, and report.
 //!
-//! Config resolution: built-in defaults, then the TOML file (`--config`, or else
-//! `configs/<agent>-<env>.toml` / `configs/<agent>-<env>-lowdata.toml` when one exists),
-//! then `--set key.path=value` overrides, then the dedicated flags (`--agent`, `--env`,
+//! Config resolution: built-in defaults, then the config layers (`--config FILE`, or else
+//! `xlvin_trainer::ConfigDir::default_layers`: `configs/lowdata/<env>.toml` (else
+//! `configs/standard/<env>.toml`) with `configs/agents/<agent>.toml`), then `--set
+//! key.path=value` overrides, then the dedicated flags (`--agent`, `--env`,
 //! `--seed`/`--seeds`, `--backend`). With no arguments at all this trains the default
-//! agent (`xlvin_trainer::DEFAULT_AGENT`) on `xlvin_trainer::DEFAULT_ENV`.
+//! agent (`xlvin_trainer::DEFAULT_AGENT`) on `xlvin_trainer::DEFAULT_ENV`. Configs are
+//! found from the workspace root, whatever the working directory.
 //!
 //! Every run writes `<out>/<name>/seed-<n>/` (see `docs/trainer.md`); the table over seeds
 //! goes to `<out>/<name>/summary.md` and to stdout. With `--json` the last stdout line is
@@ -17,8 +19,8 @@ use std::path::PathBuf;
 use anyhow::Context;
 use xlvin_trainer::experiment::markdown_table;
 use xlvin_trainer::{
-    AgentKind, BackendChoice, DEFAULT_AGENT, DEFAULT_ENV, ExperimentConfig, RunOptions,
-    parse_seeds, run_experiment,
+    AgentKind, BackendChoice, ConfigDir, DEFAULT_AGENT, DEFAULT_ENV, ExperimentConfig, Override,
+    RunOptions, SeedList, run_experiment,
 };
 
 use crate::util::{print_json_line, workspace_root};
@@ -28,11 +30,13 @@ use crate::util::{print_json_line, workspace_root};
 pub struct Args {
     /// Agent: `ppo`, `ppo-latent`, `xlvin-r` (default) or `xlvin-cp`.
     #[arg(long)]
-    pub agent: Option<String>,
+    pub agent: Option<AgentKind>,
     /// Gymnasium environment id, e.g. `CartPole-v1`.
     #[arg(long)]
     pub env: Option<String>,
-    /// Experiment config (TOML); default `configs/<agent>-<env>[-lowdata].toml` if present.
+    /// Experiment config (TOML, may `extends` others); default the layers
+    /// `configs/lowdata/<env>.toml` (or `configs/standard/<env>.toml`) and
+    /// `configs/agents/<agent>.toml`.
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// One seed.
@@ -40,16 +44,16 @@ pub struct Args {
     pub seed: Option<u64>,
     /// Several seeds: `0..5`, `0..=4` or `0,1,2`.
     #[arg(long)]
-    pub seeds: Option<String>,
+    pub seeds: Option<SeedList>,
     /// Backend: `cpu` (the faster CPU backend), `flex`, `ndarray` or `wgpu`.
     #[arg(long)]
-    pub backend: Option<String>,
-    /// Root directory of the runs.
-    #[arg(long, default_value = "runs")]
-    pub out: PathBuf,
+    pub backend: Option<BackendChoice>,
+    /// Root directory of the runs (default `runs/` in the workspace root).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
     /// Override a config value, e.g. `--set ppo.learning_rate=1e-3` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
+    pub set: Vec<Override>,
     /// Continue interrupted runs from their checkpoints.
     #[arg(long)]
     pub resume: bool,
@@ -67,55 +71,37 @@ pub struct Args {
     pub json: bool,
 }
 
-/// The config file used when `--config` is absent, if any.
-fn default_config(agent: AgentKind, env: &str) -> Option<PathBuf> {
-    let dir = workspace_root().join("configs");
-    let stem = format!("{}-{}", agent.as_str(), env.to_ascii_lowercase());
-    [format!("{stem}.toml"), format!("{stem}-lowdata.toml")]
-        .into_iter()
-        .map(|f| dir.join(f))
-        .find(|p| p.exists())
-}
-
-/// Resolves the experiment config from the arguments.
-fn resolve(args: &Args) -> anyhow::Result<(ExperimentConfig, Option<PathBuf>)> {
-    let agent: AgentKind = match &args.agent {
-        Some(a) => a.parse()?,
-        None => DEFAULT_AGENT,
+/// Resolves the experiment config and its layers from the arguments.
+fn resolve(args: &Args, configs: &ConfigDir) -> anyhow::Result<(ExperimentConfig, Vec<PathBuf>)> {
+    let agent = args.agent.unwrap_or(DEFAULT_AGENT);
+    let layers = match &args.config {
+        Some(p) => vec![p.clone()],
+        None => configs.default_layers(agent, args.env.as_deref().unwrap_or(DEFAULT_ENV)),
     };
-    let mut overrides = args.set.clone();
-    if let Some(a) = &args.agent {
-        overrides.push(format!("agent={:?}", a.to_ascii_lowercase()));
+    let mut cfg = ExperimentConfig::load_layers(&layers, &args.set)?;
+    if let Some(a) = args.agent {
+        cfg.agent = a;
     }
     if let Some(e) = &args.env {
-        overrides.push(format!("env={e:?}"));
+        cfg.env.clone_from(e);
     }
-    let seeds = match (&args.seed, &args.seeds) {
-        (Some(s), _) => Some(vec![*s]),
-        (None, Some(s)) => Some(parse_seeds(s)?),
-        (None, None) => None,
-    };
-    if let Some(seeds) = seeds {
-        overrides.push(format!("seeds={seeds:?}"));
+    match (args.seed, &args.seeds) {
+        (Some(s), _) => cfg.seeds = vec![s],
+        (None, Some(s)) => cfg.seeds.clone_from(&s.0),
+        (None, None) => {}
     }
-    if let Some(b) = &args.backend {
-        let b: BackendChoice = b.parse()?;
-        overrides.push(format!("backend={:?}", b.as_str()));
+    if let Some(b) = args.backend {
+        cfg.backend = b;
     }
-    let path = match &args.config {
-        Some(p) => Some(p.clone()),
-        None => default_config(agent, args.env.as_deref().unwrap_or(DEFAULT_ENV)),
-    };
-    let cfg = match &path {
-        Some(p) => ExperimentConfig::load(p, &overrides)?,
-        None => ExperimentConfig::from_toml_str("", &overrides)?,
-    };
-    Ok((cfg, path))
+    cfg.validate()?;
+    Ok((cfg, layers))
 }
 
 /// Runs `cargo xtask train`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let (cfg, path) = resolve(&args)?;
+    let configs = ConfigDir::workspace();
+    let (cfg, layers) = resolve(&args, &configs)?;
+    let sources: Vec<String> = layers.iter().map(|p| p.display().to_string()).collect();
     eprintln!(
         "train: {} on {} (seeds {:?}, backend {} = {}), config {}",
         cfg.agent,
@@ -123,23 +109,28 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         cfg.seeds,
         cfg.backend,
         cfg.backend.resolve(),
-        path.as_ref()
-            .map_or("built-in defaults".to_string(), |p| p.display().to_string())
+        if sources.is_empty() {
+            "built-in defaults".to_string()
+        } else {
+            sources.join(" + ")
+        }
     );
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| workspace_root().join("runs"));
     let opts = RunOptions {
-        out_dir: args.out.clone(),
+        out_dir: out.clone(),
         resume: args.resume,
         overwrite: args.overwrite,
         progress: !args.quiet,
         stop_after: args.stop_after,
+        configs,
     };
     let summary = run_experiment(&cfg, &opts).context("training")?;
     if summary.runs.iter().all(|r| r.finished) {
         println!("{}", markdown_table(&summary));
-        eprintln!(
-            "train: results in {}",
-            args.out.join(cfg.run_name()).display()
-        );
+        eprintln!("train: results in {}", out.join(cfg.run_name()).display());
     } else {
         eprintln!("train: stopped early; continue with --resume");
     }

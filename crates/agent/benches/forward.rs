@@ -11,7 +11,7 @@ fn bench_device(c: &mut Criterion, name: &str, device: Device) {
     let mut group = c.benchmark_group(format!("xlvin_forward_b64_{name}"));
     let obs = Tensor::<2>::ones([64, 4], &device);
     let baseline = XlvinConfig::classic_control(4, 2, 64)
-        .for_variant(Variant::Ppo)
+        .for_variant(Variant::PpoLatent)
         .init(&device)
         .expect("valid config");
     group.bench_function("ppo_same_encoder", |b| {

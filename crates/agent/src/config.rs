@@ -3,43 +3,48 @@
 use burn::nn::LinearConfig;
 use burn::prelude::*;
 use xlvin_executor::{Processor, ProcessorConfig};
-use xlvin_graph::TreeIndex;
-use xlvin_transition::init::{derive_seed, seeded};
+use xlvin_graph::{GraphFamily, TreeIndex};
+use xlvin_seeds::{component, derive};
+use xlvin_transition::init::seeded;
 use xlvin_transition::{LatentModelConfig, Negatives};
 
 use crate::error::AgentError;
 use crate::policy::XlvinPolicy;
+use crate::spec::defaults;
 
 /// Largest executor depth accepted (the tree has `|A|^K` leaves; the paper uses 1 to 4 and
 /// finds no benefit past 4).
 pub const MAX_DEPTH: usize = 8;
 
-/// The agents the paper compares; they share everything except the planner and where
-/// the executor's weights come from.
+/// The agents of the paper built by this crate; they share everything except the planner
+/// and where the executor's weights come from. Their names are the trainer's agent names.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Variant {
-    /// XLVIN with an executor pretrained on random deterministic graphs.
+    /// XLVIN with an executor pretrained on random deterministic graphs (`xlvin-r`).
     XlvinR,
-    /// XLVIN with an executor pretrained on CartPole-style binary-tree graphs.
+    /// XLVIN with an executor pretrained on CartPole-style binary-tree graphs (`xlvin-cp`).
     XlvinCp,
     /// PPO with the same encoder (and the same TransE auxiliary loss) but no planner: the
-    /// heads read `h_s` alone.
-    Ppo,
+    /// heads read `h_s` alone (`ppo-latent`).
+    PpoLatent,
 }
 
 impl Variant {
+    /// Every variant, in a fixed order.
+    pub const ALL: [Variant; 3] = [Variant::XlvinR, Variant::XlvinCp, Variant::PpoLatent];
+
     /// Whether the variant runs the planner.
     pub fn planner(self) -> bool {
-        !matches!(self, Variant::Ppo)
+        !matches!(self, Variant::PpoLatent)
     }
 
-    /// The graph family the executor is pretrained on (`"random"` or `"cartpole"`), as
-    /// named by the executor pretraining command; `None` without a planner.
-    pub fn executor_graphs(self) -> Option<&'static str> {
+    /// The graph family the executor is pretrained on; `None` without a planner.
+    pub fn executor_graphs(self) -> Option<GraphFamily> {
         match self {
-            Variant::XlvinR => Some("random"),
-            Variant::XlvinCp => Some("cartpole"),
-            Variant::Ppo => None,
+            Variant::XlvinR => Some(GraphFamily::Random),
+            Variant::XlvinCp => Some(GraphFamily::Cartpole),
+            Variant::PpoLatent => None,
         }
     }
 
@@ -48,8 +53,14 @@ impl Variant {
         match self {
             Variant::XlvinR => "xlvin-r",
             Variant::XlvinCp => "xlvin-cp",
-            Variant::Ppo => "ppo",
+            Variant::PpoLatent => "ppo-latent",
         }
+    }
+}
+
+impl std::fmt::Display for Variant {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 
@@ -57,14 +68,14 @@ impl std::str::FromStr for Variant {
     type Err = AgentError;
 
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s.to_ascii_lowercase().as_str() {
-            "xlvin-r" | "xlvin_r" | "xlvinr" => Ok(Variant::XlvinR),
-            "xlvin-cp" | "xlvin_cp" | "xlvincp" => Ok(Variant::XlvinCp),
-            "ppo" => Ok(Variant::Ppo),
-            _ => Err(AgentError::Config(format!(
-                "unknown agent {s:?} (expected xlvin-r, xlvin-cp or ppo)"
-            ))),
-        }
+        Self::ALL
+            .into_iter()
+            .find(|v| v.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| {
+                AgentError::Config(format!(
+                    "unknown agent {s:?} (expected xlvin-r, xlvin-cp or ppo-latent)"
+                ))
+            })
     }
 }
 
@@ -82,7 +93,7 @@ pub struct XlvinConfig {
     pub planner: bool,
     /// Executor depth `K`: the tree has levels `0..=K` (default 2; the paper uses 1 to 4,
     /// 4 in the mazes).
-    #[config(default = 2)]
+    #[config(default = "defaults::DEPTH")]
     pub depth: usize,
     /// Executor steps over the tree; `None` = `depth` (exactly the steps needed for the
     /// leaves to reach the root).
@@ -90,7 +101,7 @@ pub struct XlvinConfig {
     pub executor_steps: Option<usize>,
     /// Discount written on every tree edge, edge features `(P = 1, gamma)`. Default 0.9,
     /// the gamma of executor pretraining, so the executor sees in-distribution edges.
-    #[config(default = 0.9)]
+    #[config(default = "defaults::TREE_GAMMA")]
     pub gamma: f64,
     /// Train the processor with the rest (default: frozen, no gradient reaches it).
     #[config(default = false)]
@@ -101,7 +112,7 @@ pub struct XlvinConfig {
     pub adapter: bool,
     /// Coefficient `c_T` of the TransE auxiliary loss (0 disables it). Default 0.001, the
     /// authors' code (unconfirmed by the paper).
-    #[config(default = 0.001)]
+    #[config(default = "defaults::TRANSE_COEF")]
     pub transe_coef: f64,
     /// How the auxiliary loss pairs negatives within a minibatch.
     #[config(default = "Negatives::Roll(1)")]
@@ -112,10 +123,16 @@ pub struct XlvinConfig {
 }
 
 impl XlvinConfig {
-    /// A classic-control agent: MLP encoder `obs_dim -> 2H -> H -> 50`, transition of
-    /// hidden width `H` (64 CartPole, 32 Acrobot, 16 MountainCar), processor latent 50.
+    /// A classic-control agent: MLP encoder `obs_dim -> 2H -> H -> k`, transition of
+    /// hidden width `H` ([`crate::spec::hidden_for`]: 64 CartPole, 32 Acrobot, 16
+    /// MountainCar), latent `k` = [`defaults::LATENT`] (the processor's).
     pub fn classic_control(obs_dim: usize, actions: usize, hidden: usize) -> Self {
-        Self::new(LatentModelConfig::mlp(obs_dim, actions, hidden, 50))
+        Self::new(LatentModelConfig::mlp(
+            obs_dim,
+            actions,
+            hidden,
+            defaults::LATENT,
+        ))
     }
 
     /// A maze agent (seed appendix F): CNN encoder of the `3 x n x n` grid to a latent of
@@ -145,7 +162,10 @@ impl XlvinConfig {
     /// Builds the policy with an untrained processor built from `self.processor` (tests,
     /// ablations; the agent of the paper uses a pretrained one).
     pub fn init(&self, device: &Device) -> Result<XlvinPolicy, AgentError> {
-        let processor = seeded(self.processor.init(device), derive_seed(self.seed, 13));
+        let processor = seeded(
+            self.processor.init(device),
+            derive(self.seed, component::AGENT_PROCESSOR),
+        );
         self.init_with_processor(processor, device)
     }
 
@@ -160,7 +180,7 @@ impl XlvinConfig {
         let model = self
             .model
             .clone()
-            .with_seed(derive_seed(self.seed, 11))
+            .with_seed(derive(self.seed, component::AGENT_LATENT_MODEL))
             .init(device);
         let latent = model.latent();
         let actions = model.actions();
@@ -180,7 +200,7 @@ impl XlvinConfig {
             let adapter = self.adapter.then(|| {
                 seeded(
                     LinearConfig::new(latent, exec_latent).init(device),
-                    derive_seed(self.seed, 12),
+                    derive(self.seed, component::AGENT_ADAPTER),
                 )
             });
             let processor = if self.fine_tune_executor {
@@ -194,8 +214,10 @@ impl XlvinConfig {
         };
         // Heads as CleanRL's: orthogonal weights, zero biases, gain 0.01 on the actor (the
         // initial policy is near uniform, so PPO starts from exploration) and 1 on the critic.
-        let mut head_rng =
-            <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(derive_seed(self.seed, 14));
+        let mut head_rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(derive(
+            self.seed,
+            component::AGENT_HEADS,
+        ));
         let actor =
             xlvin_ppo::init::orthogonal_linear(head_in, actions, 0.01, 0.0, &mut head_rng, device);
         let critic =
@@ -213,8 +235,11 @@ impl XlvinConfig {
         device: &Device,
     ) -> Result<XlvinPolicy, AgentError> {
         let dir = executor_dir.as_ref();
-        let (processor, _config) = xlvin_executor::load_processor(dir, device)
-            .map_err(|e| AgentError::Executor(format!("{}: {e}", dir.display())))?;
+        let (processor, _config) =
+            xlvin_executor::load_processor(dir, device).map_err(|source| AgentError::Executor {
+                dir: dir.to_path_buf(),
+                source,
+            })?;
         self.init_with_processor(processor, device)
     }
 

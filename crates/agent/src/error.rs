@@ -1,18 +1,35 @@
 //! Errors of this crate.
 
-/// What can go wrong building, loading or saving an agent.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+use std::path::PathBuf;
+
+/// What can go wrong building, loading or saving an agent. Each variant names its cause
+/// once and keeps the underlying error as its [`source`](std::error::Error::source).
+#[derive(Debug, thiserror::Error)]
 pub enum AgentError {
     /// A configuration value is out of range or inconsistent.
     #[error("invalid agent configuration: {0}")]
     Config(String),
     /// The pretrained executor could not be loaded.
-    #[error("could not load the pretrained executor from {0}")]
-    Executor(String),
+    #[error("could not load the pretrained executor from {}", dir.display())]
+    Executor {
+        /// The executor directory.
+        dir: PathBuf,
+        /// Why.
+        #[source]
+        source: xlvin_executor::ExecutorError,
+    },
     /// A weights file does not exist.
-    #[error("weights file not found: {0}")]
-    MissingFile(String),
+    #[error("weights file not found: {}", .0.display())]
+    MissingFile(PathBuf),
     /// Saving or loading weights failed.
-    #[error("record error: {0}")]
-    Record(String),
+    #[error("{action} {}", path.display())]
+    Record {
+        /// `"saving"` or `"loading"`.
+        action: &'static str,
+        /// The weights file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: burn::store::RecordError,
+    },
 }

@@ -15,7 +15,12 @@
 //!   false: frozen), `adapter` (linear latent map; required when the latents differ),
 //!   `transe_coef` c_T (default 0.001), `negatives`, `seed`. Presets:
 //!   [`XlvinConfig::classic_control`]; variants: [`XlvinConfig::for_variant`] with
-//!   [`Variant::XlvinR`], [`Variant::XlvinCp`], [`Variant::Ppo`] (same encoder, no planner).
+//!   [`Variant::XlvinR`], [`Variant::XlvinCp`], [`Variant::PpoLatent`] (same encoder, no
+//!   planner).
+//! - [`AgentSpec`]: the agent's settings as a config's `[model]` table writes them,
+//!   independent of the environment; [`AgentSpec::config`] turns it into an
+//!   [`XlvinConfig`] for an environment and a seed. Every default lives once, in
+//!   [`spec::defaults`] (and [`hidden_for`] for the per-environment width).
 //! - Construction: [`XlvinConfig::init_pretrained`] (processor from an executor
 //!   pretraining directory), [`XlvinConfig::init_with_processor`], [`XlvinConfig::init`]
 //!   (untrained processor; tests and ablations). All return [`AgentError`] on
@@ -41,7 +46,8 @@
 //! - The baseline without a planner keeps the encoder, the transition model and the
 //!   TransE auxiliary loss, so that comparisons differ in the planner alone.
 //! - Initial weights are drawn from seeded private generators
-//!   ([`xlvin_transition::init`]), never from burn's process-global one.
+//!   ([`xlvin_transition::init`], one stream per part from [`xlvin_seeds::derive`]), never
+//!   from burn's process-global one.
 //!
 //! See `docs/agent.md` for the shapes, the defaults and their sources.
 #![deny(missing_docs)]
@@ -49,7 +55,9 @@
 mod config;
 mod error;
 mod policy;
+pub mod spec;
 
 pub use config::{MAX_DEPTH, Variant, XlvinConfig};
 pub use error::AgentError;
 pub use policy::{PlanOutput, XlvinPolicy};
+pub use spec::{AgentSpec, hidden_for};

@@ -209,7 +209,11 @@ impl XlvinPolicy {
         let path = path.as_ref();
         self.clone()
             .save_file(path)
-            .map_err(|e| AgentError::Record(format!("saving {}: {e}", path.display())))
+            .map_err(|source| AgentError::Record {
+                action: "saving",
+                path: path.to_path_buf(),
+                source,
+            })
     }
 
     /// Loads weights saved by [`XlvinPolicy::save`] into a policy built from `config` with
@@ -222,12 +226,16 @@ impl XlvinPolicy {
     ) -> Result<Self, AgentError> {
         let path = path.as_ref();
         if !path.exists() {
-            return Err(AgentError::MissingFile(path.display().to_string()));
+            return Err(AgentError::MissingFile(path.to_path_buf()));
         }
         config
             .init(device)?
             .try_load_file(path)
-            .map_err(|e| AgentError::Record(format!("loading {}: {e}", path.display())))
+            .map_err(|source| AgentError::Record {
+                action: "loading",
+                path: path.to_path_buf(),
+                source,
+            })
     }
 }
 

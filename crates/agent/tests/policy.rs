@@ -39,7 +39,7 @@ fn forward_shapes_follow_the_action_space() {
 fn baseline_heads_read_the_state_embedding_alone() {
     let device = Device::flex();
     let config = XlvinConfig::classic_control(4, 2, 16)
-        .for_variant(Variant::Ppo)
+        .for_variant(Variant::PpoLatent)
         .with_seed(3);
     let policy = config.init(&device).unwrap();
     assert!(!policy.has_planner());
@@ -159,7 +159,16 @@ fn inconsistent_configurations_are_errors() {
     let err = XlvinConfig::classic_control(4, 2, 8)
         .init_pretrained(&missing, &device)
         .unwrap_err();
-    assert!(matches!(err, AgentError::Executor(_)), "{err}");
+    assert!(matches!(err, AgentError::Executor { .. }), "{err}");
+    // The message names the directory once; the cause is kept as the source.
+    assert_eq!(
+        err.to_string(),
+        format!(
+            "could not load the pretrained executor from {}",
+            missing.display()
+        )
+    );
+    assert!(std::error::Error::source(&err).is_some());
 }
 
 fn base_dir_that_does_not_exist() -> std::path::PathBuf {
@@ -168,16 +177,22 @@ fn base_dir_that_does_not_exist() -> std::path::PathBuf {
 
 #[test]
 fn variants_parse_and_differ_in_the_planner_only() {
-    for v in [Variant::XlvinR, Variant::XlvinCp, Variant::Ppo] {
+    for v in [Variant::XlvinR, Variant::XlvinCp, Variant::PpoLatent] {
         assert_eq!(v.name().parse::<Variant>().unwrap(), v);
     }
     assert!("dqn".parse::<Variant>().is_err());
     let base = XlvinConfig::classic_control(4, 2, 8);
     assert!(base.clone().for_variant(Variant::XlvinR).planner);
     assert!(base.clone().for_variant(Variant::XlvinCp).planner);
-    assert!(!base.for_variant(Variant::Ppo).planner);
-    assert_eq!(Variant::XlvinR.executor_graphs(), Some("random"));
-    assert_eq!(Variant::XlvinCp.executor_graphs(), Some("cartpole"));
+    assert!(!base.for_variant(Variant::PpoLatent).planner);
+    assert_eq!(
+        Variant::XlvinR.executor_graphs(),
+        Some(xlvin_graph::GraphFamily::Random)
+    );
+    assert_eq!(
+        Variant::XlvinCp.executor_graphs(),
+        Some(xlvin_graph::GraphFamily::Cartpole)
+    );
 }
 
 #[test]

@@ -14,12 +14,12 @@
 //!   the episode ended, and non-finite states return an [`EnvError`].
 //! - **Bit-exact physics.** Each environment evaluates Gymnasium's float64 expressions in
 //!   the same order, integrates with the same scheme (Euler for CartPole, one RK4 step for
-//!   Acrobot), and casts observations to float32 as Gymnasium does. The [`reference`]
-//!   module replays Gymnasium 1.4.0 recordings and measures the deviation: CartPole and
-//!   MountainCar replay bit for bit; Acrobot's observations, rewards and flags match
-//!   exactly and its float64 state within 2.6e-13 (2 of 1686 steps differ in the last
-//!   bits, apparently from single-ulp differences of `sin`/`cos` between numpy and the
-//!   platform's libm).
+//!   Acrobot), and casts observations to float32 as Gymnasium does. The
+//!   [`reference`](mod@reference) module replays Gymnasium 1.4.0 recordings and measures
+//!   the deviation: CartPole and MountainCar replay bit for bit; Acrobot's observations,
+//!   rewards and flags match exactly and its float64 state within 2.6e-13 (2 of 1686 steps
+//!   differ in the last bits, apparently from single-ulp differences of `sin`/`cos`
+//!   between numpy and the platform's libm).
 //! - **Bit-exact seeding.** [`rng::NumpyRng`] ports numpy's `SeedSequence` + `PCG64` +
 //!   `Generator.random/uniform/integers`, so `reset(Some(seed))` draws Gymnasium's initial
 //!   state for that seed.
@@ -29,6 +29,9 @@
 //!   environment; [`VecEnv`] steps N copies into flat preallocated buffers, auto-resets
 //!   finished copies, and keeps each finished episode's final observation for
 //!   bootstrapping; it can step on rayon's thread pool.
+//! - **Measured speed, Gymnasium's protocol.** [`throughput`] times random-action stepping
+//!   (one environment or a [`VecEnv`]) by wall clock and by the measuring thread's CPU
+//!   time, the figures `cargo xtask env-throughput` prints.
 #![deny(missing_docs)]
 
 pub mod acrobot;
@@ -39,6 +42,7 @@ pub mod mountain_car;
 pub mod reference;
 pub mod registry;
 pub mod rng;
+pub mod throughput;
 pub mod time_limit;
 pub mod vec_env;
 

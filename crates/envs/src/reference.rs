@@ -15,12 +15,27 @@
 //! Any number of episodes and seeds is accepted, from both `episodes` and
 //! `policy_episodes`. Environments come from a factory (by default [`crate::make`]), so
 //! an id that is not registered gives an error naming it.
+//!
+//! The recordings themselves are the Gymnasium reference recordings (gymnasium 1.4.0,
+//! numpy 2.4.6, pybox2d 2.3.10), of which trimmed copies are in
+//! `crates/envs/tests/fixtures/`.
+//!
+//! # A set of files
+//!
+//! [`replay_files`] replays any mix of recordings, as `cargo xtask replay-reference`
+//! does: it reads each file's env id ([`env_id_of`]), replays LunarLander files with
+//! [`crate::lunar_lander::reference`] (one [`LunarReport`] line per file) and every other
+//! file here, merging the statistics per env id into one [`EnvReport`] line each, judged
+//! against the env's [`tolerance`]. The [`ReplayReport`] says which lines failed and
+//! serialises to one JSON object keyed by env id.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
 use crate::core::{Action, Env, EnvError};
+use crate::lunar_lander::reference::{self as lunar_reference, LunarReport};
 
 /// Errors of reading or replaying a recording.
 #[derive(Debug, thiserror::Error)]
@@ -349,6 +364,194 @@ pub fn replay_file(path: impl AsRef<Path>) -> Result<(String, ReplayStats), Refe
     Ok((file.env_id, stats))
 }
 
+/// One env's line of `cargo xtask replay-reference` (and its JSON object there): the
+/// merged [`ReplayStats`] of its files, the tolerance and the verdict.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EnvReport {
+    /// The merged statistics (serialised inline: `episodes`, `steps`, `max_obs_dev`, ...).
+    #[serde(flatten)]
+    pub stats: ReplayStats,
+    /// The tolerance judged against.
+    pub tolerance: f64,
+    /// [`ReplayStats::passes`] at `tolerance`.
+    pub passed: bool,
+}
+
+impl EnvReport {
+    /// The line of `stats`, judged against `tolerance`.
+    pub fn new(stats: &ReplayStats, tolerance: f64) -> Self {
+        Self {
+            stats: stats.clone(),
+            tolerance,
+            passed: stats.passes(tolerance),
+        }
+    }
+}
+
+/// Why a set of recordings could not be replayed ([`replay_files`]).
+#[derive(Debug, thiserror::Error)]
+pub enum ReplayFilesError {
+    /// A file could not be read.
+    #[error("reading {}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// A file has no `env_id`, so it is no recording.
+    #[error("{} is not a reference recording (no env_id)", path.display())]
+    NotARecording {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: serde_json::Error,
+    },
+    /// A classic-control recording could not be loaded.
+    #[error(transparent)]
+    Load(ReferenceError),
+    /// A classic-control recording could not be replayed.
+    #[error("replaying {}", path.display())]
+    Replay {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: ReferenceError,
+    },
+    /// A LunarLander recording could not be replayed.
+    #[error("replaying {}", path.display())]
+    Lunar {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: lunar_reference::ReferenceError,
+    },
+    /// No tolerance is known for an env id and none was given.
+    #[error("no replay tolerance known for env id {env_id:?}; pass --tolerance")]
+    NoTolerance {
+        /// The env id.
+        env_id: String,
+    },
+}
+
+/// Just the env id of a recording, to pick the replayer.
+#[derive(Debug, Deserialize)]
+struct Probe {
+    env_id: String,
+}
+
+/// The env id of the recording in `path` (the rest of the file is not interpreted).
+pub fn env_id_of(path: &Path) -> Result<String, ReplayFilesError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ReplayFilesError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let probe: Probe =
+        serde_json::from_str(&text).map_err(|source| ReplayFilesError::NotARecording {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    Ok(probe.env_id)
+}
+
+/// Where [`replay_files`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileProgress<'a> {
+    /// About to replay this file.
+    Started(&'a Path),
+    /// Done with this file.
+    Finished(&'a Path),
+}
+
+/// The replay of a set of recordings: one line per classic-control env id and one per
+/// LunarLander file.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ReplayReport {
+    /// Classic-control lines, by env id.
+    pub classic: BTreeMap<String, EnvReport>,
+    /// LunarLander lines, by [`lunar_reference::Report::label`].
+    pub lunar: BTreeMap<String, LunarReport>,
+}
+
+impl ReplayReport {
+    /// The ids of the lines that failed, classic control first, each group in id order.
+    pub fn failed(&self) -> Vec<String> {
+        let classic = self.classic.iter().filter(|(_, r)| !r.passed);
+        let lunar = self.lunar.iter().filter(|(_, r)| !r.passed);
+        classic
+            .map(|(id, _)| id.clone())
+            .chain(lunar.map(|(id, _)| id.clone()))
+            .collect()
+    }
+
+    /// The report as one JSON object keyed by id (a LunarLander line replaces a classic
+    /// line of the same id), each line as a [`serde_json::Value`]: what
+    /// `cargo xtask replay-reference --json` prints.
+    pub fn to_json(&self) -> serde_json::Result<BTreeMap<String, serde_json::Value>> {
+        let mut report = BTreeMap::new();
+        for (id, line) in &self.classic {
+            report.insert(id.clone(), serde_json::to_value(line)?);
+        }
+        for (id, line) in &self.lunar {
+            report.insert(id.clone(), serde_json::to_value(line)?);
+        }
+        Ok(report)
+    }
+}
+
+impl Serialize for ReplayReport {
+    /// As [`ReplayReport::to_json`].
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        self.to_json()
+            .map_err(serde::ser::Error::custom)?
+            .serialize(serializer)
+    }
+}
+
+/// Replays every file in `paths` (module docs, "A set of files"); `tolerance` replaces
+/// every env's own (for LunarLander: [`lunar_reference::DEFAULT_TOLERANCE`]).
+/// `progress` is told when each file starts and finishes.
+pub fn replay_files<P: AsRef<Path>>(
+    paths: &[P],
+    tolerance: Option<f64>,
+    mut progress: impl FnMut(FileProgress<'_>),
+) -> Result<ReplayReport, ReplayFilesError> {
+    let mut per_env: BTreeMap<String, ReplayStats> = BTreeMap::new();
+    let mut report = ReplayReport::default();
+    for path in paths {
+        let path = path.as_ref();
+        progress(FileProgress::Started(path));
+        if env_id_of(path)?.starts_with("LunarLander") {
+            let tolerance = tolerance.unwrap_or(lunar_reference::DEFAULT_TOLERANCE);
+            let r =
+                lunar_reference::replay_file_with_tolerance(path, tolerance).map_err(|source| {
+                    ReplayFilesError::Lunar {
+                        path: path.to_path_buf(),
+                        source,
+                    }
+                })?;
+            report.lunar.insert(r.label(), r.line());
+            progress(FileProgress::Finished(path));
+            continue;
+        }
+        let file = load(path).map_err(ReplayFilesError::Load)?;
+        let stats = replay(&file).map_err(|source| ReplayFilesError::Replay {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        per_env.entry(file.env_id).or_default().merge(&stats);
+        progress(FileProgress::Finished(path));
+    }
+    for (id, stats) in per_env {
+        let Some(tolerance) = tolerance.or_else(|| self::tolerance(&id)) else {
+            return Err(ReplayFilesError::NoTolerance { env_id: id });
+        };
+        let line = EnvReport::new(&stats, tolerance);
+        report.classic.insert(id, line);
+    }
+    Ok(report)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -385,5 +588,75 @@ mod tests {
             replay(&file),
             Err(ReferenceError::Malformed { .. })
         ));
+    }
+
+    fn fixture(name: &str) -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/fixtures")
+            .join(name)
+    }
+
+    #[test]
+    fn a_set_of_files_gets_one_line_per_classic_env_and_one_per_lunar_file() {
+        let paths = [
+            fixture("CartPole-v1.json"),
+            fixture("CartPole-v1.json"),
+            fixture("lunar_lander_v3.json"),
+        ];
+        let mut events = Vec::new();
+        let report = replay_files(&paths, None, |e| {
+            events.push(matches!(e, FileProgress::Started(_)));
+        })
+        .unwrap();
+        assert_eq!(events, [true, false, true, false, true, false]);
+        let (_, single) = replay_file(&paths[0]).unwrap();
+        let cartpole = &report.classic["CartPole-v1"];
+        assert_eq!(cartpole.stats.episodes, 2 * single.episodes);
+        assert_eq!((cartpole.tolerance, cartpole.passed), (1e-9, true));
+        assert!(report.lunar["LunarLander-v3"].passed);
+        assert!(report.failed().is_empty());
+    }
+
+    #[test]
+    fn a_line_fails_when_a_deviation_exceeds_the_given_tolerance() {
+        // Acrobot's float64 state deviates by ~1e-13 (docs/envs.md).
+        let report = replay_files(&[fixture("Acrobot-v1.json")], Some(0.0), |_| {}).unwrap();
+        assert_eq!(report.failed(), ["Acrobot-v1"]);
+        assert_eq!(report.classic["Acrobot-v1"].tolerance, 0.0);
+    }
+
+    #[test]
+    fn the_json_is_one_object_keyed_by_id() {
+        let paths = [
+            fixture("MountainCar-v0.json"),
+            fixture("lunar_lander_v3.json"),
+        ];
+        let report = replay_files(&paths, None, |_| {}).unwrap();
+        let json = serde_json::to_value(&report).unwrap();
+        let object = json.as_object().unwrap();
+        let ids: Vec<&str> = object.keys().map(String::as_str).collect();
+        assert_eq!(ids, ["LunarLander-v3", "MountainCar-v0"]);
+        assert_eq!(object["MountainCar-v0"]["passed"], true);
+        assert_eq!(object["LunarLander-v3"]["setups_matching"], 3);
+    }
+
+    #[test]
+    fn a_file_without_env_id_is_no_recording_and_a_missing_file_is_a_read_error() {
+        let dir = std::env::temp_dir().join(format!("xlvin-envs-probe-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("not_a_recording.json");
+        std::fs::write(&path, r#"{"episodes": []}"#).unwrap();
+        let err = env_id_of(&path).unwrap_err();
+        assert!(
+            matches!(err, ReplayFilesError::NotARecording { .. }),
+            "{err}"
+        );
+        assert!(
+            err.to_string()
+                .ends_with("is not a reference recording (no env_id)")
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+        let err = replay_files(&[dir.join("missing.json")], None, |_| {}).unwrap_err();
+        assert!(matches!(err, ReplayFilesError::Read { .. }), "{err}");
     }
 }

@@ -1,5 +1,6 @@
 //! Fidelity against Gymnasium 1.4.0: replays the recorded episodes kept in
-//! `tests/fixtures/` (trimmed copies of `/work/shared/refs/trajectories/`).
+//! `tests/fixtures/` (trimmed copies of the Gymnasium reference recordings
+//! `trajectories/*.json`: gymnasium 1.4.0, numpy 2.4.6, pybox2d 2.3.10).
 
 use std::path::PathBuf;
 

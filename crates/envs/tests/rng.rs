@@ -1,5 +1,6 @@
 //! numpy's `Generator(PCG64(SeedSequence(seed)))` against vectors recorded from numpy
-//! 2.4.6 (`tests/fixtures/rng_vectors.json`, trimmed from `/work/shared/refs/`).
+//! 2.4.6 (`tests/fixtures/rng_vectors.json`, trimmed from the reference set's
+//! `rng_vectors.json`).
 
 use serde_json::Value;
 use xlvin_envs::rng::{NumpyRng, SeedSequence};

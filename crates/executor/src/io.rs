@@ -36,17 +36,17 @@ fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExecutorError + '_ {
 }
 
 fn record_err(path: &Path) -> impl FnOnce(burn::store::RecordError) -> ExecutorError + '_ {
-    move |e| ExecutorError::Record {
+    move |source| ExecutorError::Record {
         path: path.display().to_string(),
-        message: format!("{e:?}"),
+        source,
     }
 }
 
 fn read_config<C: Config>(path: &Path) -> Result<C, ExecutorError> {
     let text = std::fs::read_to_string(path).map_err(io_err(path))?;
-    serde_json::from_str(&text).map_err(|e| ExecutorError::Json {
+    serde_json::from_str(&text).map_err(|source| ExecutorError::Json {
         path: path.display().to_string(),
-        source: e,
+        source,
     })
 }
 

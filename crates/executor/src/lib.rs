@@ -18,14 +18,28 @@
 //!   ([`GraphBatch`]): senders are gathered with one `select` and reshaped to a fixed
 //!   fan-in (1 for deterministic graphs; the largest successor count, padded and masked,
 //!   for stochastic ones), so no Rust loop runs over nodes.
-//! - [`pretrain()`]: Adam on the MSE over all supervised VI steps with teacher forcing
-//!   (input the exact `v_t`); [`evaluate`] also runs the executor's own multi-step
-//!   rollout (feeding back its predicted values) and reports value MSE and agreement of
-//!   the greedy action with exact VI per step.
+//! - [`pretrain`](mod@pretrain), one file per concept: the run's settings
+//!   ([`PretrainConfig`], with [`PretrainConfig::for_family`] and
+//!   [`PretrainConfig::held_out_graphs`]), the supervised data ([`ViDataset`]), the
+//!   training loop ([`pretrain()`]: Adam on the MSE over all supervised VI steps with
+//!   teacher forcing, input the exact `v_t`), the evaluation ([`evaluate`] also runs the
+//!   executor's own multi-step rollout, feeding back its predicted values, and reports
+//!   value MSE and agreement of the greedy action with exact VI per step;
+//!   [`evaluate_graph_file`] does the same for any graphs) and the run's summary
+//!   ([`PretrainSummary`]).
 //! - [`io`]: burnpack save/load of the whole model and of the processor alone with its
 //!   `config.json`; [`load_processor`] is what the agent uses.
 //! - [`run`]: [`pretrain_to_dir`], a whole pretraining run written to a directory
 //!   (config, per-epoch losses, metrics, loss plot, weights).
+//!
+//! Randomness: a pretraining run seeded `s` is a deterministic function of
+//! `xlvin_seeds::executor_seed(s)`. The executor's initial weights come from burn's
+//! generator of the training device, which [`pretrain()`] seeds with it right before
+//! building the model (the one place the project seeds burn's generator; the published
+//! executors depend on it). Everything else (the training, held-out and evaluation graphs,
+//! the minibatch shuffling) comes from a private `StdRng` seeded with it. A model built
+//! directly with [`ExecutorModelConfig::init`] or [`ProcessorConfig::init`] draws from
+//! burn's device generator in whatever state it is.
 //!
 //! Every model runs on any burn device: Flex and NdArray on the CPU, wgpu on GPUs.
 #![deny(missing_docs)]
@@ -40,40 +54,56 @@ pub mod run;
 pub use io::{load_model, load_processor, save_model, save_processor};
 pub use model::{BatchTensors, ExecutorModel, ExecutorModelConfig, GraphBatch};
 pub use pretrain::{
-    EvalReport, EvalSet, PretrainConfig, PretrainMetrics, Progress, ViDataset, evaluate, pretrain,
+    EpochMetrics, EvalReport, EvalSet, GraphFileReport, PretrainConfig, PretrainMetrics,
+    PretrainSummary, Progress, SetSummary, ViDataset, evaluate, evaluate_graph_file, pretrain,
 };
 pub use processor::{Aggregation, Processor, ProcessorConfig};
 pub use run::pretrain_to_dir;
 
-/// Errors of this crate.
+/// Errors of this crate. Variants caused by another error hold it as their
+/// [`source`](std::error::Error::source) and do not repeat its message: print the chain
+/// (e.g. anyhow's `{:#}`) to see every cause once.
 #[derive(Debug, thiserror::Error)]
 pub enum ExecutorError {
     /// A graph is invalid.
     #[error(transparent)]
     Graph(#[from] xlvin_graph::MdpError),
     /// A file could not be read or written.
-    #[error("{path}: {source}")]
+    #[error("cannot read or write {path}")]
     Io {
         /// The file.
         path: String,
         /// Cause.
+        #[source]
         source: std::io::Error,
     },
-    /// A JSON file is malformed.
-    #[error("{path}: {source}")]
+    /// A JSON file is malformed, or a value cannot be written as JSON.
+    #[error("{path}: invalid JSON")]
     Json {
         /// The file.
         path: String,
         /// Cause.
+        #[source]
         source: serde_json::Error,
     },
+    /// A pretraining config file is not valid TOML of the expected shape.
+    #[error("{path}: invalid pretraining config file")]
+    Toml {
+        /// The file.
+        path: String,
+        /// Cause (names the offending key; boxed: it is large, and other crates' errors
+        /// embed this one).
+        #[source]
+        source: Box<toml::de::Error>,
+    },
     /// burn could not save or load weights.
-    #[error("{path}: cannot save/load weights: {message}")]
+    #[error("{path}: cannot save/load weights")]
     Record {
         /// The file.
         path: String,
-        /// burn's message.
-        message: String,
+        /// burn's error.
+        #[source]
+        source: burn::store::RecordError,
     },
     /// A required file is missing.
     #[error("{path} not found: {what}")]
@@ -86,6 +116,9 @@ pub enum ExecutorError {
     /// An empty batch of graphs.
     #[error("a batch needs at least one graph")]
     EmptyBatch,
+    /// An evaluation asked for zero executor steps.
+    #[error("the executor must run at least one step")]
+    NoSteps,
     /// Invalid settings.
     #[error("invalid pretraining config: {0}")]
     Config(String),
@@ -96,11 +129,34 @@ pub enum ExecutorError {
         epoch: usize,
     },
     /// Plotting failed.
-    #[error("{path}: cannot draw plot: {message}")]
+    #[error("{path}: cannot draw plot")]
     Plot {
         /// The file.
         path: String,
-        /// Cause.
-        message: String,
+        /// plotters' error.
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
     },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn errors_stay_small_enough_to_embed() {
+        // Other crates hold an ExecutorError as a source; clippy's result_large_err
+        // threshold is 128 bytes for the whole Result.
+        assert!(std::mem::size_of::<ExecutorError>() <= 64);
+    }
+
+    #[test]
+    fn errors_name_their_cause_once() {
+        let io = ExecutorError::Io {
+            path: "/x.json".into(),
+            source: std::io::Error::new(std::io::ErrorKind::NotFound, "gone"),
+        };
+        assert_eq!(io.to_string(), "cannot read or write /x.json");
+        assert_eq!(std::error::Error::source(&io).unwrap().to_string(), "gone");
+    }
 }

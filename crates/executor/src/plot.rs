@@ -2,14 +2,15 @@
 
 use crate::ExecutorError;
 use crate::pretrain::EpochMetrics;
+use plotters::drawing::DrawingAreaErrorKind;
 use plotters::prelude::*;
 use std::path::Path;
 
 /// Draws train and held-out loss per epoch (log scale) into an SVG file.
 pub fn plot_losses(path: &Path, epochs: &[EpochMetrics], title: &str) -> Result<(), ExecutorError> {
-    let err = |e: String| ExecutorError::Plot {
+    let err = |e: DrawingAreaErrorKind<std::io::Error>| ExecutorError::Plot {
         path: path.display().to_string(),
-        message: e,
+        source: Box::new(e),
     };
     let pts = |f: fn(&EpochMetrics) -> f64| -> Vec<(f64, f64)> {
         epochs
@@ -30,27 +31,27 @@ pub fn plot_losses(path: &Path, epochs: &[EpochMetrics], title: &str) -> Result<
     };
     let x_max = (epochs.len().max(2)) as f64;
     let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+    root.fill(&WHITE).map_err(err)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 22))
         .margin(15)
         .x_label_area_size(40)
         .y_label_area_size(60)
         .build_cartesian_2d(1.0..x_max, lo..hi)
-        .map_err(|e| err(e.to_string()))?;
+        .map_err(err)?;
     chart
         .configure_mesh()
         .x_desc("epoch")
         .y_desc("log10 MSE of v_{t+1} - v_t")
         .draw()
-        .map_err(|e| err(e.to_string()))?;
+        .map_err(err)?;
     for (data, color, label) in [
         (train, BLUE, "train"),
         (val, RED, "held-out (teacher forced)"),
     ] {
         chart
             .draw_series(LineSeries::new(data, color.stroke_width(2)))
-            .map_err(|e| err(e.to_string()))?
+            .map_err(err)?
             .label(label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
     }
@@ -59,6 +60,6 @@ pub fn plot_losses(path: &Path, epochs: &[EpochMetrics], title: &str) -> Result<
         .border_style(BLACK)
         .background_style(WHITE)
         .draw()
-        .map_err(|e| err(e.to_string()))?;
-    root.present().map_err(|e| err(e.to_string()))
+        .map_err(err)?;
+    root.present().map_err(err)
 }

@@ -1,7 +1,7 @@
-//! The default pretraining run of `configs/executor-random.toml`, checked against the
+//! The default pretraining run of `configs/executor/random.toml`, checked against the
 //! targets (one-step MSE >= 100x below the trivial predictor, greedy agreement >= 95%
 //! after the executor's own rollout). Takes minutes: `#[ignore]`d, run with
-//! `cargo test -p xlvin-executor --test default_pretraining -- --ignored --nocapture`.
+//! `cargo test --workspace --test default_pretraining -- --ignored --nocapture`.
 
 use burn::tensor::Device;
 use xlvin_executor::{PretrainConfig, Progress, pretrain};
@@ -10,7 +10,7 @@ use xlvin_executor::{PretrainConfig, Progress, pretrain};
 #[ignore = "minutes of training; run explicitly"]
 fn default_random_pretraining_meets_targets() {
     let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/executor-random.toml");
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/executor/random.toml");
     let mut cfg = PretrainConfig::from_toml_file(&path).unwrap();
     if let Ok(e) = std::env::var("XLVIN_EPOCHS") {
         cfg.epochs = e.parse().unwrap();

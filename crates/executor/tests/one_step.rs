@@ -194,5 +194,74 @@ fn graphs_written_by_hand_in_the_file_format_run_like_value_iteration() {
     // The single state's fixed point by hand: v = 0.25 / (1 - 0.9) = 2.5 (after 25 steps,
     // 2.5 (1 - 0.9^25)).
     assert!((values[1][24][0] - 2.5 * (1.0 - 0.9f64.powi(25))).abs() < 1e-3);
+
+    // The whole `eval-executor` report of the same file.
+    let model = vi_model(&d);
+    let report = xlvin_executor::evaluate_graph_file(&model, gamma, &graphs, 25).unwrap();
+    assert_eq!(
+        (
+            report.num_graphs,
+            report.num_states,
+            report.steps,
+            report.gamma
+        ),
+        (2, 4, 25, 0.9)
+    );
+    for (got, want) in report.values.iter().zip(&values) {
+        assert_eq!(got, &want[24], "values are the rollout's v_T");
+    }
+    // The executor computes exact VI: its v_T is exact VI's v_T and so is its greedy policy.
+    assert!(report.mse < 1e-6, "{report:?}");
+    assert_eq!(report.greedy_agreement, 1.0);
+    // Against the converged values: the chain 0 -> 2 -> 0 by hand (s0 takes a1, r = 1; s2
+    // takes a1, r = 0; s1 goes to s0 with r = 0.5): v*(0) = 1 / (1 - 0.81), v*(2) = 0.9 v*(0),
+    // v*(1) = 0.5 + 0.9 v*(0); the single state v* = 2.5.
+    let v0 = 1.0 / (1.0 - 0.81);
+    let v_star = [vec![v0, 0.5 + 0.9 * v0, 0.9 * v0], vec![2.5]];
+    let mut se = 0.0;
+    let mut agree = 0.0;
+    for ((g, star), v) in graphs.iter().zip(&v_star).zip(&values) {
+        let exact_t = value_iteration(
+            g,
+            &ViConfig {
+                gamma,
+                tol: 0.0,
+                max_steps: 25,
+            },
+        )
+        .unwrap();
+        let v_t = exact_t.iterate(25);
+        se += v_t
+            .iter()
+            .zip(star)
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>();
+        agree += xlvin_executor::pretrain::greedy_agreement(g, &v[24], star, gamma)
+            * g.num_states() as f64;
+    }
+    // VI to 1e-4 stops within ~1e-3 of v*.
+    assert!(
+        (report.mse_vs_converged - se / 4.0).abs() < 5e-3,
+        "{} vs {}",
+        report.mse_vs_converged,
+        se / 4.0
+    );
+    assert!(report.mse_vs_converged > 0.01, "25 steps are not converged");
+    assert_eq!(report.greedy_agreement_vs_optimal, agree / 4.0);
+    assert!(
+        report
+            .to_string()
+            .starts_with("2 graphs, 4 states, T = 25: value MSE ")
+    );
+
+    // Nothing to run is an error, not a panic.
+    assert!(matches!(
+        xlvin_executor::evaluate_graph_file(&model, gamma, &graphs, 0),
+        Err(xlvin_executor::ExecutorError::NoSteps)
+    ));
+    assert!(matches!(
+        xlvin_executor::evaluate_graph_file(&model, gamma, &[], 3),
+        Err(xlvin_executor::ExecutorError::EmptyBatch)
+    ));
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -96,9 +96,9 @@ fn cartpole_and_stochastic_graphs_train_without_error() {
 fn config_files_in_the_repository_parse() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs");
     for name in [
-        "executor-random.toml",
-        "executor-cartpole.toml",
-        "executor-erdos-renyi.toml",
+        "executor/random.toml",
+        "executor/cartpole.toml",
+        "executor/erdos-renyi.toml",
     ] {
         let cfg = PretrainConfig::from_toml_file(&root.join(name))
             .unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -106,9 +106,20 @@ fn config_files_in_the_repository_parse() {
     }
     let bad = std::env::temp_dir().join(format!("xlvin-exec-bad-{}.toml", std::process::id()));
     std::fs::write(&bad, "epocs = 3\n").unwrap();
-    let err = PretrainConfig::from_toml_file(&bad)
-        .unwrap_err()
-        .to_string();
-    assert!(err.contains("epocs"), "{err}");
+    let err = PretrainConfig::from_toml_file(&bad).unwrap_err();
+    assert!(
+        matches!(err, xlvin_executor::ExecutorError::Toml { .. }),
+        "{err}"
+    );
+    // The message names the file, its source the offending key, each once.
+    let (top, cause) = (
+        err.to_string(),
+        std::error::Error::source(&err).unwrap().to_string(),
+    );
+    assert!(top.contains(&bad.display().to_string()), "{top}");
+    assert!(
+        !top.contains("epocs") && cause.contains("epocs"),
+        "{top}: {cause}"
+    );
     std::fs::remove_file(&bad).ok();
 }

@@ -185,6 +185,65 @@ impl CartPoleTree {
     }
 }
 
+/// The graph families executors are pretrained on, by name: the one spelling used by
+/// configs, the command line and run directories (`random`, `cartpole`, `erdos-renyi`).
+/// [`GraphKind`] is a family with its generator's settings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum GraphFamily {
+    /// Random deterministic graphs ([`RandomDeterministic`]; XLVIN-R).
+    Random,
+    /// CartPole-style binary trees ([`CartPoleTree`]; XLVIN-CP).
+    Cartpole,
+    /// Erdős–Rényi stochastic graphs ([`ErdosRenyi`]).
+    ErdosRenyi,
+}
+
+impl GraphFamily {
+    /// Every family, in a fixed order.
+    pub const ALL: [GraphFamily; 3] = [Self::Random, Self::Cartpole, Self::ErdosRenyi];
+
+    /// The family's name (`random`, `cartpole`, `erdos-renyi`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Random => "random",
+            Self::Cartpole => "cartpole",
+            Self::ErdosRenyi => "erdos-renyi",
+        }
+    }
+
+    /// The family with its generator's default settings.
+    pub fn default_kind(self) -> GraphKind {
+        match self {
+            Self::Random => GraphKind::Random(RandomDeterministic::default()),
+            Self::Cartpole => GraphKind::Cartpole(CartPoleTree::default()),
+            Self::ErdosRenyi => GraphKind::ErdosRenyi(ErdosRenyi::default()),
+        }
+    }
+}
+
+impl std::fmt::Display for GraphFamily {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A graph family name that is none of [`GraphFamily::ALL`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown graph family {0:?} (expected random, cartpole or erdos-renyi)")]
+pub struct UnknownGraphFamily(pub String);
+
+impl std::str::FromStr for GraphFamily {
+    type Err = UnknownGraphFamily;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::ALL
+            .into_iter()
+            .find(|f| f.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| UnknownGraphFamily(s.to_string()))
+    }
+}
+
 /// Which generator, with its settings (serde-tagged by `kind` for config files).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "kebab-case")]
@@ -198,6 +257,15 @@ pub enum GraphKind {
 }
 
 impl GraphKind {
+    /// The family of this generator.
+    pub fn family(&self) -> GraphFamily {
+        match self {
+            Self::Random(_) => GraphFamily::Random,
+            Self::ErdosRenyi(_) => GraphFamily::ErdosRenyi,
+            Self::Cartpole(_) => GraphFamily::Cartpole,
+        }
+    }
+
     /// Draws one graph.
     pub fn generate<R: Rng + ?Sized>(&self, rng: &mut R) -> Result<Mdp, MdpError> {
         match self {
@@ -267,6 +335,21 @@ mod tests {
         assert!(
             counts.iter().all(|&c| (c as f64 - n).abs() < 0.1 * n),
             "{counts:?}"
+        );
+    }
+
+    #[test]
+    fn family_names_round_trip_and_match_the_serde_tags() {
+        for f in GraphFamily::ALL {
+            assert_eq!(f.name().parse::<GraphFamily>().unwrap(), f);
+            assert_eq!(f.default_kind().family(), f);
+            let tag = serde_json::to_value(f.default_kind()).unwrap()["kind"].clone();
+            assert_eq!(tag, serde_json::Value::String(f.name().into()));
+        }
+        let e = "grid".parse::<GraphFamily>().unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "unknown graph family \"grid\" (expected random, cartpole or erdos-renyi)"
         );
     }
 

@@ -25,7 +25,9 @@ pub mod mdp;
 pub mod tree;
 pub mod vi;
 
-pub use generate::{CartPoleTree, ErdosRenyi, GraphKind, RandomDeterministic};
+pub use generate::{
+    CartPoleTree, ErdosRenyi, GraphFamily, GraphKind, RandomDeterministic, UnknownGraphFamily,
+};
 pub use mdp::{GraphFile, GraphRecord, Mdp, MdpBatch, MdpError, argmax};
 pub use tree::{TreeError, TreeIndex};
 pub use vi::{ViConfig, ViTrace, bellman_update, value_iteration};

@@ -85,7 +85,7 @@ pub enum MdpError {
     #[error("gamma must lie in [0, 1), got {0}")]
     BadGamma(f64),
     /// A graph file could not be read or written.
-    #[error("{path}: {source}")]
+    #[error("cannot read or write graph file {path}")]
     Io {
         /// The file.
         path: String,
@@ -93,7 +93,7 @@ pub enum MdpError {
         source: std::io::Error,
     },
     /// A graph file is not valid JSON of the expected shape.
-    #[error("{path}: not a graph file: {source}")]
+    #[error("{path} is not a graph file")]
     Json {
         /// The file.
         path: String,
@@ -101,7 +101,7 @@ pub enum MdpError {
         source: serde_json::Error,
     },
     /// Graph number `index` of a file is invalid.
-    #[error("graph {index}: {source}")]
+    #[error("graph {index} of the file is invalid")]
     InGraph {
         /// Position of the graph in the file.
         index: usize,
@@ -680,10 +680,10 @@ mod tests {
                 rewards: vec![vec![1.0]],
             }],
         };
-        let err = f.to_mdps().unwrap_err().to_string();
-        assert!(
-            err.starts_with("graph 0:") && err.contains("rewards row"),
-            "{err}"
-        );
+        let err = f.to_mdps().unwrap_err();
+        // The message names the graph once; what is wrong with it is the source.
+        assert_eq!(err.to_string(), "graph 0 of the file is invalid");
+        let cause = std::error::Error::source(&err).unwrap().to_string();
+        assert!(cause.contains("rewards row"), "{cause}");
     }
 }

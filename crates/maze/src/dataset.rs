@@ -17,14 +17,22 @@
 //! Generation keeps a set of keys of the mazes accepted so far and drops any repeat, so
 //! no maze (walls + start + goal) occurs twice; with `distinct_layouts` (the default) the
 //! key is the wall layout alone, so a test maze's layout never occurs in training either.
+//!
+//! # From command-line options
+//! [`DatasetOptions`] is the flat set of knobs `cargo xtask mazes` exposes (the generator
+//! chosen by [`GeneratorKind`], its parameters, the sampling, the split); it builds the
+//! [`DatasetConfig`], with every default taken from [`DatasetConfig::new`] and
+//! [`Generator::vin_default`]. [`default_dataset_path`], [`rendered_maze_path`] and
+//! [`histogram_svg_path`] name the files the command writes, and [`DatasetSummary`] is
+//! the JSON object it prints.
 
 use crate::error::{MazeError, Result};
-use crate::generate::{Generator, MazeGenerator};
+use crate::generate::{Generator, GeneratorKind, MazeGenerator};
 use crate::grid::{Cell, Grid, Moves};
 use crate::maze::Maze;
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashSet};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Which split a maze belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
@@ -136,6 +144,186 @@ impl DatasetConfig {
             ));
         }
         Ok(())
+    }
+}
+
+/// The options of a generated dataset as a command line gives them: flat, with the
+/// generator's parameters side by side and `None` for "the default for this size".
+#[derive(Debug, Clone, PartialEq)]
+pub struct DatasetOptions {
+    /// Maze side length.
+    pub size: usize,
+    /// Mazes per difficulty level, train and test together (with `natural`: in all).
+    pub count: usize,
+    /// Seed of the generator.
+    pub seed: u64,
+    /// Layout generator.
+    pub generator: GeneratorKind,
+    /// GPPN: lower end of the per-maze decimation probability.
+    pub decimation_min: f64,
+    /// GPPN: upper end of the per-maze decimation probability.
+    pub decimation_max: f64,
+    /// VIN: largest number of rectangles (`None`: the default, `size`).
+    pub max_obstacles: Option<usize>,
+    /// VIN: largest rectangle side (`None`: the default, `ceil(size / 4)`).
+    pub max_obstacle_size: Option<usize>,
+    /// Move set.
+    pub moves: Moves,
+    /// Lowest difficulty level.
+    pub min_difficulty: u32,
+    /// Highest difficulty level (`None`: `size`).
+    pub max_difficulty: Option<u32>,
+    /// Goals uniform among reachable cells ([`Sampling::Natural`]) instead of per level.
+    pub natural: bool,
+    /// Fraction of each level held out as test.
+    pub test_fraction: f64,
+    /// No wall layout occurs twice.
+    pub distinct_layouts: bool,
+}
+
+impl DatasetOptions {
+    /// The options whose [`DatasetOptions::config`] is [`DatasetConfig::new`]`(size)`.
+    pub fn new(size: usize) -> Self {
+        DatasetOptions {
+            size,
+            count: 100,
+            seed: 0,
+            generator: GeneratorKind::Gppn,
+            decimation_min: 0.0,
+            decimation_max: 1.0,
+            max_obstacles: None,
+            max_obstacle_size: None,
+            moves: Moves::Eight,
+            min_difficulty: 1,
+            max_difficulty: None,
+            natural: false,
+            test_fraction: 0.2,
+            distinct_layouts: true,
+        }
+    }
+
+    /// The chosen generator with its parameters.
+    pub fn generator(&self) -> Generator {
+        match self.generator {
+            GeneratorKind::Gppn => Generator::gppn(self.decimation_min, self.decimation_max),
+            GeneratorKind::Vin => {
+                Generator::vin(self.size, self.max_obstacles, self.max_obstacle_size)
+            }
+        }
+    }
+
+    /// The dataset configuration (the attempt budget is [`DatasetConfig::new`]'s);
+    /// [`Dataset::generate`] checks it.
+    pub fn config(&self) -> DatasetConfig {
+        let sampling = if self.natural {
+            Sampling::Natural { count: self.count }
+        } else {
+            Sampling::PerLevel {
+                min_difficulty: self.min_difficulty,
+                max_difficulty: self.max_difficulty.unwrap_or(self.size as u32),
+                per_level: self.count,
+            }
+        };
+        DatasetConfig {
+            size: self.size,
+            moves: self.moves,
+            generator: self.generator(),
+            sampling,
+            test_fraction: self.test_fraction,
+            distinct_layouts: self.distinct_layouts,
+            seed: self.seed,
+            ..DatasetConfig::new(self.size)
+        }
+    }
+}
+
+/// Where `cargo xtask mazes` writes a generated dataset by default:
+/// `runs/mazes/mazes_<N>x<N>_seed<S>.json` (relative to the working directory).
+pub fn default_dataset_path(size: usize, seed: u64) -> PathBuf {
+    PathBuf::from(format!("runs/mazes/mazes_{size}x{size}_seed{seed}.json"))
+}
+
+/// The PNG of maze `index` beside a dataset file: `<stem>_maze<index>.png`.
+pub fn rendered_maze_path(dataset: &Path, index: usize) -> PathBuf {
+    with_suffix(dataset, &format!("_maze{index}.png"))
+}
+
+/// The SVG of the difficulty histogram beside a dataset file: `<stem>_histogram.svg`.
+pub fn histogram_svg_path(dataset: &Path) -> PathBuf {
+    with_suffix(dataset, "_histogram.svg")
+}
+
+/// `path` with its extension replaced by `suffix` (appended to the file stem).
+fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    path.with_file_name(format!("{stem}{suffix}"))
+}
+
+/// What `cargo xtask mazes --json` prints: the dataset's counts and histogram, the files
+/// written and the maze rendered.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DatasetSummary {
+    /// Maze side length.
+    pub size: usize,
+    /// Number of moves (4 or 8).
+    pub moves: usize,
+    /// Generator name, when the dataset records its configuration.
+    pub generator: Option<String>,
+    /// Generator seed, when the dataset records its configuration.
+    pub seed: Option<u64>,
+    /// Number of mazes.
+    pub mazes: usize,
+    /// Train mazes.
+    pub train: usize,
+    /// Test mazes.
+    pub test: usize,
+    /// Mazes per difficulty and split.
+    pub histogram: Vec<LevelCount>,
+    /// The dataset file.
+    pub out: PathBuf,
+    /// The PNG of the rendered maze.
+    pub png: PathBuf,
+    /// The SVG of the histogram.
+    pub histogram_svg: PathBuf,
+    /// Index of the rendered maze.
+    pub rendered: usize,
+    /// Its difficulty.
+    pub rendered_difficulty: u32,
+    /// Seconds the command took.
+    pub seconds: f64,
+}
+
+impl DatasetSummary {
+    /// The summary of `dataset` (in file `out`) whose maze `rendered` was drawn to `png`,
+    /// with its histogram in `histogram_svg`; `None` if `rendered` is out of range.
+    pub fn new(
+        dataset: &Dataset,
+        out: PathBuf,
+        png: PathBuf,
+        histogram_svg: PathBuf,
+        rendered: usize,
+        seconds: f64,
+    ) -> Option<Self> {
+        let entry = dataset.entries().get(rendered)?;
+        Some(DatasetSummary {
+            size: dataset.size(),
+            moves: dataset.moves().n_actions(),
+            generator: dataset.config().map(|c| c.generator.name().to_string()),
+            seed: dataset.config().map(|c| c.seed),
+            mazes: dataset.len(),
+            train: dataset.count(Split::Train),
+            test: dataset.count(Split::Test),
+            histogram: dataset.histogram(),
+            out,
+            png,
+            histogram_svg,
+            rendered,
+            rendered_difficulty: entry.maze.difficulty(),
+            seconds,
+        })
     }
 }
 
@@ -394,6 +582,15 @@ impl Dataset {
             .collect()
     }
 
+    /// The maze to show by default: the first test maze of the highest test difficulty
+    /// (index 0 when there is no test maze).
+    pub fn default_render_index(&self) -> usize {
+        self.levels(Split::Test)
+            .last()
+            .and_then(|&d| self.indices(Split::Test, d).first().copied())
+            .unwrap_or(0)
+    }
+
     /// Number of mazes of one split.
     pub fn count(&self, split: Split) -> usize {
         self.entries.iter().filter(|e| e.split == split).count()
@@ -619,5 +816,83 @@ mod tests {
     fn missing_file_is_a_clear_error() {
         let err = Dataset::load("/nonexistent/mazes.json").unwrap_err();
         assert!(err.to_string().contains("/nonexistent/mazes.json"), "{err}");
+    }
+
+    #[test]
+    fn default_options_build_the_default_config() {
+        for size in [8, 16] {
+            assert_eq!(DatasetOptions::new(size).config(), DatasetConfig::new(size));
+        }
+    }
+
+    #[test]
+    fn vin_options_left_unset_take_the_generators_own_defaults() {
+        let options = DatasetOptions {
+            generator: GeneratorKind::Vin,
+            ..DatasetOptions::new(16)
+        };
+        assert_eq!(options.config().generator, Generator::vin_default(16));
+        let options = DatasetOptions {
+            max_obstacle_size: Some(2),
+            ..options
+        };
+        assert_eq!(options.generator(), Generator::vin(16, None, Some(2)));
+    }
+
+    #[test]
+    fn natural_options_sample_count_mazes_in_all() {
+        let options = DatasetOptions {
+            natural: true,
+            count: 7,
+            max_difficulty: Some(3),
+            ..DatasetOptions::new(8)
+        };
+        assert_eq!(options.config().sampling, Sampling::Natural { count: 7 });
+        let options = DatasetOptions {
+            natural: false,
+            ..options
+        };
+        assert_eq!(
+            options.config().sampling,
+            Sampling::PerLevel {
+                min_difficulty: 1,
+                max_difficulty: 3,
+                per_level: 7
+            }
+        );
+    }
+
+    #[test]
+    fn the_files_are_named_after_the_size_the_seed_and_the_dataset_file() {
+        let out = default_dataset_path(16, 3);
+        assert_eq!(out, Path::new("runs/mazes/mazes_16x16_seed3.json"));
+        assert_eq!(
+            rendered_maze_path(&out, 12),
+            Path::new("runs/mazes/mazes_16x16_seed3_maze12.png")
+        );
+        assert_eq!(
+            histogram_svg_path(Path::new("d.json")),
+            Path::new("d_histogram.svg")
+        );
+    }
+
+    #[test]
+    fn the_default_rendered_maze_is_the_first_test_maze_of_the_hardest_test_level() {
+        let ds = Dataset::generate(&small(1)).unwrap();
+        let i = ds.default_render_index();
+        let top = *ds.levels(Split::Test).last().unwrap();
+        assert_eq!(i, ds.indices(Split::Test, top)[0]);
+        let summary =
+            DatasetSummary::new(&ds, "d.json".into(), "p.png".into(), "h.svg".into(), i, 0.5)
+                .unwrap();
+        assert_eq!(summary.rendered_difficulty, top);
+        assert_eq!(
+            (summary.mazes, summary.train + summary.test),
+            (ds.len(), ds.len())
+        );
+        assert_eq!(summary.generator.as_deref(), Some("gppn"));
+        assert!(
+            DatasetSummary::new(&ds, "d".into(), "p".into(), "h".into(), ds.len(), 0.0).is_none()
+        );
     }
 }

@@ -80,18 +80,33 @@ impl Generator {
     /// VIN style with the defaults for `size`: `max_obstacles = size`,
     /// `max_obstacle_size = ceil(size / 4)`.
     pub fn vin_default(size: usize) -> Self {
+        Self::vin(size, None, None)
+    }
+
+    /// VIN style for mazes of side `size`; a parameter given as `None` takes its default
+    /// of [`Generator::vin_default`].
+    pub fn vin(
+        size: usize,
+        max_obstacles: Option<usize>,
+        max_obstacle_size: Option<usize>,
+    ) -> Self {
         Generator::Vin {
-            max_obstacles: size,
-            max_obstacle_size: size.div_ceil(4).max(1),
+            max_obstacles: max_obstacles.unwrap_or(size),
+            max_obstacle_size: max_obstacle_size.unwrap_or(size.div_ceil(4).max(1)),
+        }
+    }
+
+    /// Which of the two generators this is.
+    pub fn kind(&self) -> GeneratorKind {
+        match self {
+            Generator::Gppn { .. } => GeneratorKind::Gppn,
+            Generator::Vin { .. } => GeneratorKind::Vin,
         }
     }
 
     /// Short name: `gppn` or `vin`.
     pub fn name(&self) -> &'static str {
-        match self {
-            Generator::Gppn { .. } => "gppn",
-            Generator::Vin { .. } => "vin",
-        }
+        self.kind().name()
     }
 
     /// Checks the parameters for mazes of side `size`.
@@ -128,6 +143,52 @@ impl Generator {
             }
         }
         Ok(())
+    }
+}
+
+/// Which generator, without its parameters: what a command line chooses with
+/// `--generator gppn|vin` (parsed by [`FromStr`](std::str::FromStr)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum GeneratorKind {
+    /// [`Generator::Gppn`].
+    Gppn,
+    /// [`Generator::Vin`].
+    Vin,
+}
+
+impl GeneratorKind {
+    /// Every kind, in the order of [`GeneratorKind::NAMES`].
+    pub const ALL: [GeneratorKind; 2] = [GeneratorKind::Gppn, GeneratorKind::Vin];
+
+    /// The short names, as [`GeneratorKind::name`] gives them: `gppn`, `vin`.
+    pub const NAMES: [&'static str; 2] = ["gppn", "vin"];
+
+    /// Short name: `gppn` or `vin`.
+    pub fn name(self) -> &'static str {
+        match self {
+            GeneratorKind::Gppn => Self::NAMES[0],
+            GeneratorKind::Vin => Self::NAMES[1],
+        }
+    }
+}
+
+impl std::fmt::Display for GeneratorKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for GeneratorKind {
+    type Err = MazeError;
+
+    /// `gppn` or `vin`; anything else is [`MazeError::InvalidConfig`] naming it.
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| {
+                MazeError::InvalidConfig(format!("unknown generator {s:?} (gppn or vin)"))
+            })
     }
 }
 
@@ -436,5 +497,44 @@ mod tests {
             }
         }
         assert!(hits > 0);
+    }
+
+    #[test]
+    fn a_generator_kind_parses_from_its_name_and_nothing_else() {
+        for kind in GeneratorKind::ALL {
+            assert_eq!(kind.name().parse::<GeneratorKind>().unwrap(), kind);
+            assert_eq!(kind.to_string(), kind.name());
+        }
+        assert_eq!(Generator::default().kind(), GeneratorKind::Gppn);
+        assert_eq!(Generator::vin_default(8).name(), "vin");
+        let err = "maze".parse::<GeneratorKind>().unwrap_err().to_string();
+        assert!(
+            err.contains("\"maze\"") && err.contains("gppn or vin"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn vin_parameters_left_out_take_the_defaults_of_vin_default() {
+        for size in [4, 8, 9, 16] {
+            assert_eq!(
+                Generator::vin(size, None, None),
+                Generator::vin_default(size)
+            );
+        }
+        assert_eq!(
+            Generator::vin(16, Some(3), None),
+            Generator::Vin {
+                max_obstacles: 3,
+                max_obstacle_size: 4
+            }
+        );
+        assert_eq!(
+            Generator::vin(16, None, Some(2)),
+            Generator::Vin {
+                max_obstacles: 16,
+                max_obstacle_size: 2
+            }
+        );
     }
 }

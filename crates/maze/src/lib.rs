@@ -15,10 +15,10 @@
 //!   valid by construction.
 //! - [`dataset`]: mazes per difficulty level with disjoint train/test splits, JSON on
 //!   disk (a format any tool can read), checked on load.
-//! - [`env`]: [`MazeEnv`], the environment ([`xlvin_envs::Env`]): 3 x N x N observation,
-//!   8 (or 4) moves, +1 at the goal, -1 for a bump, -0.01 per step, step limit 4N; built
-//!   from one maze or drawing from a dataset split/level on every reset. Steps never
-//!   allocate.
+//! - [`env`](mod@env): [`MazeEnv`], the environment ([`xlvin_envs::Env`]): 3 x N x N
+//!   observation, 8 (or 4) moves, +1 at the goal, -1 for a bump, -0.01 per step, step
+//!   limit 4N; built from one maze or drawing from a dataset split/level on every reset.
+//!   Steps never allocate.
 //! - [`solve`]: the maze MDP, exact value iteration (V*, greedy optimal policy), the
 //!   Bellman residual and the closed form of V* from BFS distances.
 //! - [`curriculum`]: the continual-maze protocol as a driver over a
@@ -80,10 +80,12 @@ pub mod solve;
 pub use crate::curriculum::{
     ContinualAgent, Curriculum, CurriculumConfig, CurriculumReport, run_curriculum,
 };
-pub use crate::dataset::{Dataset, DatasetConfig, Entry, LevelCount, Sampling, Split};
+pub use crate::dataset::{
+    Dataset, DatasetConfig, DatasetOptions, DatasetSummary, Entry, LevelCount, Sampling, Split,
+};
 pub use crate::env::{MazeEnv, MazeEnvConfig, Rewards};
 pub use crate::error::{MazeError, Result};
-pub use crate::generate::{Generator, MazeGenerator};
+pub use crate::generate::{Generator, GeneratorKind, MazeGenerator};
 pub use crate::grid::{Bfs, Cell, Grid, Moves, bfs_distance, shortest_path};
 pub use crate::maze::Maze;
 pub use crate::solve::{MazeMdp, ValueIteration, bellman_residual, value_iteration};

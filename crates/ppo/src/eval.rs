@@ -111,7 +111,7 @@ pub fn evaluate<M: ActorCritic>(
         let x = Tensor::<2>::from_data(TensorData::new(obs.clone(), [rows.len(), d]), &device);
         let lp = log_softmax(policy.forward(x).logits, 1) // [rows, actions]
             .try_into_vec_as::<f32>()
-            .map_err(|e| PpoError::Readback(format!("{e:?}")))?;
+            .map_err(PpoError::readback("the evaluation log-probabilities"))?;
         for (r, &lane) in rows.iter().enumerate() {
             let row = &lp[r * a_n..(r + 1) * a_n];
             let a = match mode {

@@ -4,10 +4,11 @@
 //! episode regime beside the step regime.
 //!
 //! Randomness: every iteration draws actions and minibatch orders from its own generator,
-//! seeded from `(run seed, iteration)`, and environments are reset with seeds from
-//! [`train_env_seed`]; a run is therefore a deterministic function of its seed and
-//! configuration on a given backend, and a resumed episode-regime run is identical to an
-//! uninterrupted one.
+//! seeded from `(run seed, iteration)` ([`xlvin_seeds::iteration_seed`]), and environments
+//! are reset with seeds from [`xlvin_seeds::train_env_seed`] (after a resume, the step
+//! regime's lanes from [`xlvin_seeds::resumed_lane_seed`]); a run is therefore a
+//! deterministic function of its seed and configuration on a given backend, and a resumed
+//! episode-regime run is identical to an uninterrupted one.
 
 use std::path::Path;
 use std::time::Instant;
@@ -18,6 +19,7 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 use xlvin_envs::Env;
+use xlvin_seeds::train_env_seed;
 
 use crate::config::{PpoConfig, Regime};
 use crate::error::PpoError;
@@ -29,34 +31,9 @@ use crate::rollout::{
 };
 use crate::update::{PpoUpdater, UpdateStats};
 
-/// Training resets of run `seed` use seeds `seed * 1_000_000 + k`, `k < 1_000_000`.
-pub const TRAIN_SEED_STRIDE: u64 = 1_000_000;
-/// Evaluation seeds start here, far above every training seed of runs with seed < 10^6.
-pub const EVAL_SEED_BASE: u64 = 1 << 42;
-
-/// The seed of the `k`-th seeded training reset of run `run_seed`.
-pub fn train_env_seed(run_seed: u64, k: u64) -> u64 {
-    run_seed
-        .wrapping_mul(TRAIN_SEED_STRIDE)
-        .wrapping_add(k % TRAIN_SEED_STRIDE)
-}
-
-/// The seed of the `i`-th evaluation episode of run `run_seed` (disjoint from training).
-pub fn eval_env_seed(run_seed: u64, i: u64) -> u64 {
-    EVAL_SEED_BASE + run_seed.wrapping_mul(TRAIN_SEED_STRIDE) + i % TRAIN_SEED_STRIDE
-}
-
-fn splitmix64(mut x: u64) -> u64 {
-    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = x;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
-/// The generator of iteration `iteration` of run `seed`.
+/// The generator of iteration `iteration` of run `seed` ([`xlvin_seeds::iteration_seed`]).
 pub fn iteration_rng(seed: u64, iteration: usize) -> StdRng {
-    StdRng::seed_from_u64(splitmix64(splitmix64(seed) ^ iteration as u64))
+    StdRng::seed_from_u64(xlvin_seeds::iteration_seed(seed, iteration))
 }
 
 /// What one iteration (rollout plus its updates) did.
@@ -233,14 +210,7 @@ impl<M: ActorCritic> Learner<M> {
 
         // 1. Collect with the current policy (no autodiff).
         let policy = self.model.valid();
-        let mut episodes = Vec::new();
-        match self.config.regime {
-            Regime::Steps { .. } => self.collect_steps(&policy, &mut rng, &mut episodes)?,
-            Regime::Episodes {
-                episodes_per_rollout,
-                ..
-            } => self.collect_episodes(&policy, episodes_per_rollout, &mut rng, &mut episodes)?,
-        }
+        let episodes = self.collect_rollout(&policy, &mut rng)?;
         let rollout_steps = self.buffer.valid[..self.buffer.used_slots()]
             .iter()
             .filter(|&&v| v)
@@ -248,34 +218,15 @@ impl<M: ActorCritic> Learner<M> {
 
         // 2. Bootstrap values of truncated episodes and rollout cuts, then advantages.
         self.estimate_advantages(&policy)?;
-        let ev = explained_variance(&self.host.values, &self.host.returns);
+        let explained_var = explained_variance(&self.host.values, &self.host.returns);
         let collect_s = t0.elapsed().as_secs_f64();
 
         // 3. Updates on this rollout's data.
         let t1 = Instant::now();
-        let inner = self.device.clone().without_autodiff();
-        let mut batch = self.host.upload(&inner);
-        let mut updates = Vec::with_capacity(self.config.regime.updates_per_iteration());
-        for u in 0..self.config.regime.updates_per_iteration() {
-            if u > 0 && self.config.refresh_before_update {
-                let current = self.model.valid();
-                self.refresh_old_policy(&current)?;
-                self.estimate_advantages(&current)?;
-                batch = self.host.upload(&inner);
-            }
-            let lr = self.config.learning_rate_at(self.progress.updates);
-            let model = self.model.clone();
-            let (model, mut stats) =
-                self.updater
-                    .update(model, &batch, lr, self.progress.updates, &mut rng)?;
-            self.model = model;
-            stats.iteration = iteration;
-            stats.explained_variance = ev;
-            updates.push(stats);
-            self.progress.updates += 1;
-        }
+        let updates = self.update_on_rollout(iteration, explained_var, &mut rng)?;
         let update_s = t1.elapsed().as_secs_f64();
 
+        // 4. Bookkeeping.
         self.progress.iteration += 1;
         self.progress.env_steps += rollout_steps as u64;
         self.progress.episodes += episodes.len() as u64;
@@ -291,6 +242,57 @@ impl<M: ActorCritic> Learner<M> {
             elapsed_s: self.progress.elapsed_s,
             steps_per_s: self.progress.env_steps as f64 / self.progress.elapsed_s.max(1e-9),
         })
+    }
+
+    /// Collects the regime's rollout with `policy` into the buffer; the episodes that
+    /// finished during it.
+    fn collect_rollout(
+        &mut self,
+        policy: &M,
+        rng: &mut StdRng,
+    ) -> Result<Vec<EpisodeStats>, PpoError> {
+        let mut episodes = Vec::new();
+        match self.config.regime {
+            Regime::Steps { .. } => self.collect_steps(policy, rng, &mut episodes)?,
+            Regime::Episodes {
+                episodes_per_rollout,
+                ..
+            } => self.collect_episodes(policy, episodes_per_rollout, rng, &mut episodes)?,
+        }
+        Ok(episodes)
+    }
+
+    /// The regime's updates on the rollout in the host batch (uploaded once, and again after
+    /// each refresh of the old policy); `explained_variance` is the rollout's, reported with
+    /// every update.
+    fn update_on_rollout(
+        &mut self,
+        iteration: usize,
+        explained_variance: f64,
+        rng: &mut StdRng,
+    ) -> Result<Vec<UpdateStats>, PpoError> {
+        let inner = self.device.clone().without_autodiff();
+        let mut batch = self.host.upload(&inner);
+        let mut updates = Vec::with_capacity(self.config.regime.updates_per_iteration());
+        for u in 0..self.config.regime.updates_per_iteration() {
+            if u > 0 && self.config.refresh_before_update {
+                let current = self.model.valid();
+                self.refresh_old_policy(&current)?;
+                self.estimate_advantages(&current)?;
+                batch = self.host.upload(&inner);
+            }
+            let lr = self.config.learning_rate_at(self.progress.updates);
+            let model = self.model.clone();
+            let (model, mut stats) =
+                self.updater
+                    .update(model, &batch, lr, self.progress.updates, rng)?;
+            self.model = model;
+            stats.iteration = iteration;
+            stats.explained_variance = explained_variance;
+            updates.push(stats);
+            self.progress.updates += 1;
+        }
+        Ok(updates)
     }
 
     /// Bootstraps the values of truncated episodes and rollout cuts, estimates advantages
@@ -356,12 +358,16 @@ impl<M: ActorCritic> Learner<M> {
             .register(log_probs)
             .register(out.value)
             .try_execute()
-            .map_err(|e| PpoError::Readback(format!("{e:?}")))?;
-        let read = |d: &TensorData| {
-            d.try_to_vec::<f32>()
-                .map_err(|e| PpoError::Readback(format!("{e:?}")))
+            .map_err(PpoError::readback(
+                "the acting log-probabilities and values",
+            ))?;
+        let read = |d: &TensorData, what: &'static str| {
+            d.try_to_vec::<f32>().map_err(PpoError::readback(what))
         };
-        Ok((read(&data[0])?, read(&data[1])?))
+        Ok((
+            read(&data[0], "the acting log-probabilities")?,
+            read(&data[1], "the acting values")?,
+        ))
     }
 
     /// The step regime: `num_steps` steps in every lane; finished episodes reset at once.
@@ -375,15 +381,14 @@ impl<M: ActorCritic> Learner<M> {
         let a_n = self.pool.num_actions();
         if !self.lanes_live {
             // Gymnasium's VecEnv seeds lane i with seed + i; after a resume, fresh seeds.
-            let offset = (self.progress.iteration * lanes) as u64;
+            let (seed, iteration) = (self.progress.seed, self.progress.iteration);
             for lane in 0..lanes {
-                let k = if offset == 0 {
-                    lane as u64
+                let lane_seed = if iteration == 0 {
+                    train_env_seed(seed, lane as u64)
                 } else {
-                    TRAIN_SEED_STRIDE / 2 + offset + lane as u64
+                    xlvin_seeds::resumed_lane_seed(seed, iteration, lanes, lane)
                 };
-                self.pool
-                    .reset(lane, Some(train_env_seed(self.progress.seed, k)))?;
+                self.pool.reset(lane, Some(lane_seed))?;
             }
             self.lanes_live = true;
         }
@@ -540,7 +545,7 @@ impl<M: ActorCritic> Learner<M> {
             .forward(obs)
             .value
             .try_into_vec_as::<f32>()
-            .map_err(|e| PpoError::Readback(format!("{e:?}")))?;
+            .map_err(PpoError::readback("the bootstrap values"))?;
         for (&i, v) in cut.iter().zip(values) {
             self.buffer.next_values[i] = v;
         }
@@ -549,51 +554,43 @@ impl<M: ActorCritic> Learner<M> {
 
     /// Writes the model (burnpack), the optimizer moments and the counters into `dir`.
     pub fn save_checkpoint(&self, dir: &Path) -> Result<(), PpoError> {
-        let err = |p: &Path, m: String| PpoError::Checkpoint {
-            path: p.display().to_string(),
-            message: m,
-        };
-        std::fs::create_dir_all(dir).map_err(|e| err(dir, e.to_string()))?;
+        std::fs::create_dir_all(dir).map_err(PpoError::checkpoint_file("creating", dir))?;
         let model_path = dir.join(CHECKPOINT_MODEL);
         self.model
             .clone()
             .save_file(&model_path)
-            .map_err(|e| err(&model_path, format!("{e:?}")))?;
+            .map_err(PpoError::checkpoint_file("writing", &model_path))?;
         self.updater.optimizer().save(&dir.join(CHECKPOINT_OPTIM))?;
         let state_path = dir.join(CHECKPOINT_STATE);
         let text = serde_json::to_string_pretty(&self.progress)
-            .map_err(|e| err(&state_path, e.to_string()))?;
-        std::fs::write(&state_path, text).map_err(|e| err(&state_path, e.to_string()))
+            .map_err(PpoError::checkpoint_file("serialising", &state_path))?;
+        std::fs::write(&state_path, text).map_err(PpoError::checkpoint_file("writing", &state_path))
     }
 
     /// Restores a checkpoint written by [`Learner::save_checkpoint`]: weights, optimizer
     /// moments and counters. Running episodes are not saved; the step regime starts fresh
     /// episodes (with fresh seeds) after a resume.
     pub fn load_checkpoint(&mut self, dir: &Path) -> Result<(), PpoError> {
-        let err = |p: &Path, m: String| PpoError::Checkpoint {
-            path: p.display().to_string(),
-            message: m,
-        };
         let state_path = dir.join(CHECKPOINT_STATE);
-        let text =
-            std::fs::read_to_string(&state_path).map_err(|e| err(&state_path, e.to_string()))?;
-        let progress: LearnerProgress =
-            serde_json::from_str(&text).map_err(|e| err(&state_path, e.to_string()))?;
+        let text = std::fs::read_to_string(&state_path)
+            .map_err(PpoError::checkpoint_file("reading", &state_path))?;
+        let progress: LearnerProgress = serde_json::from_str(&text)
+            .map_err(PpoError::checkpoint_file("parsing", &state_path))?;
         if progress.seed != self.progress.seed {
-            return Err(err(
-                &state_path,
-                format!(
+            return Err(PpoError::Checkpoint {
+                path: state_path.display().to_string(),
+                message: format!(
                     "checkpoint of seed {} cannot resume a run of seed {}",
                     progress.seed, self.progress.seed
                 ),
-            ));
+            });
         }
         let model_path = dir.join(CHECKPOINT_MODEL);
         let model = self
             .model
             .clone()
             .try_load_file(&model_path)
-            .map_err(|e| err(&model_path, format!("{e:?}")))?;
+            .map_err(PpoError::checkpoint_file("loading", &model_path))?;
         let optim = Adam::load(&dir.join(CHECKPOINT_OPTIM), &self.device)?;
         self.model = model;
         self.updater.set_optimizer(optim);

@@ -22,10 +22,18 @@
 //!   forward pass and one read-back of `[envs, actions]` log-probabilities, and GAE is a
 //!   short sequential recursion. The update is pure tensor work: the batch is uploaded once
 //!   per rollout, minibatches are gathered on the device with `select`, and diagnostics are
-//!   accumulated on the device and read once per update.
+//!   accumulated on the device and read once per update (and once per epoch with
+//!   `target_kl`).
 //! - All randomness (initial weights, actions, minibatch order, environment seeds) comes
 //!   from seeded host generators, so runs are reproducible and backends can be compared
-//!   sample for sample.
+//!   sample for sample. The seeds themselves (per iteration, per environment reset, per
+//!   evaluation episode) are derived in the `xlvin-seeds` crate
+//!   ([`xlvin_seeds::iteration_seed`], [`xlvin_seeds::train_env_seed`],
+//!   [`xlvin_seeds::eval_env_seed`]); this crate re-exports none of them.
+//! - Errors ([`PpoError`]) that are caused by another error (an environment's, burn's
+//!   read-back or record error, a file or JSON error) keep it as their `source` and name
+//!   it once: `{:#}` of an `anyhow` chain reads `reading checkpoint ckpt/state.json failed:
+//!   No such file or directory (os error 2)`.
 //! - The optimizer is written here rather than taken from `burn-optim` because PPO clips the
 //!   *global* gradient norm (burn clips per parameter) and because its checkpoint must load
 //!   on the training device (burn's loads onto the default device, which is the GPU when
@@ -52,7 +60,7 @@ pub use config::{PpoConfig, Regime};
 pub use error::PpoError;
 pub use eval::{EvalMode, EvalReport, evaluate};
 pub use gae::{AdvantageEstimator, AdvantageInputs, compute_advantages};
-pub use learner::{IterationReport, Learner, LearnerProgress, eval_env_seed, train_env_seed};
+pub use learner::{IterationReport, Learner, LearnerProgress};
 pub use loss::{LossSettings, PpoLoss, ppo_loss};
 pub use mlp::{Activation, MlpActorCritic, MlpActorCriticConfig};
 pub use optim::{Adam, AdamSettings};

@@ -128,10 +128,6 @@ impl Adam {
 
     /// Writes the moments to `path` (JSON; reads them back from the device).
     pub fn save(&self, path: &Path) -> Result<(), PpoError> {
-        let err = |message: String| PpoError::Checkpoint {
-            path: path.display().to_string(),
-            message,
-        };
         let mut params = Vec::with_capacity(self.moments.len());
         let mut ids: Vec<&ParamId> = self.moments.keys().collect();
         ids.sort();
@@ -140,7 +136,7 @@ impl Adam {
             let read = |t: &Tensor<1>| {
                 t.clone()
                     .try_into_vec_as::<f32>()
-                    .map_err(|e| err(format!("reading moments: {e:?}")))
+                    .map_err(PpoError::readback("the Adam moments"))
             };
             params.push(SavedMoments {
                 id: *id,
@@ -153,26 +149,25 @@ impl Adam {
             settings: self.settings,
             params,
         };
-        let text = serde_json::to_string(&saved).map_err(|e| err(e.to_string()))?;
-        std::fs::write(path, text).map_err(|e| err(e.to_string()))
+        let text = serde_json::to_string(&saved)
+            .map_err(PpoError::checkpoint_file("serialising", path))?;
+        std::fs::write(path, text).map_err(PpoError::checkpoint_file("writing", path))
     }
 
     /// Reads moments written by [`Adam::save`], placing them on `device`.
     pub fn load(path: &Path, device: &Device) -> Result<Self, PpoError> {
-        let err = |message: String| PpoError::Checkpoint {
-            path: path.display().to_string(),
-            message,
-        };
-        let text = std::fs::read_to_string(path).map_err(|e| err(e.to_string()))?;
-        let saved: SavedAdam = serde_json::from_str(&text).map_err(|e| err(e.to_string()))?;
+        let text =
+            std::fs::read_to_string(path).map_err(PpoError::checkpoint_file("reading", path))?;
+        let saved: SavedAdam =
+            serde_json::from_str(&text).map_err(PpoError::checkpoint_file("parsing", path))?;
         let device = device.clone().without_autodiff();
         let mut moments = HashMap::with_capacity(saved.params.len());
         for p in saved.params {
             if p.m.len() != p.v.len() {
-                return Err(err(format!(
-                    "parameter {}: moments of unequal length",
-                    p.id
-                )));
+                return Err(PpoError::Checkpoint {
+                    path: path.display().to_string(),
+                    message: format!("parameter {}: moments of unequal length", p.id),
+                });
             }
             let n = p.m.len();
             let tensor = |x: Vec<f32>| Tensor::<1>::from_data(TensorData::new(x, [n]), &device);

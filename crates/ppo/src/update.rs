@@ -4,7 +4,10 @@
 //! passes over the batch in a fresh random order (drawn from the caller's generator), each
 //! split into `num_minibatches` near-equal minibatches gathered on the device; per
 //! minibatch the PPO loss plus the policy's auxiliary loss, backward, global gradient-norm
-//! clipping and one Adam step. Diagnostics are summed on the device and read back once.
+//! clipping and one Adam step. Each step's seven diagnostics (policy and value loss, entropy,
+//! approximate KL, clip fraction, gradient norm, auxiliary loss) are stacked into one row on
+//! the device and summed there; the sums are read back once per update (and, with
+//! `target_kl`, each epoch's KL once per epoch) and averaged into [`UpdateStats`].
 
 use burn::optim::GradientsParams;
 use burn::tensor::{Device, Int, Tensor, TensorData};
@@ -50,6 +53,136 @@ pub struct UpdateStats {
     pub grad_norm: f64,
     /// Mean auxiliary loss, when the policy has one.
     pub aux_loss: Option<f64>,
+}
+
+/// The diagnostics of PPO's minibatch steps, field by field: `[1]` tensors of one step on
+/// the device, or their means over an update's steps on the host.
+///
+/// On the device they travel as one `[7]` row per step ([`Diagnostics::stack`]), summed over
+/// the update's steps and read back once; [`Diagnostics::from_array`] names them again.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Diagnostics<T> {
+    /// Clipped surrogate loss `L_pi`.
+    policy_loss: T,
+    /// Value loss `L_v` (without its coefficient).
+    value_loss: T,
+    /// Mean policy entropy `H`.
+    entropy: T,
+    /// Approximate KL(old || new).
+    approx_kl: T,
+    /// Fraction of samples whose ratio was clipped.
+    clip_fraction: T,
+    /// Global gradient norm before clipping (0 without gradients).
+    grad_norm: T,
+    /// The policy's auxiliary loss (0 without one).
+    aux_loss: T,
+}
+
+/// Number of fields of [`Diagnostics`].
+const NUM_DIAGNOSTICS: usize = 7;
+
+impl<T> Diagnostics<T> {
+    /// The fields in declaration order.
+    fn into_array(self) -> [T; NUM_DIAGNOSTICS] {
+        [
+            self.policy_loss,
+            self.value_loss,
+            self.entropy,
+            self.approx_kl,
+            self.clip_fraction,
+            self.grad_norm,
+            self.aux_loss,
+        ]
+    }
+
+    /// The inverse of [`Diagnostics::into_array`].
+    fn from_array(fields: [T; NUM_DIAGNOSTICS]) -> Self {
+        let [
+            policy_loss,
+            value_loss,
+            entropy,
+            approx_kl,
+            clip_fraction,
+            grad_norm,
+            aux_loss,
+        ] = fields;
+        Self {
+            policy_loss,
+            value_loss,
+            entropy,
+            approx_kl,
+            clip_fraction,
+            grad_norm,
+            aux_loss,
+        }
+    }
+}
+
+impl Diagnostics<Tensor<1>> {
+    /// One step's diagnostics as a `[7]` row, in declaration order.
+    fn stack(self) -> Tensor<1> {
+        Tensor::cat(self.into_array().into(), 0)
+    }
+}
+
+/// What one minibatch step returns.
+struct MinibatchStep<M> {
+    /// The model after the Adam step.
+    model: M,
+    /// The step's diagnostics, on the inner device.
+    diagnostics: Diagnostics<Tensor<1>>,
+    /// The policy returned an auxiliary loss.
+    has_aux_loss: bool,
+}
+
+/// The sums of an update's step diagnostics, kept on the device.
+#[derive(Default)]
+struct DiagnosticSums {
+    /// Sum of the stacked rows, `[7]`; `None` before the first step.
+    sums: Option<Tensor<1>>,
+    /// Steps summed.
+    steps: usize,
+    /// Some step had an auxiliary loss.
+    has_aux_loss: bool,
+}
+
+impl DiagnosticSums {
+    /// Adds one step's diagnostics (no read-back).
+    fn add(&mut self, step: Diagnostics<Tensor<1>>, has_aux_loss: bool) {
+        let row = step.stack();
+        self.sums = Some(match self.sums.take() {
+            Some(sums) => sums + row,
+            None => row,
+        });
+        self.steps += 1;
+        self.has_aux_loss |= has_aux_loss;
+    }
+
+    /// The means over the steps, in one read-back, and whether some step had an auxiliary
+    /// loss; an error if a mean is not finite (`update` names the update in it).
+    fn means(&self, update: usize) -> Result<(Diagnostics<f64>, bool), PpoError> {
+        let sums = self
+            .sums
+            .clone()
+            .ok_or_else(|| PpoError::Shape("an update without minibatch steps".into()))?
+            .try_into_vec_as::<f32>()
+            .map_err(PpoError::readback("the update statistics"))?;
+        let sums: [f32; NUM_DIAGNOSTICS] = sums.try_into().map_err(|s: Vec<f32>| {
+            PpoError::Shape(format!(
+                "{} update statistics read back, expected {NUM_DIAGNOSTICS}",
+                s.len()
+            ))
+        })?;
+        let steps = self.steps as f64;
+        let means = sums.map(|s| s as f64 / steps);
+        if means.iter().any(|m| !m.is_finite()) {
+            return Err(PpoError::NonFinite(format!(
+                "update {update}: mean statistics {:?}",
+                Diagnostics::from_array(means)
+            )));
+        }
+        Ok((Diagnostics::from_array(means), self.has_aux_loss))
+    }
 }
 
 /// The optimiser state of PPO and the settings of its updates.
@@ -98,111 +231,121 @@ impl PpoUpdater {
         if n == 0 {
             return Err(PpoError::Shape("an update needs a non-empty batch".into()));
         }
-        let k = self.config.num_minibatches.min(n);
-        let settings = self.config.loss_settings();
-        let max_norm = (self.config.max_grad_norm > 0.0).then_some(self.config.max_grad_norm);
+        let num_minibatches = self.config.num_minibatches.min(n);
         let inner: Device = batch.log_probs.device();
         let zero = Tensor::<1>::zeros([1], &inner);
         let mut order: Vec<i64> = (0..n as i64).collect();
-        // Sums over minibatch steps of [policy, value, entropy, kl, clipfrac, grad norm, aux].
-        let mut acc: Option<Tensor<1>> = None;
-        let (mut steps, mut epochs, mut has_aux) = (0usize, 0usize, false);
+        let mut sums = DiagnosticSums::default();
+        let mut epochs = 0usize;
         for _ in 0..self.config.update_epochs {
             order.shuffle(rng);
             let perm = Tensor::<1, Int>::from_data(TensorData::new(order.clone(), [n]), &inner);
             let mut epoch_kl: Option<Tensor<1>> = None;
-            for j in 0..k {
-                let (start, end) = (j * n / k, (j + 1) * n / k);
-                let idx = perm.clone().slice(start..end); // [mb]
-                let obs = batch.obs.clone().select(0, idx.clone()); // [mb, obs_dim]
-                let actions = batch.actions.clone().select(0, idx.clone()); // [mb]
-                let out = model.forward(obs.clone());
-                let loss = ppo_loss(
-                    out.logits,
-                    out.value,
-                    actions.clone(),
-                    batch.log_probs.clone().select(0, idx.clone()),
-                    batch.advantages.clone().select(0, idx.clone()),
-                    batch.returns.clone().select(0, idx.clone()),
-                    batch.values.clone().select(0, idx.clone()),
-                    &settings,
-                );
-                let aux = model.auxiliary_loss(&TransitionBatch {
-                    obs,
-                    actions,
-                    next_obs: batch.next_obs.clone().select(0, idx.clone()),
-                    terminated: batch.terminated.clone().select(0, idx),
-                });
-                let (total, aux_value) = match aux {
-                    Some(aux) => {
-                        has_aux = true;
-                        (loss.total + aux.clone(), aux.inner())
-                    }
-                    None => (loss.total, zero.clone()),
-                };
-                let grads = GradientsParams::from_grads(total.backward(), &model);
-                let (stepped, norm) = self.optim.step(lr, model, grads, max_norm);
-                model = stepped;
+            for j in 0..num_minibatches {
+                let (start, end) = (j * n / num_minibatches, (j + 1) * n / num_minibatches);
+                let minibatch = perm.clone().slice(start..end); // [mb]
+                let step = self.minibatch_step(model, batch, minibatch, lr, &zero);
+                model = step.model;
+                let kl = step.diagnostics.approx_kl.clone();
                 epoch_kl = Some(match epoch_kl {
-                    Some(s) => s + loss.approx_kl.clone(),
-                    None => loss.approx_kl.clone(),
+                    Some(sum) => sum + kl,
+                    None => kl,
                 });
-                let row = Tensor::cat(
-                    vec![
-                        loss.policy,
-                        loss.value,
-                        loss.entropy,
-                        loss.approx_kl,
-                        loss.clip_fraction,
-                        norm.unwrap_or_else(|| zero.clone()),
-                        aux_value,
-                    ],
-                    0,
-                ); // [7]
-                acc = Some(match acc {
-                    Some(a) => a + row,
-                    None => row,
-                });
-                steps += 1;
+                sums.add(step.diagnostics, step.has_aux_loss);
             }
             epochs += 1;
-            if let (Some(target), Some(kl)) = (self.config.target_kl, epoch_kl) {
-                let kl = kl
-                    .try_into_vec_as::<f32>()
-                    .map_err(|e| PpoError::Readback(format!("{e:?}")))?[0]
-                    as f64
-                    / k as f64;
-                if kl > target as f64 {
-                    break;
-                }
+            if self.kl_exceeds_target(epoch_kl, num_minibatches)? {
+                break;
             }
         }
-        let sums = acc
-            .ok_or_else(|| PpoError::Shape("an update without minibatch steps".into()))?
-            .try_into_vec_as::<f32>()
-            .map_err(|e| PpoError::Readback(format!("{e:?}")))?;
-        let mean: Vec<f64> = sums.iter().map(|&s| s as f64 / steps as f64).collect();
-        if mean.iter().any(|m| !m.is_finite()) {
-            return Err(PpoError::NonFinite(format!(
-                "update {update}: means {mean:?} of (policy, value, entropy, kl, clipfrac, grad norm, aux)"
-            )));
-        }
+        let (means, has_aux_loss) = sums.means(update)?;
         let stats = UpdateStats {
             update,
             iteration: 0,
             learning_rate: lr,
             epochs,
-            minibatch_steps: steps,
+            minibatch_steps: sums.steps,
             batch_size: n,
-            policy_loss: mean[0],
-            value_loss: mean[1],
-            entropy: mean[2],
-            approx_kl: mean[3],
-            clip_fraction: mean[4],
+            policy_loss: means.policy_loss,
+            value_loss: means.value_loss,
+            entropy: means.entropy,
+            approx_kl: means.approx_kl,
+            clip_fraction: means.clip_fraction,
             explained_variance: f64::NAN,
-            grad_norm: mean[5],
-            aux_loss: has_aux.then_some(mean[6]),
+            grad_norm: means.grad_norm,
+            aux_loss: has_aux_loss.then_some(means.aux_loss),
         };
         Ok((model, stats))
+    }
+
+    /// One gradient step on the minibatch `minibatch` (indices into `batch`): the PPO loss
+    /// plus the policy's auxiliary loss, backward, global gradient-norm clipping and Adam.
+    /// `zero` (`[1]`) stands in for a missing gradient norm or auxiliary loss.
+    fn minibatch_step<M: ActorCritic>(
+        &mut self,
+        model: M,
+        batch: &DeviceBatch,
+        minibatch: Tensor<1, Int>,
+        lr: f64,
+        zero: &Tensor<1>,
+    ) -> MinibatchStep<M> {
+        let gather = |t: &Tensor<1>| t.clone().select(0, minibatch.clone()); // [mb]
+        let obs = batch.obs.clone().select(0, minibatch.clone()); // [mb, obs_dim]
+        let actions = batch.actions.clone().select(0, minibatch.clone()); // [mb]
+        let out = model.forward(obs.clone());
+        let loss = ppo_loss(
+            out.logits,
+            out.value,
+            actions.clone(),
+            gather(&batch.log_probs),
+            gather(&batch.advantages),
+            gather(&batch.returns),
+            gather(&batch.values),
+            &self.config.loss_settings(),
+        );
+        let aux = model.auxiliary_loss(&TransitionBatch {
+            obs,
+            actions,
+            next_obs: batch.next_obs.clone().select(0, minibatch.clone()),
+            terminated: gather(&batch.terminated),
+        });
+        let (total, aux_loss) = match aux {
+            Some(aux) => (loss.total + aux.clone(), Some(aux.inner())),
+            None => (loss.total, None),
+        };
+        let grads = GradientsParams::from_grads(total.backward(), &model);
+        let max_norm = (self.config.max_grad_norm > 0.0).then_some(self.config.max_grad_norm);
+        let (model, grad_norm) = self.optim.step(lr, model, grads, max_norm);
+        MinibatchStep {
+            model,
+            has_aux_loss: aux_loss.is_some(),
+            diagnostics: Diagnostics {
+                policy_loss: loss.policy,
+                value_loss: loss.value,
+                entropy: loss.entropy,
+                approx_kl: loss.approx_kl,
+                clip_fraction: loss.clip_fraction,
+                grad_norm: grad_norm.unwrap_or_else(|| zero.clone()),
+                aux_loss: aux_loss.unwrap_or_else(|| zero.clone()),
+            },
+        }
+    }
+
+    /// Whether the epoch's mean approximate KL (its sum over `num_minibatches` steps,
+    /// `epoch_kl`) exceeds `target_kl`; always false without a target. Reads one number
+    /// back from the device.
+    fn kl_exceeds_target(
+        &self,
+        epoch_kl: Option<Tensor<1>>,
+        num_minibatches: usize,
+    ) -> Result<bool, PpoError> {
+        let (Some(target), Some(kl)) = (self.config.target_kl, epoch_kl) else {
+            return Ok(false);
+        };
+        let kl = kl
+            .try_into_vec_as::<f32>()
+            .map_err(PpoError::readback("the epoch's approximate KL"))?[0] as f64
+            / num_minibatches as f64;
+        Ok(kl > target as f64)
     }
 }

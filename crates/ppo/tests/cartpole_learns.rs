@@ -3,9 +3,7 @@
 use burn::module::Module;
 use burn::tensor::Device;
 use xlvin_envs::Env;
-use xlvin_ppo::{
-    EvalMode, Learner, MlpActorCriticConfig, PpoConfig, Regime, eval_env_seed, evaluate,
-};
+use xlvin_ppo::{EvalMode, Learner, MlpActorCriticConfig, PpoConfig, Regime, evaluate};
 
 fn envs(n: usize) -> Vec<Box<dyn Env + Send>> {
     (0..n)
@@ -27,7 +25,7 @@ fn ppo_improves_cartpole_returns_within_a_few_rollouts() {
         ..PpoConfig::default()
     };
     let model = MlpActorCriticConfig::new(4, 2).with_seed(0).init(&device);
-    let seeds: Vec<u64> = (0..20).map(|i| eval_env_seed(0, i)).collect();
+    let seeds: Vec<u64> = (0..20).map(|i| xlvin_seeds::eval_env_seed(0, i)).collect();
     let eval = |m: &xlvin_ppo::MlpActorCritic| {
         evaluate(&m.valid(), envs(10), &seeds, EvalMode::Greedy, 0, &device)
             .unwrap()

@@ -209,3 +209,30 @@ fn configuration_errors_are_reported_not_panicked() {
     .unwrap_err();
     assert!(err.to_string().contains("autodiff"), "{err}");
 }
+
+#[test]
+fn a_missing_checkpoint_names_its_file_once_and_keeps_the_io_error_as_source() {
+    use std::error::Error;
+
+    let device = Device::flex().autodiff();
+    let mut learner = Learner::new(
+        model(&device, 0),
+        corridors(4, 3, 5),
+        PpoConfig::default(),
+        0,
+        &device,
+    )
+    .unwrap();
+    let dir = std::env::temp_dir().join(format!("xlvin-ppo-no-checkpoint-{}", std::process::id()));
+    let err = learner.load_checkpoint(&dir).unwrap_err();
+    let state = dir.join("state.json");
+    assert_eq!(
+        err.to_string(),
+        format!("reading checkpoint {} failed", state.display())
+    );
+    let source = err.source().expect("the io error is the source");
+    let io = source
+        .downcast_ref::<std::io::Error>()
+        .expect("an io error");
+    assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
+}

@@ -11,9 +11,9 @@ use anyhow::Context;
 use burn::tensor::Device;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
-use xlvin_agent::{Variant, XlvinConfig};
+use xlvin_agent::AgentSpec;
 use xlvin_executor::PretrainConfig;
-use xlvin_graph::{CartPoleTree, GraphKind};
+use xlvin_graph::GraphFamily;
 use xlvin_ppo::{Activation, MlpActorCriticConfig};
 
 use crate::config::{AgentKind, ExperimentConfig};
@@ -30,23 +30,43 @@ pub enum ActivationName {
     Relu,
 }
 
-fn d_hidden() -> Vec<usize> {
-    vec![64, 64]
-}
-fn d_act() -> ActivationName {
-    ActivationName::Tanh
+impl From<ActivationName> for Activation {
+    fn from(a: ActivationName) -> Self {
+        match a {
+            ActivationName::Tanh => Activation::Tanh,
+            ActivationName::Relu => Activation::Relu,
+        }
+    }
 }
 
-/// The `[model]` table of the `ppo` agent: separate actor and critic MLPs.
+impl From<Activation> for ActivationName {
+    fn from(a: Activation) -> Self {
+        match a {
+            Activation::Tanh => ActivationName::Tanh,
+            Activation::Relu => ActivationName::Relu,
+        }
+    }
+}
+
+/// The `[model]` table of the `ppo` agent: separate actor and critic MLPs. Missing keys
+/// take the defaults of [`MlpActorCriticConfig`] (CleanRL's: 64, 64, tanh).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct MlpModelConfig {
-    /// Hidden widths (CleanRL: 64, 64).
-    #[serde(default = "d_hidden")]
+    /// Hidden widths.
     pub hidden: Vec<usize>,
-    /// Nonlinearity (CleanRL: tanh).
-    #[serde(default = "d_act")]
+    /// Nonlinearity.
     pub activation: ActivationName,
+}
+
+impl Default for MlpModelConfig {
+    fn default() -> Self {
+        let defaults = MlpActorCriticConfig::new(1, 1);
+        Self {
+            hidden: defaults.hidden,
+            activation: defaults.activation.into(),
+        }
+    }
 }
 
 impl MlpModelConfig {
@@ -65,141 +85,128 @@ impl MlpModelConfig {
     }
 }
 
-fn d_latent() -> usize {
-    50
-}
-fn d_depth() -> usize {
-    2
-}
-fn d_gamma() -> f64 {
-    0.9
-}
-fn d_transe() -> f64 {
-    0.001
-}
-
-/// The `[model]` table of the `xlvin-r`, `xlvin-cp` and `ppo-latent` agents
-/// (`xlvin_agent::XlvinConfig`; defaults from the method page, see `docs/agent.md`).
+/// The keys of an XLVIN agent's `[model]` table that say where its pretrained parts come
+/// from, beside the agent's own settings ([`AgentSpec`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct XlvinModelConfig {
-    /// Hidden width `H` of the encoder (`in -> 2H -> H -> latent`) and of the transition
-    /// MLP. Default per environment: 64 CartPole, 32 Acrobot, 16 MountainCar, else 64.
-    #[serde(default)]
-    pub hidden: Option<usize>,
-    /// Latent size `k` of the encoder (the executor's latent unless `adapter`).
-    #[serde(default = "d_latent")]
-    pub latent: usize,
-    /// Executor depth `K` (tree levels `0..=K`).
-    #[serde(default = "d_depth")]
-    pub depth: usize,
-    /// Executor steps over the tree (default `K`).
-    #[serde(default)]
-    pub executor_steps: Option<usize>,
-    /// Discount written on the tree's edges.
-    #[serde(default = "d_gamma")]
-    pub gamma: f64,
-    /// Train the pretrained processor too (default: frozen).
-    #[serde(default)]
-    pub fine_tune_executor: bool,
-    /// Linear map between the encoder's and the executor's latents.
-    #[serde(default)]
-    pub adapter: bool,
-    /// Coefficient `c_T` of the TransE auxiliary loss.
-    #[serde(default = "d_transe")]
-    pub transe_coef: f64,
+#[serde(default, deny_unknown_fields)]
+pub struct PretrainedParts {
     /// The pretrained executor: a `pretrain-executor` output directory. Default
-    /// `<out>/executor-random` (XLVIN-R) or `<out>/executor-cartpole` (XLVIN-CP); when it
-    /// holds no processor, the executor is pretrained there first.
-    #[serde(default)]
+    /// `<out>/executor-<graphs>`; when it holds no processor, the executor is pretrained
+    /// there first.
     pub executor_dir: Option<PathBuf>,
-    /// Pretraining config used when the executor is missing. Default
-    /// `configs/executor-<graphs>.toml` if it exists, else the built-in defaults.
-    #[serde(default)]
+    /// Pretraining config used when the executor is missing (relative paths from the
+    /// workspace root). Default `configs/executor/<graphs>.toml` if it exists, else
+    /// [`PretrainConfig::for_family`].
     pub executor_config: Option<PathBuf>,
     /// Random-policy episodes to pretrain the encoder and transition model on with the
     /// TransE loss before PPO (0: none). They count as environment data.
-    #[serde(default)]
     pub transe_pretrain_episodes: usize,
     /// Epochs of that pretraining.
-    #[serde(default = "d_transe_epochs")]
     pub transe_pretrain_epochs: usize,
 }
 
-fn d_transe_epochs() -> usize {
-    20
+impl Default for PretrainedParts {
+    fn default() -> Self {
+        Self {
+            executor_dir: None,
+            executor_config: None,
+            transe_pretrain_episodes: 0,
+            transe_pretrain_epochs: xlvin_transition::PretrainConfig::new().epochs,
+        }
+    }
+}
+
+impl PretrainedParts {
+    /// The table keys of these settings.
+    pub const KEYS: [&'static str; 4] = [
+        "executor_dir",
+        "executor_config",
+        "transe_pretrain_episodes",
+        "transe_pretrain_epochs",
+    ];
+}
+
+/// The `[model]` table of the `xlvin-r`, `xlvin-cp` and `ppo-latent` agents: the agent's
+/// settings and where its pretrained parts come from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct XlvinModelConfig {
+    /// The agent's own settings (`xlvin_agent::AgentSpec`; defaults in `docs/agent.md`).
+    pub spec: AgentSpec,
+    /// The executor and the TransE pretraining.
+    pub parts: PretrainedParts,
 }
 
 impl XlvinModelConfig {
-    /// Parses the `[model]` table of `agent`.
+    /// Parses the `[model]` table of `agent`: the [`PretrainedParts::KEYS`] into `parts`,
+    /// every other key into the agent's spec (unknown keys are errors).
     pub fn from_table(table: &toml::Table, agent: AgentKind) -> anyhow::Result<Self> {
-        let cfg: Self = toml::Value::Table(table.clone())
-            .try_into()
-            .with_context(|| format!("[model] of agent {agent}"))?;
-        if cfg.hidden == Some(0) || cfg.latent == 0 {
-            anyhow::bail!("[model] hidden and latent must be positive");
+        let mut spec_table = table.clone();
+        let mut parts_table = toml::Table::new();
+        for key in PretrainedParts::KEYS {
+            if let Some(v) = spec_table.remove(key) {
+                parts_table.insert(key.to_string(), v);
+            }
         }
-        Ok(cfg)
+        let context = || format!("[model] of agent {agent}");
+        let spec: AgentSpec = toml::Value::Table(spec_table)
+            .try_into()
+            .with_context(context)?;
+        spec.validate().with_context(context)?;
+        let parts: PretrainedParts = toml::Value::Table(parts_table)
+            .try_into()
+            .with_context(context)?;
+        Ok(Self { spec, parts })
     }
 
-    /// The hidden width for `env_id`.
-    pub fn hidden_for(&self, env_id: &str) -> usize {
-        self.hidden.unwrap_or_else(|| {
-            if env_id.starts_with("Acrobot") {
-                32
-            } else if env_id.starts_with("MountainCar") {
-                16
-            } else {
-                64
-            }
-        })
+    /// The table as one JSON object (what `model.json` records).
+    pub fn to_json(&self) -> serde_json::Value {
+        let mut v = serde_json::to_value(&self.spec).unwrap_or_default();
+        if let (Some(obj), Ok(serde_json::Value::Object(parts))) =
+            (v.as_object_mut(), serde_json::to_value(&self.parts))
+        {
+            obj.extend(parts);
+        }
+        v
     }
 }
 
-/// Where the executor of `variant` lives for runs under `out`, and the pretraining
-/// config to create it with.
+/// Where the executor of `graphs` lives for runs under `out`, the pretraining config to
+/// create it with, and that config's source.
 fn executor_location(
-    m: &XlvinModelConfig,
-    graphs: &str,
-    out: &Path,
+    parts: &PretrainedParts,
+    graphs: GraphFamily,
+    opts: &RunOptions,
 ) -> anyhow::Result<(PathBuf, PretrainConfig, String)> {
-    let dir = m
+    let dir = parts
         .executor_dir
         .clone()
-        .unwrap_or_else(|| out.join(format!("executor-{graphs}")));
-    let default_file = PathBuf::from(format!("configs/executor-{graphs}.toml"));
-    let (cfg, source) = match &m.executor_config {
-        Some(p) => (PretrainConfig::from_toml_file(p)?, p.display().to_string()),
-        None if default_file.exists() => (
-            PretrainConfig::from_toml_file(&default_file)?,
-            default_file.display().to_string(),
+        .unwrap_or_else(|| opts.out_dir.join(format!("executor-{graphs}")));
+    let file = match &parts.executor_config {
+        Some(p) => Some(opts.configs.resolve(p)),
+        None => opts.configs.executor(graphs),
+    };
+    let (cfg, source) = match file {
+        Some(p) => (PretrainConfig::from_toml_file(&p)?, p.display().to_string()),
+        None => (
+            PretrainConfig::for_family(graphs),
+            "built-in defaults".to_string(),
         ),
-        None => {
-            let mut cfg = PretrainConfig::default();
-            if graphs == "cartpole" {
-                cfg.graphs = GraphKind::Cartpole(CartPoleTree::default());
-                cfg.batch_size = 16;
-                cfg.eval.clear();
-            }
-            (cfg, "built-in defaults".to_string())
-        }
     };
     Ok((dir, cfg, source))
 }
 
-/// The pretrained executor of `graphs` for runs under `out`: its directory, pretrained
-/// there first (on the CPU) when it holds no processor.
+/// The pretrained executor of `graphs` for runs under `opts.out_dir`: its directory,
+/// pretrained there first (on the CPU) when it holds no processor.
 pub fn ensure_executor(
-    m: &XlvinModelConfig,
-    graphs: &str,
-    out: &Path,
-    progress: bool,
+    parts: &PretrainedParts,
+    graphs: GraphFamily,
+    opts: &RunOptions,
 ) -> anyhow::Result<PathBuf> {
-    let (dir, cfg, source) = executor_location(m, graphs, out)?;
+    let (dir, cfg, source) = executor_location(parts, graphs, opts)?;
     if xlvin_executor::io::has_processor(&dir) {
         return Ok(dir);
     }
-    if m.executor_dir.is_some() && dir.exists() {
+    if parts.executor_dir.is_some() && dir.exists() {
         anyhow::bail!(
             "{} holds no pretrained processor (processor/processor.bpk); run `cargo xtask pretrain-executor --graphs {graphs} --out {}` or remove the directory",
             dir.display(),
@@ -222,7 +229,7 @@ pub fn ensure_executor(
         &Device::flex(),
         &dir,
         &format!("executor pretraining on {graphs} graphs"),
-        progress,
+        opts.progress,
     )
     .with_context(|| format!("pretraining the executor into {}", dir.display()))?;
     if let Some(r) = metrics.eval.first() {
@@ -256,85 +263,65 @@ pub fn train_agent(
     opts: &RunOptions,
 ) -> anyhow::Result<SeedSummary> {
     let (obs_dim, num_actions) = env_dims(&cfg.env)?;
-    match cfg.agent {
-        AgentKind::Ppo => {
-            let m = MlpModelConfig::from_table(&cfg.model)?;
-            let activation = match m.activation {
-                ActivationName::Tanh => Activation::Tanh,
-                ActivationName::Relu => Activation::Relu,
-            };
-            let model = MlpActorCriticConfig::new(obs_dim, num_actions)
-                .with_hidden(m.hidden.clone())
-                .with_activation(activation)
-                .with_seed(seed)
-                .init(device);
-            let info = json!({
-                "agent": "ppo",
-                "module": "xlvin_ppo::MlpActorCritic",
-                "obs_dim": obs_dim,
-                "num_actions": num_actions,
-                "model": m,
-            });
-            run_seed(model, info, cfg, seed, dir, device, opts)
+    let Some(variant) = cfg.agent.variant() else {
+        let m = MlpModelConfig::from_table(&cfg.model)?;
+        let model = MlpActorCriticConfig::new(obs_dim, num_actions)
+            .with_hidden(m.hidden.clone())
+            .with_activation(m.activation.into())
+            .with_seed(seed)
+            .init(device);
+        let info = json!({
+            "agent": cfg.agent.as_str(),
+            "module": "xlvin_ppo::MlpActorCritic",
+            "obs_dim": obs_dim,
+            "num_actions": num_actions,
+            "model": m,
+        });
+        return run_seed(model, info, cfg, seed, dir, device, opts);
+    };
+    let m = XlvinModelConfig::from_table(&cfg.model, cfg.agent)?;
+    let xc = m
+        .spec
+        .config(variant, &cfg.env, obs_dim, num_actions, seed)
+        .with_context(|| format!("[model] of agent {}", cfg.agent))?;
+    let (mut policy, executor) = match variant.executor_graphs() {
+        Some(graphs) => {
+            let exec_dir = ensure_executor(&m.parts, graphs, opts)?;
+            let p = xc
+                .init_pretrained(&exec_dir, device)
+                .with_context(|| format!("building {} around {}", cfg.agent, exec_dir.display()))?;
+            (p, Some(exec_dir.display().to_string()))
         }
-        AgentKind::XlvinR | AgentKind::XlvinCp | AgentKind::PpoLatent => {
-            let variant = match cfg.agent {
-                AgentKind::XlvinR => Variant::XlvinR,
-                AgentKind::XlvinCp => Variant::XlvinCp,
-                _ => Variant::Ppo,
-            };
-            let m = XlvinModelConfig::from_table(&cfg.model, cfg.agent)?;
-            let hidden = m.hidden_for(&cfg.env);
-            let mut xc = XlvinConfig::classic_control(obs_dim, num_actions, hidden)
-                .for_variant(variant)
-                .with_depth(m.depth)
-                .with_executor_steps(m.executor_steps)
-                .with_gamma(m.gamma)
-                .with_fine_tune_executor(m.fine_tune_executor)
-                .with_adapter(m.adapter)
-                .with_transe_coef(m.transe_coef)
-                .with_seed(seed);
-            xc.model =
-                xlvin_transition::LatentModelConfig::mlp(obs_dim, num_actions, hidden, m.latent);
-            let (mut policy, executor) = match variant.executor_graphs() {
-                Some(graphs) => {
-                    let exec_dir = ensure_executor(&m, graphs, &opts.out_dir, opts.progress)?;
-                    let p = xc.init_pretrained(&exec_dir, device).with_context(|| {
-                        format!("building {} around {}", cfg.agent, exec_dir.display())
-                    })?;
-                    (p, Some(exec_dir.display().to_string()))
-                }
-                None => (xc.init(device)?, None),
-            };
-            let mut pretrain_steps = 0usize;
-            if m.transe_pretrain_episodes > 0 && !(opts.resume && dir.join("checkpoint").exists()) {
-                let mut env = make_env(&cfg.env)?;
-                let tc = xlvin_transition::PretrainConfig::new()
-                    .with_episodes(m.transe_pretrain_episodes)
-                    .with_epochs(m.transe_pretrain_epochs)
-                    .with_seed(xlvin_ppo::train_env_seed(seed, 1 << 20))
-                    .with_progress(opts.progress);
-                let (latent, report) = xlvin_transition::pretrain_random_policy(
-                    policy.model.clone(),
-                    env.as_mut(),
-                    &tc,
-                    device,
-                )
-                .context("TransE pretraining")?;
-                policy.model = latent;
-                pretrain_steps = report.transitions;
-            }
-            let info = json!({
-                "agent": cfg.agent.as_str(),
-                "module": "xlvin_agent::XlvinPolicy",
-                "obs_dim": obs_dim,
-                "num_actions": num_actions,
-                "model": m,
-                "hidden": hidden,
-                "executor_dir": executor,
-                "transe_pretrain_env_steps": pretrain_steps,
-            });
-            run_seed(policy, info, cfg, seed, dir, device, opts)
-        }
+        None => (xc.init(device)?, None),
+    };
+    let mut pretrain_steps = 0usize;
+    let episodes = m.parts.transe_pretrain_episodes;
+    if episodes > 0 && !(opts.resume && dir.join("checkpoint").exists()) {
+        let mut env = make_env(&cfg.env)?;
+        let tc = xlvin_transition::PretrainConfig::new()
+            .with_episodes(episodes)
+            .with_epochs(m.parts.transe_pretrain_epochs)
+            .with_seed(xlvin_seeds::transe_pretrain_seed(seed))
+            .with_progress(opts.progress);
+        let (latent, report) = xlvin_transition::pretrain_random_policy(
+            policy.model.clone(),
+            env.as_mut(),
+            &tc,
+            device,
+        )
+        .context("TransE pretraining")?;
+        policy.model = latent;
+        pretrain_steps = report.transitions;
     }
+    let info = json!({
+        "agent": cfg.agent.as_str(),
+        "module": "xlvin_agent::XlvinPolicy",
+        "obs_dim": obs_dim,
+        "num_actions": num_actions,
+        "model": m.to_json(),
+        "hidden": m.spec.hidden_for(&cfg.env),
+        "executor_dir": executor,
+        "transe_pretrain_env_steps": pretrain_steps,
+    });
+    run_seed(policy, info, cfg, seed, dir, device, opts)
 }

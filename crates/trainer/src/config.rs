@@ -1,18 +1,28 @@
 //! Experiment configs: TOML files in `configs/`, overridable from the command line.
 //!
 //! Resolution order: built-in defaults (CleanRL's PPO, [`DEFAULT_AGENT`] on
-//! [`DEFAULT_ENV`]), then the TOML file, then `key.path=value` overrides (values are TOML:
-//! `ppo.learning_rate=1e-3`, `ppo.regime.kind="episodes"`, `seeds=[0,1,2]`; a bare word is
-//! taken as a string). Unknown keys are errors, so a typo never passes silently.
+//! [`DEFAULT_ENV`]), then the TOML layers (each file over the files it `extends`, and each
+//! layer over the previous one: [`ExperimentConfig::load_layers`]), then [`Override`]s
+//! (`key.path=value`, values are TOML: `ppo.learning_rate=1e-3`,
+//! `ppo.regime.kind="episodes"`, `seeds=[0,1,2]`; a bare word is taken as a string).
+//! Unknown keys are errors, so a typo never passes silently.
+//!
+//! Layers keep every setting in one file: `configs/lowdata/<env>.toml` holds an
+//! environment's data budget, PPO and evaluation settings (the paper's low-data regime;
+//! `configs/lowdata/ppo.toml` the PPO block they share), `configs/standard/<env>.toml` the
+//! usual PPO budget, `configs/agents/<agent>.toml` an agent's `[model]` table. Where they
+//! are found is [`crate::ConfigDir`]'s business.
 //!
 //! The `[model]` table belongs to the agent: the trainer passes it to the agent's builder,
 //! which parses it with its own schema (for `ppo`, [`crate::agent::MlpModelConfig`]).
 
 use std::fmt;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
+use xlvin_agent::Variant;
+use xlvin_graph::GraphFamily;
 use xlvin_ppo::PpoConfig;
 
 use crate::backend::BackendChoice;
@@ -49,6 +59,16 @@ impl AgentKind {
         }
     }
 
+    /// The `xlvin-agent` variant behind this agent (`None` for the MLP agent `ppo`).
+    pub fn variant(self) -> Option<Variant> {
+        match self {
+            AgentKind::Ppo => None,
+            AgentKind::PpoLatent => Some(Variant::PpoLatent),
+            AgentKind::XlvinR => Some(Variant::XlvinR),
+            AgentKind::XlvinCp => Some(Variant::XlvinCp),
+        }
+    }
+
     /// Every agent, for help messages.
     pub fn all() -> &'static [AgentKind] {
         &[
@@ -80,48 +100,23 @@ impl FromStr for AgentKind {
     }
 }
 
-fn d_agent() -> AgentKind {
-    DEFAULT_AGENT
-}
-fn d_env() -> String {
-    DEFAULT_ENV.to_string()
-}
-fn d_seeds() -> Vec<u64> {
-    vec![0]
-}
-fn d_episodes() -> usize {
-    100
-}
-fn d_lanes() -> usize {
-    16
-}
-fn d_true() -> bool {
-    true
-}
-fn d_ckpt() -> usize {
-    50
-}
-
 /// How trained policies are evaluated.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct EvalConfig {
     /// Episodes per policy (greedy and sampled each).
-    #[serde(default = "d_episodes")]
     pub episodes: usize,
     /// Environments stepped in parallel.
-    #[serde(default = "d_lanes")]
     pub lanes: usize,
     /// Also evaluate the sampled (stochastic) policy.
-    #[serde(default = "d_true")]
     pub sampled: bool,
 }
 
 impl Default for EvalConfig {
     fn default() -> Self {
         Self {
-            episodes: d_episodes(),
-            lanes: d_lanes(),
+            episodes: 100,
+            lanes: 16,
             sampled: true,
         }
     }
@@ -129,51 +124,41 @@ impl Default for EvalConfig {
 
 /// Run-directory settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct RunConfig {
     /// Write a checkpoint every this many iterations (and always at the end).
-    #[serde(default = "d_ckpt")]
     pub checkpoint_every: usize,
 }
 
 impl Default for RunConfig {
     fn default() -> Self {
         Self {
-            checkpoint_every: d_ckpt(),
+            checkpoint_every: 50,
         }
     }
 }
 
 /// One experiment: an agent on an environment for some seeds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct ExperimentConfig {
     /// Name of the run directory (default `<agent>-<env>`).
-    #[serde(default)]
     pub name: Option<String>,
     /// The agent.
-    #[serde(default = "d_agent")]
     pub agent: AgentKind,
     /// Gymnasium id of the environment.
-    #[serde(default = "d_env")]
     pub env: String,
     /// Seeds to train, one run each.
-    #[serde(default = "d_seeds")]
     pub seeds: Vec<u64>,
     /// Backend.
-    #[serde(default)]
     pub backend: BackendChoice,
     /// The agent's model settings (parsed by the agent).
-    #[serde(default)]
     pub model: toml::Table,
     /// PPO settings.
-    #[serde(default)]
     pub ppo: PpoConfig,
     /// Evaluation settings.
-    #[serde(default)]
     pub eval: EvalConfig,
     /// Run-directory settings.
-    #[serde(default)]
     pub run: RunConfig,
 }
 
@@ -182,8 +167,8 @@ impl Default for ExperimentConfig {
         Self {
             name: None,
             agent: DEFAULT_AGENT,
-            env: d_env(),
-            seeds: d_seeds(),
+            env: DEFAULT_ENV.to_string(),
+            seeds: vec![0],
             backend: BackendChoice::default(),
             model: toml::Table::new(),
             ppo: PpoConfig::default(),
@@ -193,26 +178,52 @@ impl Default for ExperimentConfig {
     }
 }
 
+/// The key of a config file that names the files it builds on.
+pub const EXTENDS_KEY: &str = "extends";
+
+/// Files may extend each other at most this deep (a longer chain is taken for a cycle).
+const MAX_EXTENDS_DEPTH: usize = 8;
+
 impl ExperimentConfig {
-    /// Parses TOML text, applying `overrides` (`key.path=value`) first.
-    pub fn from_toml_str(text: &str, overrides: &[String]) -> Result<Self, TrainerError> {
-        let mut table: toml::Table = text
+    /// Parses TOML text (without `extends`), applying `overrides` first.
+    pub fn from_toml_str(text: &str, overrides: &[Override]) -> Result<Self, TrainerError> {
+        let table: toml::Table = text
             .parse()
             .map_err(|e| TrainerError::Config(format!("TOML: {e}")))?;
-        apply_overrides(&mut table, overrides)?;
+        if table.contains_key(EXTENDS_KEY) {
+            return Err(TrainerError::Config(format!(
+                "`{EXTENDS_KEY}` is resolved relative to a file: load the config with ExperimentConfig::load"
+            )));
+        }
+        Self::from_table(table, overrides)
+    }
+
+    /// Reads a TOML file and the files it `extends`, applying `overrides`.
+    pub fn load(path: &Path, overrides: &[Override]) -> Result<Self, TrainerError> {
+        Self::load_layers(&[path.to_path_buf()], overrides)
+    }
+
+    /// Reads config files as layers, each over the previous one (and each over the files
+    /// it `extends`), then applies `overrides`. Tables merge key by key; a table with a
+    /// `kind` key (a tagged choice such as `[ppo.regime]`) and every other value replace
+    /// what the layers below set.
+    pub fn load_layers(layers: &[PathBuf], overrides: &[Override]) -> Result<Self, TrainerError> {
+        let mut table = toml::Table::new();
+        for layer in layers {
+            merge(&mut table, read_layer(layer, 0)?);
+        }
+        Self::from_table(table, overrides)
+    }
+
+    fn from_table(mut table: toml::Table, overrides: &[Override]) -> Result<Self, TrainerError> {
+        for o in overrides {
+            o.apply(&mut table)?;
+        }
         let cfg: ExperimentConfig = toml::Value::Table(table)
             .try_into()
             .map_err(|e| TrainerError::Config(format!("{e}")))?;
         cfg.validate()?;
         Ok(cfg)
-    }
-
-    /// Reads a TOML file, applying `overrides`.
-    pub fn load(path: &Path, overrides: &[String]) -> Result<Self, TrainerError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| TrainerError::Config(format!("reading {}: {e}", path.display())))?;
-        Self::from_toml_str(&text, overrides)
-            .map_err(|e| TrainerError::Config(format!("{}: {e}", path.display())))
     }
 
     /// The directory name of this experiment.
@@ -239,14 +250,10 @@ impl ExperimentConfig {
                 self.seeds
             )));
         }
-        if let Some(s) = self
-            .seeds
-            .iter()
-            .find(|&&s| s >= xlvin_ppo::learner::TRAIN_SEED_STRIDE)
-        {
+        if let Some(s) = self.seeds.iter().find(|&&s| s >= xlvin_seeds::MAX_RUN_SEED) {
             return Err(TrainerError::Config(format!(
                 "seed {s} is too large (seeds must be below {})",
-                xlvin_ppo::learner::TRAIN_SEED_STRIDE
+                xlvin_seeds::MAX_RUN_SEED
             )));
         }
         if self.eval.episodes == 0 || self.eval.lanes == 0 {
@@ -270,34 +277,119 @@ impl ExperimentConfig {
     }
 }
 
-/// Applies `key.path=value` overrides to a TOML table (creating tables on the way).
-pub fn apply_overrides(table: &mut toml::Table, overrides: &[String]) -> Result<(), TrainerError> {
-    for o in overrides {
+/// One config file as a table, the files it `extends` (relative to it) merged below it.
+fn read_layer(path: &Path, depth: usize) -> Result<toml::Table, TrainerError> {
+    if depth > MAX_EXTENDS_DEPTH {
+        return Err(TrainerError::Config(format!(
+            "{}: `{EXTENDS_KEY}` chains more than {MAX_EXTENDS_DEPTH} files deep (a cycle?)",
+            path.display()
+        )));
+    }
+    let text = std::fs::read_to_string(path).map_err(|source| TrainerError::ReadConfig {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let in_file = |msg: String| TrainerError::Config(format!("{}: {msg}", path.display()));
+    let mut table: toml::Table = text.parse().map_err(|e| in_file(format!("TOML: {e}")))?;
+    let mut merged = toml::Table::new();
+    if let Some(extends) = table.remove(EXTENDS_KEY) {
+        let files = extends
+            .as_array()
+            .and_then(|a| {
+                a.iter()
+                    .map(toml::Value::as_str)
+                    .collect::<Option<Vec<_>>>()
+            })
+            .ok_or_else(|| in_file(format!("`{EXTENDS_KEY}` must be an array of file names")))?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        for f in files {
+            merge(&mut merged, read_layer(&base.join(f), depth + 1)?);
+        }
+    }
+    merge(&mut merged, table);
+    Ok(merged)
+}
+
+/// Merges `top` into `base`: tables key by key, except tables with a `kind` key (tagged
+/// choices), which replace, like every other value.
+fn merge(base: &mut toml::Table, top: toml::Table) {
+    for (key, value) in top {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(below)), toml::Value::Table(above))
+                if !above.contains_key("kind") =>
+            {
+                merge(below, above)
+            }
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
+/// A `key.path=value` override of a config value (the value is TOML: `ppo.learning_rate=1e-3`,
+/// `ppo.regime.kind="episodes"`, `seeds=[0,1,2]`; a bare word is taken as a string).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Override {
+    /// The table path and key (`["ppo", "learning_rate"]`).
+    pub key: Vec<String>,
+    /// The value set there.
+    pub value: toml::Value,
+}
+
+impl Override {
+    /// Sets `key` to `value` (e.g. a typed command-line flag).
+    pub fn new(key: &str, value: impl Into<toml::Value>) -> Self {
+        Self {
+            key: key.split('.').map(str::to_string).collect(),
+            value: value.into(),
+        }
+    }
+
+    /// Applies the override to a config table (creating tables on the way).
+    pub fn apply(&self, table: &mut toml::Table) -> Result<(), TrainerError> {
+        let (last, parents) = self
+            .key
+            .split_last()
+            .ok_or_else(|| TrainerError::Config("an override has an empty key".into()))?;
+        let mut cur = table;
+        for p in parents {
+            let entry = cur
+                .entry(p.clone())
+                .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            cur = entry.as_table_mut().ok_or_else(|| {
+                TrainerError::Config(format!(
+                    "override of {}: {p} is not a table",
+                    self.key.join(".")
+                ))
+            })?;
+        }
+        cur.insert(last.clone(), self.value.clone());
+        Ok(())
+    }
+}
+
+impl FromStr for Override {
+    type Err = TrainerError;
+
+    fn from_str(o: &str) -> Result<Self, Self::Err> {
         let (key, raw) = o.split_once('=').ok_or_else(|| {
             TrainerError::Config(format!("override {o:?} is not of the form key.path=value"))
         })?;
-        let key = key.trim();
-        let raw = raw.trim();
+        let (key, raw) = (key.trim(), raw.trim());
         if key.is_empty() || key.split('.').any(str::is_empty) {
             return Err(TrainerError::Config(format!(
                 "override {o:?} has an empty key"
             )));
         }
-        let value = parse_value(raw);
-        let mut parts: Vec<&str> = key.split('.').collect();
-        let last = parts.pop().expect("split yields at least one part");
-        let mut cur = &mut *table;
-        for p in parts {
-            let entry = cur
-                .entry(p.to_string())
-                .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-            cur = entry.as_table_mut().ok_or_else(|| {
-                TrainerError::Config(format!("override {o:?}: {p} is not a table"))
-            })?;
-        }
-        cur.insert(last.to_string(), value);
+        Ok(Self::new(key, parse_value(raw)))
     }
-    Ok(())
+}
+
+impl fmt::Display for Override {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}={}", self.key.join("."), self.value)
+    }
 }
 
 /// A TOML value, or a string when `raw` is not valid TOML.
@@ -307,6 +399,101 @@ fn parse_value(raw: &str) -> toml::Value {
         .ok()
         .and_then(|mut t| t.remove("v"))
         .unwrap_or_else(|| toml::Value::String(raw.to_string()))
+}
+
+/// The folder the config files are found in (`<workspace>/configs`), whatever the working
+/// directory: every lookup of a config by name goes through it, and relative paths written
+/// inside configs are taken relative to its parent (the workspace root).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ConfigDir {
+    dir: PathBuf,
+}
+
+impl Default for ConfigDir {
+    /// [`ConfigDir::workspace`].
+    fn default() -> Self {
+        Self::workspace()
+    }
+}
+
+impl ConfigDir {
+    /// Configs in `dir`.
+    pub fn new(dir: impl Into<PathBuf>) -> Self {
+        Self { dir: dir.into() }
+    }
+
+    /// The `configs/` folder of the workspace this crate was built in.
+    pub fn workspace() -> Self {
+        let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let root = crate_dir
+            .parent()
+            .and_then(Path::parent)
+            .unwrap_or(crate_dir);
+        Self::new(root.join("configs"))
+    }
+
+    /// The folder itself.
+    pub fn path(&self) -> &Path {
+        &self.dir
+    }
+
+    /// `path` as written in a config: absolute paths as they are, relative ones from the
+    /// folder's parent (the workspace root).
+    pub fn resolve(&self, path: &Path) -> PathBuf {
+        if path.is_absolute() {
+            path.to_path_buf()
+        } else {
+            self.dir.parent().unwrap_or(&self.dir).join(path)
+        }
+    }
+
+    /// The low-data layer of `env` (`lowdata/<env>.toml`), if there is one.
+    pub fn lowdata(&self, env: &str) -> Option<PathBuf> {
+        self.existing(format!("lowdata/{}.toml", env.to_ascii_lowercase()))
+    }
+
+    /// The usual-budget layer of `env` (`standard/<env>.toml`), if there is one.
+    pub fn standard(&self, env: &str) -> Option<PathBuf> {
+        self.existing(format!("standard/{}.toml", env.to_ascii_lowercase()))
+    }
+
+    /// The `[model]` layer of `agent` (`agents/<agent>.toml`), if there is one.
+    pub fn agent(&self, agent: AgentKind) -> Option<PathBuf> {
+        self.existing(format!("agents/{agent}.toml"))
+    }
+
+    /// The layers `cargo xtask train --agent A --env E` uses without `--config`: the
+    /// environment's low-data layer (else its usual-budget layer), then the agent's layer;
+    /// those that exist (none: the built-in defaults).
+    pub fn default_layers(&self, agent: AgentKind, env: &str) -> Vec<PathBuf> {
+        self.lowdata(env)
+            .or_else(|| self.standard(env))
+            .into_iter()
+            .chain(self.agent(agent))
+            .collect()
+    }
+
+    /// The executor pretraining config of `graphs` (`executor/<graphs>.toml`), if present.
+    pub fn executor(&self, graphs: GraphFamily) -> Option<PathBuf> {
+        self.existing(format!("executor/{graphs}.toml"))
+    }
+
+    fn existing(&self, rel: String) -> Option<PathBuf> {
+        let p = self.dir.join(rel);
+        p.is_file().then_some(p)
+    }
+}
+
+/// A list of run seeds, as `--seeds` writes it (see [`parse_seeds`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SeedList(pub Vec<u64>);
+
+impl FromStr for SeedList {
+    type Err = TrainerError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        parse_seeds(s).map(SeedList)
+    }
 }
 
 /// Parses `--seeds` syntax: `0..5` (end exclusive), `0..=4`, or `0,1,2`.
@@ -331,6 +518,10 @@ mod tests {
     use super::*;
     use xlvin_ppo::Regime;
 
+    fn ov(s: &str) -> Override {
+        s.parse().unwrap()
+    }
+
     #[test]
     fn empty_config_is_cleanrl_ppo_on_the_default_env() {
         let cfg = ExperimentConfig::from_toml_str("", &[]).unwrap();
@@ -346,10 +537,12 @@ mod tests {
         let cfg = ExperimentConfig::from_toml_str(
             text,
             &[
-                "ppo.learning_rate=7e-4".into(),
-                "seeds=[1, 2]".into(),
-                "env=Acrobot-v1".into(),
-                "ppo.regime={kind=\"episodes\", num_envs=1, rollouts=20, episodes_per_rollout=5, ppo_updates=10}".into(),
+                ov("ppo.learning_rate=7e-4"),
+                ov("seeds=[1, 2]"),
+                ov("env=Acrobot-v1"),
+                ov(
+                    "ppo.regime={kind=\"episodes\", num_envs=1, rollouts=20, episodes_per_rollout=5, ppo_updates=10}",
+                ),
             ],
         )
         .unwrap();
@@ -366,10 +559,13 @@ mod tests {
     fn unknown_keys_and_bad_values_are_errors() {
         let e = ExperimentConfig::from_toml_str("[ppo]\nlearnin_rate = 1.0\n", &[]).unwrap_err();
         assert!(e.to_string().contains("learnin_rate"), "{e}");
-        let e = ExperimentConfig::from_toml_str("", &["ppo.gamma=2.0".into()]).unwrap_err();
+        let e = ExperimentConfig::from_toml_str("", &[ov("ppo.gamma=2.0")]).unwrap_err();
         assert!(e.to_string().contains("gamma"), "{e}");
-        assert!(ExperimentConfig::from_toml_str("", &["noequals".into()]).is_err());
-        assert!(ExperimentConfig::from_toml_str("", &["seeds=[]".into()]).is_err());
+        assert_eq!(
+            "noequals".parse::<Override>().unwrap_err().to_string(),
+            "invalid configuration: override \"noequals\" is not of the form key.path=value"
+        );
+        assert!(ExperimentConfig::from_toml_str("", &[ov("seeds=[]")]).is_err());
         assert!(ExperimentConfig::from_toml_str("agent = \"dqn\"", &[]).is_err());
     }
 
@@ -389,5 +585,109 @@ mod tests {
             ..ExperimentConfig::default()
         };
         assert_eq!(cfg.run_name(), "xlvin-r-cartpole-v1");
+    }
+
+    fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+        let p = dir.join(name);
+        std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    fn tmp(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("xlvin-config-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    #[test]
+    fn layers_merge_tables_key_by_key_and_tagged_tables_replace() {
+        let d = tmp("layers");
+        write(
+            &d,
+            "base/ppo.toml",
+            "[ppo]\nlearning_rate = 1e-3\nupdate_epochs = 3\n",
+        );
+        let env = write(
+            &d,
+            "env.toml",
+            "extends = [\"base/ppo.toml\"]\nenv = \"Acrobot-v1\"\n[ppo]\nupdate_epochs = 2\n\
+             [ppo.regime]\nkind = \"episodes\"\nnum_envs = 5\nrollouts = 20\n\
+             episodes_per_rollout = 5\nppo_updates = 5\n",
+        );
+        let agent = write(
+            &d,
+            "agent.toml",
+            "agent = \"ppo\"\n[model]\nhidden = [8]\n[ppo.regime]\nkind = \"steps\"\n\
+             num_envs = 2\nnum_steps = 8\ntotal_steps = 64\n",
+        );
+        let cfg = ExperimentConfig::load_layers(&[env, agent], &[ov("seeds=[3]")]).unwrap();
+        assert_eq!(cfg.env, "Acrobot-v1");
+        assert_eq!(cfg.agent, AgentKind::Ppo);
+        assert_eq!(cfg.ppo.learning_rate, 1e-3);
+        assert_eq!(cfg.ppo.update_epochs, 2);
+        assert_eq!(cfg.seeds, vec![3]);
+        // The agent layer's regime replaced the episode regime instead of merging into it.
+        assert!(matches!(
+            cfg.ppo.regime,
+            Regime::Steps {
+                total_steps: 64,
+                ..
+            }
+        ));
+        assert_eq!(
+            cfg.model.get("hidden"),
+            Some(&toml::Value::Array(vec![8.into()]))
+        );
+    }
+
+    #[test]
+    fn a_missing_layer_or_an_extends_cycle_is_a_clear_error() {
+        let d = tmp("cycle");
+        let a = write(&d, "a.toml", "extends = [\"b.toml\"]\n");
+        write(&d, "b.toml", "extends = [\"a.toml\"]\n");
+        let e = ExperimentConfig::load(&a, &[]).unwrap_err().to_string();
+        assert!(e.contains("chains more than 8 files deep"), "{e}");
+        let missing = d.join("none.toml");
+        let e = ExperimentConfig::load(&missing, &[]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!("cannot read config file {}", missing.display())
+        );
+        assert!(std::error::Error::source(&e).is_some());
+    }
+
+    #[test]
+    fn the_workspace_configs_are_found_from_any_directory() {
+        let configs = ConfigDir::workspace();
+        assert!(configs.path().is_absolute());
+        let layers = configs.default_layers(AgentKind::XlvinR, "CartPole-v0");
+        assert_eq!(
+            layers,
+            vec![
+                configs.path().join("lowdata/cartpole-v0.toml"),
+                configs.path().join("agents/xlvin-r.toml")
+            ]
+        );
+        assert!(configs.executor(GraphFamily::Random).is_some());
+        assert_eq!(
+            configs.resolve(Path::new("runs/x")),
+            configs.path().parent().unwrap().join("runs/x")
+        );
+    }
+
+    #[test]
+    fn every_shipped_layer_combination_loads() {
+        let configs = ConfigDir::workspace();
+        for env in ["CartPole-v0", "Acrobot-v1", "MountainCar-v0", "CartPole-v1"] {
+            for &agent in AgentKind::all() {
+                let layers = configs.default_layers(agent, env);
+                assert!(!layers.is_empty(), "{agent} on {env}");
+                let cfg = ExperimentConfig::load_layers(&layers, &[])
+                    .unwrap_or_else(|e| panic!("{agent} on {env}: {e}"));
+                assert_eq!((cfg.agent, cfg.env.as_str()), (agent, env));
+            }
+        }
     }
 }

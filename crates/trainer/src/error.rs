@@ -7,6 +7,15 @@ pub enum TrainerError {
     /// A config value or command-line override is invalid.
     #[error("invalid configuration: {0}")]
     Config(String),
+    /// A config file could not be read.
+    #[error("cannot read config file {}", path.display())]
+    ReadConfig {
+        /// The file.
+        path: std::path::PathBuf,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
     /// The backend was compiled out.
     #[error(
         "backend {backend} is not compiled in: rebuild with `--features {feature}` (a default feature of xlvin-trainer)"

@@ -1,13 +1,16 @@
 //! Evaluation of a trained policy on seeds disjoint from training.
 //!
-//! Episode `i` of run seed `s` resets with [`xlvin_ppo::eval_env_seed`]`(s, i)`, which lies
-//! far above every training reset seed ([`xlvin_ppo::train_env_seed`]), so evaluation never
-//! replays a training start state. The greedy and the sampled policy play the same seeds.
+//! Episode `i` of run seed `s` resets with [`xlvin_seeds::eval_env_seed`]`(s, i)`, which
+//! lies far above every training reset seed ([`xlvin_seeds::train_env_seed`]), so
+//! evaluation never replays a training start state. The greedy and the sampled policy play
+//! the same seeds; the sampled one draws its actions from
+//! [`xlvin_seeds::eval_sample_seed`].
 
 use burn::tensor::Device;
 use serde::{Deserialize, Serialize};
 use xlvin_envs::Env;
-use xlvin_ppo::{ActorCritic, EvalMode, EvalReport, eval_env_seed, evaluate};
+use xlvin_ppo::{ActorCritic, EvalMode, EvalReport, evaluate};
+use xlvin_seeds::{eval_env_seed, eval_sample_seed};
 
 use crate::config::EvalConfig;
 
@@ -52,7 +55,7 @@ pub fn evaluate_policy<M: ActorCritic>(
             envs()?,
             &seeds,
             EvalMode::Sampled,
-            seed ^ 0x5EED,
+            eval_sample_seed(seed),
             device,
         )?)
     } else {
@@ -64,7 +67,7 @@ pub fn evaluate_policy<M: ActorCritic>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use xlvin_ppo::train_env_seed;
+    use xlvin_seeds::train_env_seed;
 
     #[test]
     fn evaluation_seeds_are_disjoint_from_training_seeds() {

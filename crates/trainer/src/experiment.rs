@@ -14,6 +14,7 @@ use xlvin_ppo::eval::mean_std;
 use crate::agent::train_agent;
 use crate::config::ExperimentConfig;
 use crate::run::{RunOptions, SeedSummary, seed_dir};
+use crate::run_dir;
 
 /// The aggregate of an experiment's seeds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -161,15 +162,14 @@ fn finished_run(
     if !opts.resume {
         return None;
     }
-    let summary: SeedSummary =
-        serde_json::from_str(&fs::read_to_string(dir.join("summary.json")).ok()?).ok()?;
+    let summary = run_dir::read_summary(dir).ok()?;
     let old: Value =
-        serde_json::from_str(&fs::read_to_string(dir.join("config.json")).ok()?).ok()?;
+        serde_json::from_str(&fs::read_to_string(dir.join(run_dir::CONFIG)).ok()?).ok()?;
     let now = serde_json::to_value(cfg).ok()?;
     let same = ["agent", "env", "model", "ppo", "eval"]
         .iter()
         .all(|k| old["config"][*k] == now[*k]);
-    (summary.finished && same && dir.join("eval.json").exists()).then_some(summary)
+    (summary.finished && same && dir.join(run_dir::EVAL).exists()).then_some(summary)
 }
 
 /// Runs every seed of `cfg` (on `cfg.backend`) and writes the aggregate.
@@ -190,15 +190,9 @@ pub fn run_experiment(
                 .with_context(|| format!("seed {seed} in {}", dir.display()))?,
         };
         if summary.finished {
-            let eval: Value = serde_json::from_str(&fs::read_to_string(dir.join("eval.json"))?)?;
-            let returns = |key: &str| -> Vec<f64> {
-                eval[key]["returns"]
-                    .as_array()
-                    .map(|a| a.iter().filter_map(Value::as_f64).collect())
-                    .unwrap_or_default()
-            };
-            greedy.push(returns("greedy"));
-            sampled.push(returns("sampled"));
+            let eval = run_dir::read_eval(&dir)?;
+            greedy.push(eval.greedy.returns);
+            sampled.push(eval.sampled.map(|s| s.returns).unwrap_or_default());
         }
         runs.push(summary);
     }
@@ -206,7 +200,7 @@ pub fn run_experiment(
     if summary.runs.iter().all(|r| r.finished) {
         let root = opts.out_dir.join(cfg.run_name());
         fs::write(
-            root.join("summary.json"),
+            root.join(run_dir::SUMMARY),
             serde_json::to_string_pretty(&summary)? + "\n",
         )?;
         fs::write(root.join("summary.md"), markdown_table(&summary))?;

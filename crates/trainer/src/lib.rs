@@ -1,19 +1,24 @@
 //! Training runs: environments, a policy and PPO joined into experiments with run
-//! directories, checkpoints, evaluation and plots.
+//! directories, checkpoints, evaluation, plots and reports.
 //!
 //! - [`backend`]: the burn backend chosen at run time (`cpu`, `flex`, `ndarray`, `wgpu`),
 //!   each behind a cargo feature, with a clear error when one is compiled out or wgpu has
-//!   no adapter.
-//! - [`config`]: experiment configs (TOML in `configs/`, `key.path=value` overrides).
+//!   no adapter. The one backend type of the workspace's commands.
+//! - [`config`]: experiment configs (layered TOML files in `configs/`, found through
+//!   [`ConfigDir`] from any working directory; typed `key.path=value` [`Override`]s).
 //! - [`run`]: one run per seed in its own directory (`config.json` first, metrics as JSON
-//!   lines, checkpoints for `--resume`, final burnpack model, evaluation, learning curve).
+//!   lines, checkpoints for `--resume`, final burnpack model, evaluation, learning curve);
+//!   [`run_dir`] reads those directories back, typed.
 //! - [`eval`]: greedy and sampled evaluation on seeds disjoint from training.
 //! - [`experiment`]: all seeds of a config and the aggregate (JSON and a markdown table).
+//! - [`report`]: the paper's classic-control table, rebuilt from run directories.
 //! - [`agent`]: the only place that knows concrete agents.
 //!
 //! Design: the run loop is generic over [`xlvin_ppo::ActorCritic`], so the PPO baseline
 //! and the XLVIN agents share every line of it; an agent is a config table plus a
-//! constructor ([`agent::train_agent`]).
+//! constructor ([`agent::train_agent`]). The agents' own settings and defaults live in
+//! their crates (`xlvin_agent::AgentSpec`, `xlvin_ppo::MlpActorCriticConfig`); the trainer
+//! adds only where pretrained parts come from.
 
 #![deny(missing_docs)]
 
@@ -24,10 +29,15 @@ pub mod error;
 pub mod eval;
 pub mod experiment;
 pub mod plot;
+pub mod report;
 pub mod run;
+pub mod run_dir;
 
 pub use backend::{BackendChoice, CPU_BACKEND};
-pub use config::{AgentKind, DEFAULT_AGENT, DEFAULT_ENV, ExperimentConfig, parse_seeds};
+pub use config::{
+    AgentKind, ConfigDir, DEFAULT_AGENT, DEFAULT_ENV, ExperimentConfig, Override, SeedList,
+    parse_seeds,
+};
 pub use error::TrainerError;
 pub use experiment::{ExperimentSummary, run_experiment};
 pub use run::{RunOptions, SeedSummary};

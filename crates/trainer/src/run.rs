@@ -27,10 +27,11 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use xlvin_ppo::{ActorCritic, EvalReport, IterationReport, Learner, UpdateStats};
 
-use crate::config::ExperimentConfig;
+use crate::config::{ConfigDir, ExperimentConfig};
 use crate::error::TrainerError;
 use crate::eval::{EvalOutcome, evaluate_policy, make_env};
 use crate::plot::{CurvePoint, plot_learning_curve};
+use crate::run_dir;
 
 /// How a run treats its directory and the terminal.
 #[derive(Debug, Clone)]
@@ -46,6 +47,8 @@ pub struct RunOptions {
     /// Stop after this many iterations in this invocation (a checkpoint is written), as if
     /// interrupted; `None` runs to the end.
     pub stop_after: Option<usize>,
+    /// Where config files named by runs (executor pretraining configs) are found.
+    pub configs: ConfigDir,
 }
 
 impl Default for RunOptions {
@@ -56,6 +59,7 @@ impl Default for RunOptions {
             overwrite: false,
             progress: true,
             stop_after: None,
+            configs: ConfigDir::workspace(),
         }
     }
 }
@@ -177,24 +181,6 @@ fn truncate_jsonl(path: &Path, key: &str, limit: u64) -> anyhow::Result<()> {
     fs::write(path, text).with_context(|| format!("rewriting {}", path.display()))
 }
 
-fn read_curve(path: &Path) -> anyhow::Result<Vec<CurvePoint>> {
-    if !path.exists() {
-        return Ok(Vec::new());
-    }
-    let file = File::open(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut pts = Vec::new();
-    for line in BufReader::new(file).lines() {
-        let v: Value = serde_json::from_str(&line?)?;
-        if let (Some(x), Some(y)) = (
-            v.get("env_steps").and_then(Value::as_f64),
-            v.get("return").and_then(Value::as_f64),
-        ) {
-            pts.push((x, y));
-        }
-    }
-    Ok(pts)
-}
-
 fn append(path: &Path) -> anyhow::Result<BufWriter<File>> {
     let f = OpenOptions::new()
         .create(true)
@@ -224,14 +210,14 @@ fn log_iteration(
         writeln!(metrics, "{}", serde_json::to_string(&line)?)?;
     }
     for ep in &report.episodes {
-        let line = json!({
-            "iteration": report.iteration,
-            "env_steps": report.env_steps,
-            "return": ep.r#return,
-            "length": ep.length,
-            "terminated": ep.terminated,
-        });
-        writeln!(episodes, "{line}")?;
+        let line = run_dir::EpisodeLine {
+            iteration: report.iteration,
+            env_steps: report.env_steps,
+            episode_return: ep.r#return,
+            length: ep.length,
+            terminated: ep.terminated,
+        };
+        writeln!(episodes, "{}", serde_json::to_string(&line)?)?;
     }
     metrics.flush()?;
     episodes.flush()?;
@@ -240,7 +226,7 @@ fn log_iteration(
 
 fn save_checkpoint<M: ActorCritic>(learner: &Learner<M>, dir: &Path) -> anyhow::Result<()> {
     let tmp = dir.join("checkpoint.tmp");
-    let fin = dir.join("checkpoint");
+    let fin = dir.join(run_dir::CHECKPOINT);
     if tmp.exists() {
         fs::remove_dir_all(&tmp)?;
     }
@@ -251,74 +237,92 @@ fn save_checkpoint<M: ActorCritic>(learner: &Learner<M>, dir: &Path) -> anyhow::
     fs::rename(&tmp, &fin).with_context(|| format!("moving checkpoint into {}", fin.display()))
 }
 
-/// Trains `model` (built on `device`, an autodiff device) on `cfg.env` with `seed` in `dir`,
-/// then evaluates and plots. `model_info` is written to `model.json` (what rebuilds it).
-pub fn run_seed<M: ActorCritic>(
-    model: M,
-    model_info: Value,
-    cfg: &ExperimentConfig,
-    seed: u64,
-    dir: &Path,
-    device: &Device,
-    opts: &RunOptions,
-) -> anyhow::Result<SeedSummary> {
-    let cfg_json = config_json(cfg, seed);
-    let config_path = dir.join("config.json");
-    let ckpt = dir.join("checkpoint");
-    let resuming = opts.resume && ckpt.join(xlvin_ppo::learner::CHECKPOINT_STATE).exists();
-    if config_path.exists() && !resuming {
-        if opts.overwrite {
-            fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
-        } else if opts.resume {
-            bail!(
-                "{} has no checkpoint to resume from; pass --overwrite to start over",
-                dir.display()
-            );
-        } else {
-            return Err(TrainerError::RunExists(dir.display().to_string()).into());
-        }
-    }
-    fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    if resuming {
-        let old: Value = serde_json::from_str(
-            &fs::read_to_string(&config_path)
-                .with_context(|| format!("reading {}", config_path.display()))?,
-        )?;
-        for key in ["agent", "ppo", "model", "env"] {
-            if old["config"][key] != cfg_json["config"][key] {
+/// The files of a run directory as [`run_seed`] writes them.
+struct RunFiles {
+    dir: PathBuf,
+    checkpoint: PathBuf,
+    metrics: PathBuf,
+    episodes: PathBuf,
+    resuming: bool,
+}
+
+impl RunFiles {
+    /// Opens `dir` for run `seed` of `cfg`: starts it over (`--overwrite`), resumes it
+    /// (`--resume`, same config) or refuses to touch an existing run; writes `config.json`.
+    fn open(
+        cfg: &ExperimentConfig,
+        seed: u64,
+        dir: &Path,
+        opts: &RunOptions,
+    ) -> anyhow::Result<Self> {
+        let cfg_json = config_json(cfg, seed);
+        let config_path = dir.join(run_dir::CONFIG);
+        let checkpoint = dir.join(run_dir::CHECKPOINT);
+        let resuming = opts.resume
+            && checkpoint
+                .join(xlvin_ppo::learner::CHECKPOINT_STATE)
+                .exists();
+        if config_path.exists() && !resuming {
+            if opts.overwrite {
+                fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
+            } else if opts.resume {
                 bail!(
-                    "cannot resume {}: its config.json has a different `{key}` ({} vs {})",
-                    dir.display(),
-                    old["config"][key],
-                    cfg_json["config"][key]
+                    "{} has no checkpoint to resume from; pass --overwrite to start over",
+                    dir.display()
                 );
+            } else {
+                return Err(TrainerError::RunExists(dir.display().to_string()).into());
             }
         }
+        fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        if resuming {
+            let old: Value = serde_json::from_str(
+                &fs::read_to_string(&config_path)
+                    .with_context(|| format!("reading {}", config_path.display()))?,
+            )?;
+            for key in ["agent", "ppo", "model", "env"] {
+                if old["config"][key] != cfg_json["config"][key] {
+                    bail!(
+                        "cannot resume {}: its config.json has a different `{key}` ({} vs {})",
+                        dir.display(),
+                        old["config"][key],
+                        cfg_json["config"][key]
+                    );
+                }
+            }
+        }
+        write_json(&config_path, &cfg_json)?;
+        Ok(Self {
+            dir: dir.to_path_buf(),
+            checkpoint,
+            metrics: dir.join(run_dir::METRICS),
+            episodes: dir.join(run_dir::EPISODES),
+            resuming,
+        })
     }
-    write_json(&config_path, &cfg_json)?;
 
-    let lanes = cfg.ppo.regime.lanes();
-    let envs = (0..lanes)
-        .map(|_| make_env(&cfg.env))
-        .collect::<anyhow::Result<Vec<_>>>()?;
-    let mut learner = Learner::new(model, envs, cfg.ppo.clone(), seed, device)?;
-    let metrics_path = dir.join("metrics.jsonl");
-    let episodes_path = dir.join("episodes.jsonl");
-    if resuming {
-        learner
-            .load_checkpoint(&ckpt)
-            .with_context(|| format!("resuming from {}", ckpt.display()))?;
-        let p = learner.progress();
-        truncate_jsonl(&metrics_path, "update", p.updates as u64)?;
-        truncate_jsonl(&episodes_path, "iteration", p.iteration as u64)?;
-    } else {
-        File::create(&metrics_path)?;
-        File::create(&episodes_path)?;
+    /// Restores `learner` from the checkpoint when resuming (cutting the logs back to it),
+    /// else starts empty logs; returns the logs opened for appending.
+    fn start<M: ActorCritic>(
+        &self,
+        learner: &mut Learner<M>,
+    ) -> anyhow::Result<(BufWriter<File>, BufWriter<File>)> {
+        if self.resuming {
+            learner
+                .load_checkpoint(&self.checkpoint)
+                .with_context(|| format!("resuming from {}", self.checkpoint.display()))?;
+            let p = learner.progress();
+            truncate_jsonl(&self.metrics, "update", p.updates as u64)?;
+            truncate_jsonl(&self.episodes, "iteration", p.iteration as u64)?;
+        } else {
+            File::create(&self.metrics)?;
+            File::create(&self.episodes)?;
+        }
+        Ok((append(&self.metrics)?, append(&self.episodes)?))
     }
-    let mut metrics = append(&metrics_path)?;
-    let mut episodes = append(&episodes_path)?;
+}
 
-    let total = learner.total_iterations();
+fn progress_bar(cfg: &ExperimentConfig, seed: u64, total: usize, opts: &RunOptions) -> ProgressBar {
     let bar = if opts.progress {
         ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr())
     } else {
@@ -332,6 +336,20 @@ pub fn run_seed<M: ActorCritic>(
         .progress_chars("=> "),
     );
     bar.set_prefix(format!("{} {} seed {seed}", cfg.agent, cfg.env));
+    bar
+}
+
+/// Iterates `learner` to its end (or `opts.stop_after` iterations), logging every
+/// iteration and checkpointing every `run.checkpoint_every` iterations and at the end.
+fn train_loop<M: ActorCritic>(
+    learner: &mut Learner<M>,
+    files: &RunFiles,
+    cfg: &ExperimentConfig,
+    seed: u64,
+    opts: &RunOptions,
+) -> anyhow::Result<()> {
+    let (mut metrics, mut episodes) = files.start(learner)?;
+    let bar = progress_bar(cfg, seed, learner.total_iterations(), opts);
     bar.set_position(learner.progress().iteration as u64);
     let mut recent: Vec<f64> = Vec::with_capacity(20);
     let mut done_here = 0usize;
@@ -350,7 +368,7 @@ pub fn run_seed<M: ActorCritic>(
         done_here += 1;
         let it = learner.progress().iteration;
         if it.is_multiple_of(cfg.run.checkpoint_every) || learner.is_finished() {
-            save_checkpoint(&learner, dir)?;
+            save_checkpoint(learner, &files.dir)?;
         }
         let ret = if recent.is_empty() {
             f64::NAN
@@ -363,23 +381,80 @@ pub fn run_seed<M: ActorCritic>(
         ));
         bar.set_position(it as u64);
     }
+    if learner.is_finished() {
+        bar.finish();
+    } else {
+        save_checkpoint(learner, &files.dir)?;
+        bar.abandon_with_message(format!(
+            "stopped at iteration {}",
+            learner.progress().iteration
+        ));
+    }
+    Ok(())
+}
+
+/// Saves the trained model, evaluates it and writes `eval.json`, the learning curve and
+/// `summary.json` into `summary`'s run directory.
+fn finish<M: ActorCritic>(
+    model: M,
+    model_info: &Value,
+    cfg: &ExperimentConfig,
+    curve: &[CurvePoint],
+    mut summary: SeedSummary,
+    device: &Device,
+) -> anyhow::Result<SeedSummary> {
+    let dir = PathBuf::from(&summary.run_dir);
+    let model_path = dir.join(run_dir::MODEL);
+    model
+        .clone()
+        .save_file(&model_path)
+        .map_err(|e| anyhow::anyhow!("saving {}: {e:?}", model_path.display()))?;
+    write_json(&dir.join(run_dir::MODEL_INFO), model_info)?;
+
+    let policy = model.valid();
+    let outcome: EvalOutcome = evaluate_policy(&policy, &cfg.env, &cfg.eval, summary.seed, device)?;
+    write_json(&dir.join(run_dir::EVAL), &outcome)?;
+    summary.greedy = Some((&outcome.greedy).into());
+    summary.sampled = outcome.sampled.as_ref().map(Into::into);
+
+    let title = format!("{} on {} (seed {})", cfg.agent, cfg.env, summary.seed);
+    plot_learning_curve(
+        &dir.join("learning_curve.svg"),
+        Some(&dir.join("learning_curve.png")),
+        &title,
+        curve,
+        Some(outcome.greedy.mean),
+    )?;
+    write_json(&dir.join(run_dir::SUMMARY), &summary)?;
+    Ok(summary)
+}
+
+/// Trains `model` (built on `device`, an autodiff device) on `cfg.env` with `seed` in `dir`,
+/// then evaluates and plots. `model_info` is written to `model.json` (what rebuilds it).
+pub fn run_seed<M: ActorCritic>(
+    model: M,
+    model_info: Value,
+    cfg: &ExperimentConfig,
+    seed: u64,
+    dir: &Path,
+    device: &Device,
+    opts: &RunOptions,
+) -> anyhow::Result<SeedSummary> {
+    let files = RunFiles::open(cfg, seed, dir, opts)?;
+    let envs = (0..cfg.ppo.regime.lanes())
+        .map(|_| make_env(&cfg.env))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let mut learner = Learner::new(model, envs, cfg.ppo.clone(), seed, device)?;
+    train_loop(&mut learner, &files, cfg, seed, opts)?;
+
     let progress = learner.progress();
     let finished = learner.is_finished();
-    if !finished {
-        save_checkpoint(&learner, dir)?;
-        bar.abandon_with_message(format!("stopped at iteration {}", progress.iteration));
-    } else {
-        bar.finish();
-    }
-    drop(metrics);
-    drop(episodes);
-
-    let curve = read_curve(&episodes_path)?;
+    let curve = run_dir::read_curve(&files.episodes)?;
     let final_train_return = (!curve.is_empty()).then(|| {
         let tail = &curve[curve.len().saturating_sub(20)..];
         tail.iter().map(|p| p.1).sum::<f64>() / tail.len() as f64
     });
-    let mut summary = SeedSummary {
+    let summary = SeedSummary {
         agent: cfg.agent.to_string(),
         env: cfg.env.clone(),
         seed,
@@ -399,29 +474,12 @@ pub fn run_seed<M: ActorCritic>(
     if !finished {
         return Ok(summary);
     }
-
-    let model = learner.into_model();
-    let model_path = dir.join("model.bpk");
-    model
-        .clone()
-        .save_file(&model_path)
-        .map_err(|e| anyhow::anyhow!("saving {}: {e:?}", model_path.display()))?;
-    write_json(&dir.join("model.json"), &model_info)?;
-
-    let policy = model.valid();
-    let outcome: EvalOutcome = evaluate_policy(&policy, &cfg.env, &cfg.eval, seed, device)?;
-    write_json(&dir.join("eval.json"), &outcome)?;
-    summary.greedy = Some((&outcome.greedy).into());
-    summary.sampled = outcome.sampled.as_ref().map(Into::into);
-
-    let title = format!("{} on {} (seed {seed})", cfg.agent, cfg.env);
-    plot_learning_curve(
-        &dir.join("learning_curve.svg"),
-        Some(&dir.join("learning_curve.png")),
-        &title,
+    finish(
+        learner.into_model(),
+        &model_info,
+        cfg,
         &curve,
-        Some(outcome.greedy.mean),
-    )?;
-    write_json(&dir.join("summary.json"), &summary)?;
-    Ok(summary)
+        summary,
+        device,
+    )
 }

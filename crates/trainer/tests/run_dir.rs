@@ -59,7 +59,8 @@ fn a_run_writes_its_directory_and_resumes_after_interruption() {
 
     // Uninterrupted reference for seed 0 in another root.
     let reference_root = tmp("reference");
-    let reference_cfg = ExperimentConfig::from_toml_str(TINY, &["seeds=[0]".into()]).unwrap();
+    let reference_cfg =
+        ExperimentConfig::from_toml_str(TINY, &["seeds=[0]".parse().unwrap()]).unwrap();
     let reference = run_experiment(&reference_cfg, &opts(&reference_root)).unwrap();
 
     // Interrupted after one iteration, then resumed.

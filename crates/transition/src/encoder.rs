@@ -12,8 +12,9 @@ use burn::nn::conv::{Conv2d, Conv2dConfig};
 use burn::nn::{Linear, LinearConfig, PaddingConfig2d};
 use burn::prelude::*;
 use burn::tensor::activation::relu;
+use xlvin_seeds::{component, derive};
 
-use crate::init::{derive_seed, seeded};
+use crate::init::seeded;
 
 /// Configuration of an [`MlpEncoder`].
 #[derive(Config, Debug)]
@@ -183,7 +184,7 @@ impl CnnEncoderConfig {
             height: self.height,
             width: self.width,
         };
-        seeded(encoder, derive_seed(self.seed, 0))
+        seeded(encoder, derive(self.seed, component::ENCODER_LAYERS))
     }
 }
 

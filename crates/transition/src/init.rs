@@ -14,6 +14,10 @@
 //! uses the fan-in of the weight visited just before it (its own layer). Other parameters
 //! (LayerNorm's `gamma = 1` and `beta = 0`) keep their deterministic initial values.
 //!
+//! The seeds of a model's sub-modules (the layers of an encoder, the encoder and the
+//! transition of a [`LatentModel`](crate::LatentModel)) come from [`xlvin_seeds::derive()`],
+//! with the component numbers of [`xlvin_seeds::component`].
+//!
 //! Parameters are replaced without triggering burn's lazy initialisation, on the device and
 //! with the gradient requirement the parameter was built with.
 
@@ -32,17 +36,6 @@ pub fn seeded<M: Module>(module: M, seed: u64) -> M {
         last_fan_in: 1,
     };
     module.map(&mut mapper)
-}
-
-/// Mixes a base seed with a component index, so the sub-modules of one model get
-/// unrelated streams (splitmix64 finaliser).
-pub fn derive_seed(seed: u64, component: u64) -> u64 {
-    let mut z = seed
-        .wrapping_add(component.wrapping_mul(0x9E37_79B9_7F4A_7C15))
-        .wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
 }
 
 struct SeededInit {
@@ -113,12 +106,5 @@ mod tests {
         assert!(layer.weight.val().is_require_grad());
         let plain = seeded(LinearConfig::new(3, 2).init(&Device::flex()), 1);
         assert!(!plain.weight.val().is_require_grad());
-    }
-
-    #[test]
-    fn derived_seeds_differ_per_component() {
-        assert_ne!(derive_seed(0, 0), derive_seed(0, 1));
-        assert_ne!(derive_seed(0, 1), derive_seed(1, 1));
-        assert_eq!(derive_seed(5, 3), derive_seed(5, 3));
     }
 }

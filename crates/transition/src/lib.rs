@@ -17,15 +17,18 @@
 //!   max(0, xi - d(z(s~), z(s')))`, `d(x, y) = ||x - y||^2 / (2 sigma^2)`, xi = 1,
 //!   sigma = 0.5; negatives are other rows of the batch ([`Negatives`]).
 //! - [`model`]: [`LatentModel`], encoder + transition with the loss, save/load (burnpack).
-//! - [`pretrain`]: random-policy data collection from any [`xlvin_envs::Env`] and Adam
+//! - [`pretrain`](mod@pretrain): random-policy data collection from any [`xlvin_envs::Env`] and Adam
 //!   pretraining; the report gives the number of environment transitions used.
 //! - [`init`]: seeded weight initialisation, independent of burn's process-global generator.
 //!
 //! # Design choices
 //! - Models hold no backend type: they run on whatever [`Device`](burn::prelude::Device)
 //!   they were built on (Flex, NdArray, wgpu), with or without autodiff.
-//! - Every constructor is deterministic given its config's `seed` (see [`init`]), so tests
-//!   and experiments reproduce regardless of thread scheduling.
+//! - Every constructor is deterministic given its config's `seed` (see [`init`]; the seeds
+//!   of sub-modules are derived in the `xlvin-seeds` crate, [`xlvin_seeds::derive()`]), so
+//!   tests and experiments reproduce regardless of thread scheduling.
+//! - Errors caused by another error ([`TransitionError::Env`], [`TransitionError::Record`])
+//!   keep it as their `source` instead of repeating it in their message.
 //! - Forward passes are batched tensor programs; `expand_all` shares the state half of the
 //!   first layer across actions instead of materialising `[n*|A|, k+|A|]` inputs.
 //! - Forward passes panic on mis-shaped tensors (a programming error, as in burn itself);

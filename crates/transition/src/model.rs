@@ -3,10 +3,10 @@
 use std::path::Path;
 
 use burn::prelude::*;
+use xlvin_seeds::{component, derive};
 
 use crate::encoder::{Encoder, EncoderConfig};
 use crate::error::TransitionError;
-use crate::init::derive_seed;
 use crate::loss::{Negatives, TransELossConfig};
 use crate::transition::{Transition, TransitionConfig};
 
@@ -41,11 +41,11 @@ impl LatentModelConfig {
         let encoder = self
             .encoder
             .clone()
-            .with_seed(derive_seed(self.seed, 1))
+            .with_seed(derive(self.seed, component::ENCODER))
             .init(device);
         let transition =
             TransitionConfig::new(self.encoder.latent(), self.actions, self.transition_hidden)
-                .with_seed(derive_seed(self.seed, 2))
+                .with_seed(derive(self.seed, component::TRANSITION))
                 .init(device);
         LatentModel {
             encoder,
@@ -133,7 +133,11 @@ impl LatentModel {
         let path = path.as_ref();
         self.clone()
             .save_file(path)
-            .map_err(|e| TransitionError::Record(format!("saving {}: {e}", path.display())))
+            .map_err(|source| TransitionError::Record {
+                operation: "saving",
+                path: path.display().to_string(),
+                source,
+            })
     }
 
     /// Loads weights saved by [`LatentModel::save`] into a model built from `config`.
@@ -149,6 +153,10 @@ impl LatentModel {
         config
             .init(device)
             .try_load_file(path)
-            .map_err(|e| TransitionError::Record(format!("loading {}: {e}", path.display())))
+            .map_err(|source| TransitionError::Record {
+                operation: "loading",
+                path: path.display().to_string(),
+                source,
+            })
     }
 }

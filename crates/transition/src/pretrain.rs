@@ -228,7 +228,7 @@ pub fn pretrain(
 
     let mut model = model;
     let mut optim = AdamConfig::new().init();
-    let mut rng = StdRng::seed_from_u64(config.seed ^ 0x5EED_7A45);
+    let mut rng = StdRng::seed_from_u64(xlvin_seeds::transe_minibatch_seed(config.seed));
     let mut order: Vec<usize> = (0..data.len()).collect();
     let batches_per_epoch = data.len().div_ceil(config.batch_size);
     let bar = if config.progress {

@@ -1,9 +1,10 @@
 //! `LunarLander-v3` (and its alias `-v2`): Gymnasium's rocket-landing task, discrete or
 //! continuous, on the pure-Rust Box2D port `box2d-rs`.
 //!
-//! A port of `gymnasium/envs/box2d/lunar_lander.py` (Gymnasium 1.x; the reference data
-//! in `/work/shared/refs/` was recorded with gymnasium 1.4.0 and pybox2d 2.3.10). All
-//! constants are in [`consts`], named as in Gymnasium. Lengths in the world are metres:
+//! A port of `gymnasium/envs/box2d/lunar_lander.py` (Gymnasium 1.x; the Gymnasium
+//! reference recordings were made with gymnasium 1.4.0, numpy 2.4.6 and pybox2d 2.3.10,
+//! and trimmed copies are in `crates/envs/tests/fixtures/`). All constants are in
+//! [`consts`], named as in Gymnasium. Lengths in the world are metres:
 //! pixels / [`SCALE`] (30 px/m), so the viewport is 20 m × 13.33 m.
 //!
 //! # The task
@@ -90,7 +91,10 @@
 //! manifold, the broad-phase tree and the GJK distance (time of impact is restated too,
 //! since box2d-rs's copies both shapes' vertices on every call). In its box2d-rs mode a test
 //! checks it against a `B2world` of the same scene **bit for bit** over hundreds of steps
-//! (flight, contacts, crashes, wind forces).
+//! (flight, contacts, crashes, wind forces). Its files follow Box2D's source files
+//! (`world`, `island`, `contact_solver`, `contact_manager`, `contact`, `body`, `fixture`,
+//! `time_of_impact`, `time_step`, and `revolute_joint_24` / `revolute_joint_23` for the two
+//! versions of the revolute joint), so the restatement can be checked file by file.
 //!
 //! Two details decide the fidelity to Gymnasium (found by replaying its recordings):
 //! - pybox2d's `revoluteJointDef(bodyA=..., bodyB=...)` sets `referenceAngle` to

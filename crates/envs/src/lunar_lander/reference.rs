@@ -1,7 +1,8 @@
 //! Replaying Gymnasium's recorded LunarLander episodes and measuring how far ours drift.
 //!
-//! The reference files (`/work/shared/refs/trajectories/LunarLander-v3*.json`, recorded
-//! with gymnasium 1.4.0 and pybox2d 2.3.10) hold, per episode, the seed, the random draws
+//! The reference files (the Gymnasium reference recordings `trajectories/LunarLander-v3*.json`,
+//! made with gymnasium 1.4.0, numpy 2.4.6 and pybox2d 2.3.10; trimmed copies in
+//! `crates/envs/tests/fixtures/`) hold, per episode, the seed, the random draws
 //! of `reset` (`reset_info`: raw terrain heights, initial force, the dispersion pair of
 //! the step inside `reset`), the actions, and after every step the observation, reward,
 //! flags and Box2D body states. [`replay_file`] rebuilds each episode's world, checks that
@@ -9,6 +10,10 @@
 //! replays the actions, and reports per step how far our observation is from
 //! Gymnasium's. Box2D 2.3 (C++, float32) and box2d-rs (a port of 2.4.1) differ in their
 //! solvers, so the trajectories drift apart; the report says when, it does not hide it.
+//!
+//! [`Report::line`] condenses a file's report into the one line
+//! `cargo xtask replay-reference` prints ([`LunarReport`]): drift is reported, not failed;
+//! a recorded episode setup (terrain, initial force) that we do not redraw exactly fails.
 
 use std::path::Path;
 
@@ -198,6 +203,67 @@ pub struct Report {
     pub episodes: Vec<EpisodeReport>,
     /// Over all episodes.
     pub summary: ReportSummary,
+}
+
+/// A file's line of `cargo xtask replay-reference` (and its JSON object there).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LunarReport {
+    /// Episodes replayed.
+    pub episodes: usize,
+    /// Steps replayed over all episodes.
+    pub steps: usize,
+    /// Largest observation deviation of any replayed step.
+    pub max_obs_dev: f64,
+    /// Largest reward deviation of any replayed step.
+    pub max_reward_dev: f64,
+    /// The tolerance used.
+    pub tolerance: f64,
+    /// Smallest number of leading steps within the tolerance, over the episodes.
+    pub min_steps_within_tolerance: usize,
+    /// Mean number of leading steps within the tolerance.
+    pub mean_steps_within_tolerance: f64,
+    /// Episodes whose `reset(seed)` drew the recorded setup exactly.
+    pub setups_matching: usize,
+    /// Episodes whose ending matched.
+    pub endings_matching: usize,
+    /// Whether every episode's setup matched (drift alone does not fail).
+    pub passed: bool,
+}
+
+impl Report {
+    /// The id this file is listed under: its env id, with `-continuous` appended for the
+    /// continuous variant.
+    pub fn label(&self) -> String {
+        if self.continuous {
+            format!("{}-continuous", self.env_id)
+        } else {
+            self.env_id.clone()
+        }
+    }
+
+    /// The report condensed into one line; it passes when every episode's `reset(seed)`
+    /// drew Gymnasium's setup.
+    pub fn line(&self) -> LunarReport {
+        let steps = self.episodes.iter().map(|e| e.replayed_steps).sum();
+        let max_of = |f: fn(&EpisodeReport) -> &Vec<f64>| {
+            self.episodes
+                .iter()
+                .flat_map(|e| f(e).iter().copied())
+                .fold(0.0_f64, f64::max)
+        };
+        LunarReport {
+            episodes: self.summary.episodes,
+            steps,
+            max_obs_dev: max_of(|e| &e.obs_max_abs_dev),
+            max_reward_dev: max_of(|e| &e.reward_abs_dev),
+            tolerance: self.tolerance,
+            min_steps_within_tolerance: self.summary.min_steps_within_tolerance,
+            mean_steps_within_tolerance: self.summary.mean_steps_within_tolerance,
+            setups_matching: self.summary.setups_matching,
+            endings_matching: self.summary.endings_matching,
+            passed: self.summary.setups_matching == self.summary.episodes,
+        }
+    }
 }
 
 /// Replays every episode of a reference file with [`DEFAULT_TOLERANCE`].
@@ -450,4 +516,48 @@ fn replay_episode(
         recorded_ended_by: ep.ended_by.clone(),
         replayed_ended_by,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fixture(name: &str) -> String {
+        format!("{}/tests/fixtures/{name}", env!("CARGO_MANIFEST_DIR"))
+    }
+
+    #[test]
+    fn a_line_sums_the_replayed_steps_and_takes_the_largest_deviations() {
+        let r = replay_file(fixture("lunar_lander_v3.json")).expect("replay");
+        let line = r.line();
+        assert_eq!(r.label(), "LunarLander-v3");
+        assert_eq!(line.episodes, r.episodes.len());
+        let steps: usize = r.episodes.iter().map(|e| e.replayed_steps).sum();
+        assert_eq!(line.steps, steps);
+        let max_obs = r
+            .episodes
+            .iter()
+            .flat_map(|e| e.obs_max_abs_dev.iter().copied())
+            .fold(0.0, f64::max);
+        assert_eq!(line.max_obs_dev, max_obs);
+        assert_eq!(line.tolerance, DEFAULT_TOLERANCE);
+        assert!(line.passed);
+    }
+
+    #[test]
+    fn the_continuous_variant_is_listed_under_its_own_label() {
+        let r = replay_file(fixture("lunar_lander_v3_continuous.json")).expect("replay");
+        assert_eq!(r.label(), "LunarLander-v3-continuous");
+    }
+
+    #[test]
+    fn a_setup_we_do_not_redraw_fails_the_line_but_drift_does_not() {
+        let mut r = replay_file_with_tolerance(fixture("lunar_lander_v3.json"), 0.0).unwrap();
+        assert!(
+            r.line().passed,
+            "drift beyond a zero tolerance is reported, not failed"
+        );
+        r.summary.setups_matching -= 1;
+        assert!(!r.line().passed);
+    }
 }

@@ -1,0 +1,288 @@
+//! What a pretraining run is: its settings ([`PretrainConfig`], the TOML files in
+//! `configs/`), their validation, the learning-rate schedule, the built-in defaults of
+//! each graph family, and the graphs a run draws.
+
+use crate::ExecutorError;
+use crate::model::ExecutorModelConfig;
+use crate::processor::Aggregation;
+use rand::SeedableRng;
+use rand::rngs::StdRng;
+use serde::{Deserialize, Serialize};
+use xlvin_graph::{GraphFamily, GraphKind, Mdp, RandomDeterministic, ViConfig};
+
+/// A held-out evaluation set.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvalSet {
+    /// Name in the reports (e.g. `random-50`).
+    pub name: String,
+    /// Generator.
+    pub graphs: GraphKind,
+    /// Number of graphs.
+    pub count: usize,
+}
+
+/// Everything a pretraining run needs (the TOML files in `configs/` are this struct).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PretrainConfig {
+    /// Training graph generator.
+    pub graphs: GraphKind,
+    /// Number of training graphs.
+    pub train_graphs: usize,
+    /// Number of held-out graphs from the training generator (validation loss per epoch).
+    pub val_graphs: usize,
+    /// Discount of value iteration.
+    pub gamma: f64,
+    /// VI stopping tolerance on `max |v_{t+1} - v_t|`.
+    pub vi_tol: f64,
+    /// Cap on the number of VI steps.
+    pub max_vi_steps: usize,
+    /// Training epochs (passes over all supervised (graph, step) samples).
+    pub epochs: usize,
+    /// (graph, VI step) samples per minibatch.
+    pub batch_size: usize,
+    /// Adam learning rate (at the start).
+    pub lr: f64,
+    /// Learning rate at the end of training, reached by cosine decay over all minibatches
+    /// (`None`: constant `lr`).
+    pub lr_final: Option<f64>,
+    /// Seed of graph generation, initial weights and shuffling (through
+    /// `xlvin_seeds::executor_seed`).
+    pub seed: u64,
+    /// The model.
+    pub model: ExecutorModelConfig,
+    /// Extra evaluation sets (larger graphs) besides the held-out training-size set.
+    pub eval: Vec<EvalSet>,
+    /// Rollouts in evaluation run for `ceil(factor * T)` steps, `T` = the most exact VI
+    /// steps of the set (longer horizons test stability past convergence).
+    pub horizon_factor: f64,
+}
+
+impl Default for PretrainConfig {
+    fn default() -> Self {
+        let random = |n| {
+            GraphKind::Random(RandomDeterministic {
+                num_states: n,
+                num_actions: 8,
+            })
+        };
+        Self {
+            graphs: random(20),
+            train_graphs: 150,
+            val_graphs: 50,
+            gamma: 0.9,
+            vi_tol: 1e-4,
+            max_vi_steps: 500,
+            epochs: 8,
+            batch_size: 32,
+            lr: 3e-3,
+            lr_final: Some(1e-5),
+            seed: 0,
+            model: ExecutorModelConfig::default(),
+            eval: vec![
+                EvalSet {
+                    name: "random-50".into(),
+                    graphs: random(50),
+                    count: 50,
+                },
+                EvalSet {
+                    name: "random-100".into(),
+                    graphs: random(100),
+                    count: 50,
+                },
+            ],
+            horizon_factor: 2.0,
+        }
+    }
+}
+
+impl PretrainConfig {
+    /// The built-in pretraining settings of `family`, used when no config file is found
+    /// (the files in `configs/` are the tuned recipes):
+    ///
+    /// - `random`: [`PretrainConfig::default`];
+    /// - `cartpole`: the default with [`GraphFamily::default_kind`] (CartPole trees of
+    ///   depth 10), minibatches of 16 samples (trees have up to `2^11 - 1` states) and no
+    ///   extra evaluation sets;
+    /// - `erdos-renyi`: the default with [`GraphFamily::default_kind`], sum aggregation
+    ///   (an expectation over successors is a sum of `P`-weighted messages) and no extra
+    ///   evaluation sets.
+    pub fn for_family(family: GraphFamily) -> Self {
+        let default = Self::default();
+        match family {
+            GraphFamily::Random => default,
+            GraphFamily::Cartpole => Self {
+                graphs: family.default_kind(),
+                batch_size: 16,
+                eval: Vec::new(),
+                ..default
+            },
+            GraphFamily::ErdosRenyi => {
+                let mut cfg = Self {
+                    graphs: family.default_kind(),
+                    eval: Vec::new(),
+                    ..default
+                };
+                cfg.model.processor.aggregation = Aggregation::Sum;
+                cfg
+            }
+        }
+    }
+
+    /// The learning rate of minibatch `step` of `total`: cosine decay from `lr` to
+    /// `lr_final` (constant without `lr_final`).
+    pub fn lr_at(&self, step: usize, total: usize) -> f64 {
+        match self.lr_final {
+            None => self.lr,
+            Some(end) => {
+                let frac = step as f64 / total.saturating_sub(1).max(1) as f64;
+                end + 0.5 * (self.lr - end) * (1.0 + (std::f64::consts::PI * frac.min(1.0)).cos())
+            }
+        }
+    }
+
+    /// VI settings of this config.
+    pub fn vi(&self) -> ViConfig {
+        ViConfig {
+            gamma: self.gamma,
+            tol: self.vi_tol,
+            max_steps: self.max_vi_steps,
+        }
+    }
+
+    /// Reads a TOML config file (missing keys take the defaults of
+    /// [`PretrainConfig::default`]; unknown keys are an error).
+    pub fn from_toml_file(path: &std::path::Path) -> Result<Self, ExecutorError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ExecutorError::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        let cfg: Self = toml::from_str(&text).map_err(|source| ExecutorError::Toml {
+            path: path.display().to_string(),
+            source: Box::new(source),
+        })?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    /// Checks the settings make sense.
+    pub fn validate(&self) -> Result<(), ExecutorError> {
+        let bad = |m: &str| Err(ExecutorError::Config(m.to_string()));
+        if !(0.0..1.0).contains(&self.gamma) {
+            return bad("gamma must lie in [0, 1)");
+        }
+        if self.train_graphs == 0 || self.batch_size == 0 || self.max_vi_steps == 0 {
+            return bad("train_graphs, batch_size and max_vi_steps must be positive");
+        }
+        let positive = |x: f64| x > 0.0 && x.is_finite();
+        if !positive(self.lr) || !positive(self.vi_tol) {
+            return bad("lr and vi_tol must be positive");
+        }
+        if self.lr_final.is_some_and(|f| !positive(f)) {
+            return bad("lr_final must be positive");
+        }
+        if self.horizon_factor.is_nan() || self.horizon_factor < 1.0 {
+            return bad("horizon_factor must be >= 1");
+        }
+        if self.model.processor.edge_dim != 2 {
+            return bad(
+                "the pretraining model uses edge features (P, gamma): processor.edge_dim must be 2",
+            );
+        }
+        Ok(())
+    }
+
+    /// The held-out graphs [`pretrain`](crate::pretrain()) validates on each epoch and
+    /// reports first: the same generator, drawn by the same seeded generator right after
+    /// the training graphs (what `cargo xtask pretrain-executor --dump` writes).
+    pub fn held_out_graphs(&self) -> Result<Vec<Mdp>, ExecutorError> {
+        self.validate()?;
+        let (_train, held_out) = self.draw_graphs(&mut self.data_rng())?;
+        Ok(held_out)
+    }
+
+    /// The private generator of the run's data (graphs, shuffling).
+    pub(crate) fn data_rng(&self) -> StdRng {
+        StdRng::seed_from_u64(xlvin_seeds::executor_seed(self.seed))
+    }
+
+    /// Draws the training graphs, then the held-out graphs, from `rng`.
+    pub(crate) fn draw_graphs(
+        &self,
+        rng: &mut StdRng,
+    ) -> Result<(Vec<Mdp>, Vec<Mdp>), ExecutorError> {
+        let train = self.graphs.generate_many(self.train_graphs, rng)?;
+        let held_out = self.graphs.generate_many(self.val_graphs, rng)?;
+        Ok((train, held_out))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cosine_schedule_runs_from_lr_to_lr_final() {
+        let cfg = PretrainConfig {
+            lr: 1e-2,
+            lr_final: Some(1e-4),
+            ..Default::default()
+        };
+        assert!((cfg.lr_at(0, 11) - 1e-2).abs() < 1e-12);
+        assert!((cfg.lr_at(5, 11) - 0.5 * (1e-2 + 1e-4)).abs() < 1e-12);
+        assert!((cfg.lr_at(10, 11) - 1e-4).abs() < 1e-12);
+        let constant = PretrainConfig {
+            lr_final: None,
+            ..Default::default()
+        };
+        assert_eq!(constant.lr_at(7, 11), constant.lr);
+    }
+
+    #[test]
+    fn invalid_config_is_rejected() {
+        let cfg = PretrainConfig {
+            gamma: 1.5,
+            ..Default::default()
+        };
+        assert!(matches!(cfg.validate(), Err(ExecutorError::Config(_))));
+    }
+
+    #[test]
+    fn family_defaults_train_on_their_family() {
+        for family in GraphFamily::ALL {
+            let cfg = PretrainConfig::for_family(family);
+            assert_eq!(cfg.graphs.family(), family);
+            cfg.validate().unwrap();
+        }
+        // The trainer's built-in cartpole recipe.
+        let cp = PretrainConfig::for_family(GraphFamily::Cartpole);
+        assert_eq!(cp.graphs, GraphKind::Cartpole(Default::default()));
+        assert_eq!(cp.batch_size, 16);
+        assert!(cp.eval.is_empty());
+        let random = PretrainConfig::for_family(GraphFamily::Random);
+        let default = PretrainConfig::default();
+        assert_eq!(random.graphs, default.graphs);
+        assert_eq!(random.eval, default.eval);
+        assert_eq!(random.batch_size, default.batch_size);
+        let er = PretrainConfig::for_family(GraphFamily::ErdosRenyi);
+        assert_eq!(er.model.processor.aggregation, Aggregation::Sum);
+    }
+
+    #[test]
+    fn held_out_graphs_follow_the_training_graphs_of_the_seeded_generator() {
+        let cfg = PretrainConfig {
+            graphs: GraphKind::Random(RandomDeterministic {
+                num_states: 4,
+                num_actions: 2,
+            }),
+            train_graphs: 3,
+            val_graphs: 2,
+            seed: 7,
+            ..Default::default()
+        };
+        let mut rng = StdRng::seed_from_u64(7);
+        let all = cfg.graphs.generate_many(5, &mut rng).unwrap();
+        assert_eq!(cfg.held_out_graphs().unwrap(), all[3..]);
+    }
+}

@@ -1,0 +1,117 @@
+//! A tiny pretraining pinned to the exact numbers the code produced before pretraining was
+//! split into modules (issue 11): the same config must give bit-identical losses,
+//! evaluations, held-out graphs, `eval-executor` report and `pretrain-executor` summary.
+//!
+//! The fixtures in `tests/data/pinned-*` were written by the original code on the Flex
+//! backend (x86-64). A deliberate change of the numbers (a new recipe, another seed
+//! derivation) regenerates them: `XLVIN_WRITE_PINNED=1 cargo test -p xlvin-executor --test
+//! pinned_pretraining`, and the diff shows what moved.
+
+use burn::tensor::Device;
+use std::path::{Path, PathBuf};
+use xlvin_executor::{
+    EvalSet, ExecutorModelConfig, PretrainConfig, PretrainSummary, ProcessorConfig, ViDataset,
+    evaluate, evaluate_graph_file, pretrain,
+};
+use xlvin_graph::{ErdosRenyi, GraphFamily, GraphFile, GraphKind, RandomDeterministic};
+
+fn tiny() -> PretrainConfig {
+    PretrainConfig {
+        graphs: GraphKind::Random(RandomDeterministic {
+            num_states: 6,
+            num_actions: 2,
+        }),
+        train_graphs: 8,
+        val_graphs: 3,
+        epochs: 2,
+        batch_size: 8,
+        lr: 3e-3,
+        lr_final: Some(1e-4),
+        max_vi_steps: 30,
+        seed: 3,
+        model: ExecutorModelConfig::new(ProcessorConfig {
+            latent: 8,
+            layer_norm: false,
+            ..Default::default()
+        }),
+        eval: vec![EvalSet {
+            name: "er-5".into(),
+            graphs: GraphKind::ErdosRenyi(ErdosRenyi {
+                num_states: 5,
+                num_actions: 2,
+                ..Default::default()
+            }),
+            count: 2,
+        }],
+        ..Default::default()
+    }
+}
+
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+}
+
+/// Compares `got` with the fixture `name` (or rewrites it under `XLVIN_WRITE_PINNED`).
+fn check(name: &str, got: &str) {
+    let path = fixture(name);
+    if std::env::var_os("XLVIN_WRITE_PINNED").is_some() {
+        std::fs::write(&path, got).unwrap();
+        return;
+    }
+    let want = std::fs::read_to_string(&path).unwrap();
+    assert!(got == want, "{name} changed:\n got {got}\nwant {want}");
+}
+
+#[test]
+fn tiny_pretraining_reproduces_the_pinned_numbers_bit_for_bit() {
+    let cfg = tiny();
+    let (model, mut m) = pretrain(&cfg, &Device::flex(), |_| {}).unwrap();
+    m.train_seconds = 0.0;
+    for e in &mut m.epochs {
+        e.elapsed_s = 0.0;
+    }
+    // The headline: the last epoch's losses, exactly (computed by the original code).
+    let last = m.epochs.last().unwrap();
+    assert_eq!(last.train_loss.to_bits(), 0.10526207412282626f64.to_bits());
+    assert_eq!(last.val_loss.to_bits(), 0.1774032580498326f64.to_bits());
+    check(
+        "pinned-metrics.json",
+        &(serde_json::to_string_pretty(&m).unwrap() + "\n"),
+    );
+
+    // `pretrain-executor --json` and its per-set lines.
+    let summary = PretrainSummary::new(Path::new("runs/tiny"), "cpu", GraphFamily::Random, &m);
+    check(
+        "pinned-summary.json",
+        &(serde_json::to_string(&summary).unwrap() + "\n"),
+    );
+    let lines: String = m.eval.iter().map(|r| format!("{r}\n")).collect();
+    check("pinned-report-lines.txt", &lines);
+
+    // `--dump`: the held-out graphs are those pretraining validated on: evaluating the
+    // final model on them reproduces the held-out report exactly.
+    let held_out = cfg.held_out_graphs().unwrap();
+    let dump = GraphFile::from_mdps(cfg.gamma, &held_out);
+    check(
+        "pinned-held-out.json",
+        &(serde_json::to_string(&dump).unwrap() + "\n"),
+    );
+    let data = ViDataset::from_graphs(held_out, &cfg.vi()).unwrap();
+    let again = evaluate(&model, &data, &m.eval[0].name, cfg.horizon_factor).unwrap();
+    assert_eq!(again, m.eval[0]);
+    assert_eq!(
+        data.graphs.len(),
+        cfg.val_graphs,
+        "the dump holds val_graphs graphs"
+    );
+
+    // `eval-executor --json` on the dumped file, T = 7.
+    let (gamma, graphs) = GraphFile::read(&fixture("pinned-held-out.json")).unwrap();
+    let report = evaluate_graph_file(&model, gamma, &graphs, 7).unwrap();
+    check(
+        "pinned-eval-executor.json",
+        &(serde_json::to_string(&report).unwrap() + "\n"),
+    );
+}

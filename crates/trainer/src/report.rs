@@ -1,0 +1,306 @@
+//! The paper's classic-control table: every agent on every environment under the
+//! low-data layers, reported beside the paper's numbers.
+//!
+//! [`reproduce_classic_control`] runs (or, for finished seeds, reuses) each experiment
+//! exactly as `cargo xtask train --agent A --env E` would, then rebuilds the report from
+//! the run directories: the final policies' greedy evaluation (mean ± std over seeds of
+//! the 100-episode means, and over all episodes), the environment transitions each method
+//! used (TransE pretraining included) and one learning-curve plot per environment.
+//! Everything from [`ANALYSIS_MARKER`] on in an existing report (the written analysis) is
+//! kept when it is regenerated.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use serde::Serialize;
+
+use crate::config::{AgentKind, ConfigDir, ExperimentConfig, Override};
+use crate::experiment::{ExperimentSummary, run_experiment};
+use crate::plot::{CurvePoint, plot_comparison};
+use crate::run::RunOptions;
+use crate::run_dir;
+
+/// A named learning curve.
+type Series = (String, Vec<CurvePoint>);
+
+/// Everything from this line on in an existing report is kept when it is regenerated.
+pub const ANALYSIS_MARKER: &str = "<!-- analysis: kept when the report is regenerated -->";
+
+/// The environments of the table.
+pub const CLASSIC_CONTROL_ENVS: [&str; 3] = ["CartPole-v0", "Acrobot-v1", "MountainCar-v0"];
+
+/// The agents of the table.
+pub const CLASSIC_CONTROL_AGENTS: [AgentKind; 4] = [
+    AgentKind::Ppo,
+    AgentKind::PpoLatent,
+    AgentKind::XlvinR,
+    AgentKind::XlvinCp,
+];
+
+/// The paper's number for `agent` on `env` (seed Table 1; only the CartPole-v0 row is
+/// confirmed by the text).
+pub fn paper_score(env: &str, agent: AgentKind) -> Option<&'static str> {
+    match (env, agent) {
+        ("CartPole-v0", AgentKind::Ppo) => Some("104.6 ± 48.5"),
+        ("CartPole-v0", AgentKind::XlvinR) => Some("199.2 ± 1.6"),
+        ("CartPole-v0", AgentKind::XlvinCp) => Some("195.2 ± 5.0"),
+        _ => None,
+    }
+}
+
+/// One row of the table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Row {
+    /// Environment id.
+    pub env: String,
+    /// Agent name.
+    pub agent: String,
+    /// Seeds run.
+    pub seeds: Vec<u64>,
+    /// Mean over seeds of each seed's greedy mean.
+    pub seed_mean: f64,
+    /// Std over seeds of those means.
+    pub seed_std: f64,
+    /// Greedy mean over all evaluation episodes.
+    pub eval_mean: f64,
+    /// Std over all those episodes.
+    pub eval_std: f64,
+    /// Evaluation episodes in all.
+    pub eval_episodes: usize,
+    /// PPO's environment transitions per seed.
+    pub env_steps_per_seed: f64,
+    /// TransE pretraining's environment transitions per seed.
+    pub transe_pretrain_steps_per_seed: f64,
+    /// Training seconds, all seeds.
+    pub wall_s: f64,
+    /// The paper's number.
+    pub paper: Option<&'static str>,
+}
+
+impl Row {
+    /// The row of an experiment whose runs live under `root`.
+    pub fn from_runs(
+        env: &str,
+        agent: AgentKind,
+        s: &ExperimentSummary,
+        root: &Path,
+    ) -> anyhow::Result<Self> {
+        let mut pretrain = 0.0;
+        for seed in &s.seeds {
+            let info = run_dir::read_model_info(&root.join(format!("seed-{seed}")))?;
+            pretrain += info.transe_pretrain_env_steps as f64;
+        }
+        let n = s.seeds.len().max(1) as f64;
+        Ok(Self {
+            env: env.to_string(),
+            agent: agent.as_str().to_string(),
+            seeds: s.seeds.clone(),
+            seed_mean: s.seed_mean,
+            seed_std: s.seed_std,
+            eval_mean: s.eval_mean,
+            eval_std: s.eval_std,
+            eval_episodes: s.eval_episodes,
+            env_steps_per_seed: s.env_steps as f64 / n,
+            transe_pretrain_steps_per_seed: pretrain / n,
+            wall_s: s.wall_s,
+            paper: paper_score(env, agent),
+        })
+    }
+}
+
+/// What to reproduce and where.
+#[derive(Debug, Clone)]
+pub struct ReproduceOptions {
+    /// Environments (default [`CLASSIC_CONTROL_ENVS`]).
+    pub envs: Vec<String>,
+    /// Agents (default [`CLASSIC_CONTROL_AGENTS`]).
+    pub agents: Vec<AgentKind>,
+    /// Seeds of every experiment (default: each config's).
+    pub seeds: Option<Vec<u64>>,
+    /// Overrides applied to every experiment.
+    pub overrides: Vec<Override>,
+    /// The markdown report to write (its plots go to `results/` beside it).
+    pub report: PathBuf,
+    /// The command line that regenerates the report, quoted in it.
+    pub command: String,
+    /// How the runs treat their directories.
+    pub run: RunOptions,
+}
+
+/// The report written.
+#[derive(Debug, Clone, Serialize)]
+pub struct ClassicControlReport {
+    /// The markdown file.
+    pub report: PathBuf,
+    /// Its rows.
+    pub rows: Vec<Row>,
+}
+
+/// The low-data layers of `agent` on `env` (an error naming the missing file otherwise).
+pub fn lowdata_layers(
+    configs: &ConfigDir,
+    agent: AgentKind,
+    env: &str,
+) -> anyhow::Result<Vec<PathBuf>> {
+    let env_layer = configs.lowdata(env).with_context(|| {
+        format!(
+            "no low-data config for {env}: expected {}",
+            configs
+                .path()
+                .join(format!("lowdata/{}.toml", env.to_ascii_lowercase()))
+                .display()
+        )
+    })?;
+    Ok(std::iter::once(env_layer)
+        .chain(configs.agent(agent))
+        .collect())
+}
+
+/// Runs the table's experiments and writes the report (see the module docs).
+pub fn reproduce_classic_control(opts: &ReproduceOptions) -> anyhow::Result<ClassicControlReport> {
+    let mut rows = Vec::new();
+    let mut curves: Vec<(String, Vec<Series>)> = Vec::new();
+    for env in &opts.envs {
+        let mut env_curves = Vec::new();
+        for &agent in &opts.agents {
+            let layers = lowdata_layers(&opts.run.configs, agent, env)?;
+            let mut cfg = ExperimentConfig::load_layers(&layers, &opts.overrides)?;
+            if let Some(seeds) = &opts.seeds {
+                cfg.seeds.clone_from(seeds);
+                cfg.validate()?;
+            }
+            eprintln!("reproduce: {agent} on {env}, seeds {:?}", cfg.seeds);
+            let summary =
+                run_experiment(&cfg, &opts.run).with_context(|| format!("{agent} on {env}"))?;
+            let root = opts.run.out_dir.join(cfg.run_name());
+            env_curves.push((
+                agent.as_str().to_string(),
+                run_dir::pooled_curve(&root, &cfg.seeds)?,
+            ));
+            rows.push(Row::from_runs(env, agent, &summary, &root)?);
+        }
+        curves.push((env.clone(), env_curves));
+    }
+    let plot_dir = opts.report.with_file_name("results");
+    std::fs::create_dir_all(&plot_dir)
+        .with_context(|| format!("creating {}", plot_dir.display()))?;
+    let mut plots = Vec::new();
+    for (env, series) in &curves {
+        let file = plot_dir.join(format!("{}.svg", env.to_ascii_lowercase()));
+        plot_comparison(&file, &format!("{env}: training episode returns"), series)?;
+        plots.push((env.clone(), file));
+    }
+    let kept = std::fs::read_to_string(&opts.report)
+        .ok()
+        .and_then(|old| old.find(ANALYSIS_MARKER).map(|i| old[i..].to_string()))
+        .unwrap_or_else(|| format!("{ANALYSIS_MARKER}\n"));
+    let text = markdown(&rows, &plots, &opts.report, &opts.command) + "\n" + &kept;
+    std::fs::write(&opts.report, text)
+        .with_context(|| format!("writing {}", opts.report.display()))?;
+    Ok(ClassicControlReport {
+        report: opts.report.clone(),
+        rows,
+    })
+}
+
+/// The generated part of the report: the table and the plots.
+pub fn markdown(rows: &[Row], plots: &[(String, PathBuf)], report: &Path, command: &str) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "# Results: the paper's classic-control table\n");
+    let _ = writeln!(
+        out,
+        "Generated by `{command}` (configs `configs/lowdata/<env>.toml` with\n\
+         `configs/agents/<agent>.toml`). Scores are the\n\
+         **final** policy's greedy return: mean ± std over seeds of each seed's mean over its\n\
+         evaluation episodes (the paper's convention), and mean ± std over all episodes.\n\
+         \"env steps\" are the environment transitions each run used for training (per\n\
+         seed), TransE pretraining included (its share in parentheses).\n"
+    );
+    let _ = writeln!(
+        out,
+        "| env | agent | seeds | final greedy return (over seeds) | over all episodes | env steps / seed | paper |"
+    );
+    let _ = writeln!(out, "|---|---|---:|---:|---:|---:|---:|");
+    for r in rows {
+        let steps = r.env_steps_per_seed + r.transe_pretrain_steps_per_seed;
+        let steps = if r.transe_pretrain_steps_per_seed > 0.0 {
+            format!("{steps:.0} ({:.0})", r.transe_pretrain_steps_per_seed)
+        } else {
+            format!("{steps:.0}")
+        };
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {:.1} ± {:.1} | {:.1} ± {:.1} ({} ep.) | {} | {} |",
+            r.env,
+            r.agent,
+            r.seeds.len(),
+            r.seed_mean,
+            r.seed_std,
+            r.eval_mean,
+            r.eval_std,
+            r.eval_episodes,
+            steps,
+            r.paper.unwrap_or("-")
+        );
+    }
+    let _ = writeln!(out, "\n## Learning curves\n");
+    for (env, file) in plots {
+        let rel = file
+            .strip_prefix(report.parent().unwrap_or(Path::new(".")))
+            .unwrap_or(file);
+        let _ = writeln!(out, "![{env}]({})\n", rel.display());
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_row_with_pretraining_shows_its_share_of_the_transitions() {
+        let row = Row {
+            env: "CartPole-v0".into(),
+            agent: "xlvin-r".into(),
+            seeds: vec![0, 1],
+            seed_mean: 100.5,
+            seed_std: 69.1,
+            eval_mean: 100.5,
+            eval_std: 80.0,
+            eval_episodes: 200,
+            env_steps_per_seed: 220.0,
+            transe_pretrain_steps_per_seed: 242.0,
+            wall_s: 10.0,
+            paper: paper_score("CartPole-v0", AgentKind::XlvinR),
+        };
+        let md = markdown(
+            &[row],
+            &[],
+            Path::new("docs/results.md"),
+            "cargo xtask reproduce",
+        );
+        assert!(
+            md.contains(
+                "| CartPole-v0 | xlvin-r | 2 | 100.5 ± 69.1 | 100.5 ± 80.0 (200 ep.) | 462 (242) | 199.2 ± 1.6 |"
+            ),
+            "{md}"
+        );
+        assert!(md.starts_with("# Results: the paper's classic-control table"));
+    }
+
+    #[test]
+    fn every_agent_has_a_low_data_layer_on_every_environment() {
+        let configs = ConfigDir::workspace();
+        for env in CLASSIC_CONTROL_ENVS {
+            for agent in CLASSIC_CONTROL_AGENTS {
+                assert_eq!(lowdata_layers(&configs, agent, env).unwrap().len(), 2);
+            }
+        }
+        let e = lowdata_layers(&configs, AgentKind::Ppo, "Pong-v5").unwrap_err();
+        assert!(
+            e.to_string().starts_with("no low-data config for Pong-v5"),
+            "{e}"
+        );
+    }
+}
