@@ -91,16 +91,17 @@ pub struct XlvinConfig {
     /// Run the planner. `false` gives the "PPO with the same encoder" baseline.
     #[config(default = true)]
     pub planner: bool,
-    /// Executor depth `K`: the tree has levels `0..=K` (default 2; the paper uses 1 to 4,
-    /// 4 in the mazes).
+    /// Executor depth `K`: the tree has levels `0..=K` (default [`defaults::DEPTH`]; the
+    /// paper uses 1 to 4, 4 in the mazes).
     #[config(default = "defaults::DEPTH")]
     pub depth: usize,
     /// Executor steps over the tree; `None` = `depth` (exactly the steps needed for the
     /// leaves to reach the root).
     #[config(default = "None")]
     pub executor_steps: Option<usize>,
-    /// Discount written on every tree edge, edge features `(P = 1, gamma)`. Default 0.9,
-    /// the gamma of executor pretraining, so the executor sees in-distribution edges.
+    /// Discount written on every tree edge, edge features `(P = 1, gamma)`. Default
+    /// [`defaults::TREE_GAMMA`], the gamma of executor pretraining, so the executor sees
+    /// in-distribution edges.
     #[config(default = "defaults::TREE_GAMMA")]
     pub gamma: f64,
     /// Train the processor with the rest (default: frozen, no gradient reaches it).
@@ -110,8 +111,8 @@ pub struct XlvinConfig {
     /// they differ; optional (default off) when they agree.
     #[config(default = false)]
     pub adapter: bool,
-    /// Coefficient `c_T` of the TransE auxiliary loss (0 disables it). Default 0.001, the
-    /// authors' code (unconfirmed by the paper).
+    /// Coefficient `c_T` of the TransE auxiliary loss (0 disables it). Default
+    /// [`defaults::TRANSE_COEF`], the authors' code (unconfirmed by the paper).
     #[config(default = "defaults::TRANSE_COEF")]
     pub transe_coef: f64,
     /// How the auxiliary loss pairs negatives within a minibatch.

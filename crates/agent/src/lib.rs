@@ -10,10 +10,10 @@
 //!
 //! # Public API
 //! - [`XlvinConfig`] (`#[derive(Config)]`): the [`LatentModelConfig`](xlvin_transition::LatentModelConfig)
-//!   (encoder, transition, TransE loss), `planner`, `depth` K (default 2), `executor_steps`
-//!   (default K), `gamma` of the tree edges (default 0.9), `fine_tune_executor` (default
-//!   false: frozen), `adapter` (linear latent map; required when the latents differ),
-//!   `transe_coef` c_T (default 0.001), `negatives`, `seed`. Presets:
+//!   (encoder, transition, TransE loss), `planner`, `depth` K, `executor_steps` (default
+//!   K), `gamma` of the tree edges, `fine_tune_executor` (default false: frozen), `adapter`
+//!   (linear latent map; required when the latents differ), `transe_coef` c_T,
+//!   `negatives`, `seed`; the defaults are [`spec::defaults`]. Presets:
 //!   [`XlvinConfig::classic_control`]; variants: [`XlvinConfig::for_variant`] with
 //!   [`Variant::XlvinR`], [`Variant::XlvinCp`], [`Variant::PpoLatent`] (same encoder, no
 //!   planner).

@@ -7,7 +7,7 @@
 //!
 //! | stream | seed | used by |
 //! |---|---|---|
-//! | weights of component `c` of a model seeded `s` | [`derive`]`(s, c)` ([`component`]) | `xlvin-transition`, `xlvin-agent` |
+//! | weights of component `c` of a model seeded `s` | [`derive`](fn@derive)`(s, c)` ([`component`]) | `xlvin-transition`, `xlvin-agent` |
 //! | the `k`-th training reset of run `r` | [`train_env_seed`]`(r, k)` = `r * 10^6 + k` | `xlvin-ppo` |
 //! | lane resets after a resume (iteration `i`, `L` lanes) | [`resumed_lane_seed`] | `xlvin-ppo` |
 //! | the `i`-th evaluation episode of run `r` | [`eval_env_seed`]`(r, i)` = `2^42 + r * 10^6 + i` | `xlvin-trainer` |
@@ -56,8 +56,8 @@ pub fn derive(seed: u64, component: u64) -> u64 {
     splitmix64(seed.wrapping_add(component.wrapping_mul(GOLDEN)))
 }
 
-/// The components of a model, as passed to [`derive`]. A model's config carries one seed;
-/// each part draws its initial weights from `derive(seed, COMPONENT)`.
+/// The components of a model, as passed to [`derive`](fn@derive). A model's config carries
+/// one seed; each part draws its initial weights from `derive(seed, COMPONENT)`.
 pub mod component {
     /// The layers of an encoder (within the encoder's own seed).
     pub const ENCODER_LAYERS: u64 = 0;
