@@ -9,11 +9,11 @@
 //! `processor/config.json`, which the agent loads with `xlvin_executor::load_processor`).
 
 use crate::util::{print_json_line, workspace_root};
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use serde::Serialize;
 use std::path::PathBuf;
-use xlvin_executor::{PretrainConfig, PretrainSummary};
-use xlvin_graph::{GraphFamily, GraphFile, GraphKind};
+use xlvin_executor::{PretrainConfig, PretrainOverrides, PretrainSummary};
+use xlvin_graph::{GraphFamily, GraphFile};
 use xlvin_trainer::{BackendChoice, ConfigDir};
 
 /// Arguments of `pretrain-executor`.
@@ -100,43 +100,22 @@ fn build_config(args: &Args) -> Result<PretrainConfig> {
     };
     let mut cfg =
         PretrainConfig::from_toml_file(&file).context("reading the pretraining config")?;
-    match &mut cfg.graphs {
-        GraphKind::Random(g) => {
-            g.num_states = args.num_states.unwrap_or(g.num_states);
-            g.num_actions = args.num_actions.unwrap_or(g.num_actions);
-        }
-        GraphKind::ErdosRenyi(g) => {
-            g.num_states = args.num_states.unwrap_or(g.num_states);
-            g.num_actions = args.num_actions.unwrap_or(g.num_actions);
-            g.edge_prob = args.edge_prob.unwrap_or(g.edge_prob);
-        }
-        GraphKind::Cartpole(g) => g.depth = args.depth.unwrap_or(g.depth),
-    }
-    if args.depth.is_some() && !matches!(cfg.graphs, GraphKind::Cartpole(_)) {
-        bail!("--depth applies to cartpole graphs only");
-    }
-    if (args.num_states.is_some() || args.num_actions.is_some())
-        && matches!(cfg.graphs, GraphKind::Cartpole(_))
-    {
-        bail!("cartpole trees have 2 actions and a size set by --depth");
-    }
-    cfg.train_graphs = args.train_graphs.unwrap_or(cfg.train_graphs);
-    cfg.val_graphs = args.val_graphs.unwrap_or(cfg.val_graphs);
-    cfg.epochs = args.epochs.unwrap_or(cfg.epochs);
-    cfg.batch_size = args.batch_size.unwrap_or(cfg.batch_size);
-    cfg.lr = args.lr.unwrap_or(cfg.lr);
-    if args.lr_final.is_some() {
-        cfg.lr_final = args.lr_final;
-    }
-    cfg.max_vi_steps = args.max_vi_steps.unwrap_or(cfg.max_vi_steps);
-    cfg.seed = args.seed.unwrap_or(cfg.seed);
-    if let Some(k) = args.latent {
-        cfg.model.processor.latent = k;
-    }
-    if args.no_extra_eval {
-        cfg.eval.clear();
-    }
-    cfg.validate()?;
+    cfg.apply(&PretrainOverrides {
+        num_states: args.num_states,
+        num_actions: args.num_actions,
+        depth: args.depth,
+        edge_prob: args.edge_prob,
+        train_graphs: args.train_graphs,
+        val_graphs: args.val_graphs,
+        epochs: args.epochs,
+        batch_size: args.batch_size,
+        lr: args.lr,
+        lr_final: args.lr_final,
+        max_vi_steps: args.max_vi_steps,
+        seed: args.seed,
+        latent: args.latent,
+        no_extra_eval: args.no_extra_eval,
+    })?;
     Ok(cfg)
 }
 

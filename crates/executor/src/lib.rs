@@ -55,7 +55,8 @@ pub use io::{load_model, load_processor, save_model, save_processor};
 pub use model::{BatchTensors, ExecutorModel, ExecutorModelConfig, GraphBatch};
 pub use pretrain::{
     EpochMetrics, EvalReport, EvalSet, GraphFileReport, PretrainConfig, PretrainMetrics,
-    PretrainSummary, Progress, SetSummary, ViDataset, evaluate, evaluate_graph_file, pretrain,
+    PretrainOverrides, PretrainSummary, Progress, SetSummary, ViDataset, evaluate,
+    evaluate_graph_file, pretrain,
 };
 pub use processor::{Aggregation, Processor, ProcessorConfig};
 pub use run::pretrain_to_dir;

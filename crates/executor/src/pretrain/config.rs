@@ -218,6 +218,92 @@ impl PretrainConfig {
     }
 }
 
+/// Changes to a [`PretrainConfig`] as the command line writes them: every `Some` replaces
+/// the file's value ([`PretrainConfig::apply`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct PretrainOverrides {
+    /// States per training graph (random, Erdős–Rényi).
+    pub num_states: Option<usize>,
+    /// Actions per training graph (random, Erdős–Rényi).
+    pub num_actions: Option<usize>,
+    /// Tree depth (CartPole trees).
+    pub depth: Option<usize>,
+    /// Edge probability (Erdős–Rényi).
+    pub edge_prob: Option<f64>,
+    /// Training graphs.
+    pub train_graphs: Option<usize>,
+    /// Held-out graphs of the training kind.
+    pub val_graphs: Option<usize>,
+    /// Epochs.
+    pub epochs: Option<usize>,
+    /// (graph, VI step) samples per minibatch.
+    pub batch_size: Option<usize>,
+    /// Adam learning rate.
+    pub lr: Option<f64>,
+    /// Final learning rate of the cosine decay.
+    pub lr_final: Option<f64>,
+    /// Cap on VI steps per graph.
+    pub max_vi_steps: Option<usize>,
+    /// Seed.
+    pub seed: Option<u64>,
+    /// Latent size `k` of the processor.
+    pub latent: Option<usize>,
+    /// Drop the extra evaluation sets (the held-out set stays).
+    pub no_extra_eval: bool,
+}
+
+impl PretrainConfig {
+    /// Applies `o`, then validates. A size that does not fit the graph family (a depth for
+    /// random graphs, a state or action count for CartPole trees) is an error.
+    pub fn apply(&mut self, o: &PretrainOverrides) -> Result<(), ExecutorError> {
+        let family = self.graphs.family();
+        if o.depth.is_some() && family != GraphFamily::Cartpole {
+            return Err(ExecutorError::Config(format!(
+                "a tree depth applies to cartpole graphs only, these are {family} graphs"
+            )));
+        }
+        if family == GraphFamily::Cartpole && (o.num_states.is_some() || o.num_actions.is_some()) {
+            return Err(ExecutorError::Config(
+                "cartpole trees have 2 actions and a size set by their depth".into(),
+            ));
+        }
+        if o.edge_prob.is_some() && family != GraphFamily::ErdosRenyi {
+            return Err(ExecutorError::Config(format!(
+                "an edge probability applies to erdos-renyi graphs only, these are {family} graphs"
+            )));
+        }
+        match &mut self.graphs {
+            GraphKind::Random(g) => {
+                g.num_states = o.num_states.unwrap_or(g.num_states);
+                g.num_actions = o.num_actions.unwrap_or(g.num_actions);
+            }
+            GraphKind::ErdosRenyi(g) => {
+                g.num_states = o.num_states.unwrap_or(g.num_states);
+                g.num_actions = o.num_actions.unwrap_or(g.num_actions);
+                g.edge_prob = o.edge_prob.unwrap_or(g.edge_prob);
+            }
+            GraphKind::Cartpole(g) => g.depth = o.depth.unwrap_or(g.depth),
+        }
+        self.train_graphs = o.train_graphs.unwrap_or(self.train_graphs);
+        self.val_graphs = o.val_graphs.unwrap_or(self.val_graphs);
+        self.epochs = o.epochs.unwrap_or(self.epochs);
+        self.batch_size = o.batch_size.unwrap_or(self.batch_size);
+        self.lr = o.lr.unwrap_or(self.lr);
+        if o.lr_final.is_some() {
+            self.lr_final = o.lr_final;
+        }
+        self.max_vi_steps = o.max_vi_steps.unwrap_or(self.max_vi_steps);
+        self.seed = o.seed.unwrap_or(self.seed);
+        if let Some(k) = o.latent {
+            self.model.processor.latent = k;
+        }
+        if o.no_extra_eval {
+            self.eval.clear();
+        }
+        self.validate()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -284,5 +370,39 @@ mod tests {
         let mut rng = StdRng::seed_from_u64(7);
         let all = cfg.graphs.generate_many(5, &mut rng).unwrap();
         assert_eq!(cfg.held_out_graphs().unwrap(), all[3..]);
+    }
+
+    #[test]
+    fn overrides_replace_what_they_name_and_reject_what_does_not_fit_the_family() {
+        let mut cfg = PretrainConfig::default();
+        cfg.apply(&PretrainOverrides {
+            num_states: Some(7),
+            epochs: Some(2),
+            latent: Some(16),
+            no_extra_eval: true,
+            ..Default::default()
+        })
+        .unwrap();
+        assert!(matches!(cfg.graphs, GraphKind::Random(g) if g.num_states == 7));
+        assert_eq!((cfg.epochs, cfg.model.processor.latent), (2, 16));
+        assert!(cfg.eval.is_empty());
+        let e = PretrainConfig::default()
+            .apply(&PretrainOverrides {
+                depth: Some(3),
+                ..Default::default()
+            })
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid pretraining config: a tree depth applies to cartpole graphs only, these are random graphs"
+        );
+        let mut tree = PretrainConfig::for_family(GraphFamily::Cartpole);
+        assert!(
+            tree.apply(&PretrainOverrides {
+                num_actions: Some(4),
+                ..Default::default()
+            })
+            .is_err()
+        );
     }
 }

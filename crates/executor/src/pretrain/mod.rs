@@ -22,7 +22,7 @@ mod eval;
 mod summary;
 mod train;
 
-pub use config::{EvalSet, PretrainConfig};
+pub use config::{EvalSet, PretrainConfig, PretrainOverrides};
 pub use data::ViDataset;
 pub use eval::{
     CONVERGED_MAX_STEPS, CONVERGED_TOL, EvalReport, GREEDY_TIE_TOL, GraphFileReport, RolloutPoint,
