@@ -285,22 +285,11 @@ fn flex_and_ndarray_agree() {
 
 #[test]
 fn wgpu_agrees_with_flex() {
-    let Some(device) = wgpu_device() else {
-        eprintln!("NOTICE: no wgpu adapter available; skipping the wgpu agreement test");
+    let Some(device) = xlvin_testkit::wgpu_device("the agent wgpu agreement test") else {
         return;
     };
     let (l1, v1) = forward_on(&Device::flex());
     let (l2, v2) = forward_on(&device);
     assert!(max_abs_diff(&l1, &l2) < 1e-4, "{l1:?} vs {l2:?}");
     assert!(max_abs_diff(&v1, &v2) < 1e-4);
-}
-
-fn wgpu_device() -> Option<Device> {
-    std::panic::catch_unwind(|| {
-        let device = Device::wgpu(Default::default());
-        let one: f32 = Tensor::<1>::ones([1], &device).sum().into_scalar();
-        (one == 1.0).then_some(device)
-    })
-    .ok()
-    .flatten()
 }

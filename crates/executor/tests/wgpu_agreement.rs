@@ -3,7 +3,8 @@
 //! Runs on any wgpu adapter; CI uses Debian's software Vulkan (lavapipe:
 //! `apt-get install -y libvulkan1 mesa-vulkan-drivers`), where the first run spends about
 //! 90 s compiling shaders. If no wgpu adapter can be created at all the test prints a
-//! notice and returns (it never fails for that reason alone).
+//! notice and returns, unless `XLVIN_REQUIRE_WGPU` is set (as `.ci/run` does): then it
+//! fails (`xlvin_testkit::wgpu_device`).
 
 use burn::module::Module;
 use burn::tensor::{Device, Distribution, Tensor, TensorData};
@@ -17,21 +18,6 @@ const TOL: f32 = 1e-4;
 
 fn vals<const D: usize>(t: Tensor<D>) -> Vec<f32> {
     t.into_data().convert::<f32>().try_into_vec().unwrap()
-}
-
-fn wgpu_available() -> Option<Device> {
-    let probe = std::panic::catch_unwind(|| {
-        let d = Device::wgpu(Default::default());
-        let x = Tensor::<1>::from_data(TensorData::new(vec![1.0f32, 2.0], [2]), &d);
-        (vals(x * 2.0) == vec![2.0, 4.0]).then_some(d)
-    });
-    match probe {
-        Ok(Some(d)) => Some(d),
-        _ => {
-            eprintln!("NOTICE: no usable wgpu adapter; skipping the wgpu agreement test");
-            None
-        }
-    }
 }
 
 fn close(what: &str, a: &[f32], b: &[f32]) {
@@ -78,7 +64,9 @@ fn fwd_bwd(
 
 #[test]
 fn wgpu_forward_and_backward_agree_with_cpu() {
-    let Some(gpu) = wgpu_available() else { return };
+    let Some(gpu) = xlvin_testkit::wgpu_device("the executor wgpu agreement test") else {
+        return;
+    };
     let (cpu, gpu) = (Device::flex().autodiff(), gpu.autodiff());
     let mut rng = StdRng::seed_from_u64(5);
     for (aggregation, layer_norm, stochastic) in [

@@ -13,17 +13,6 @@ use rand::{Rng, SeedableRng};
 use rand_distr::StandardNormal;
 use xlvin_ppo::{ActorCritic, HostBatch, MlpActorCriticConfig, PpoConfig, PpoUpdater, UpdateStats};
 
-fn wgpu_device() -> Option<Device> {
-    std::panic::catch_unwind(|| {
-        let d = Device::wgpu(Default::default());
-        let t = Tensor::<1>::from_data(TensorData::new(vec![1.0f32], [1]), &d);
-        let ok = t.add_scalar(1.0).try_into_vec_as::<f32>().ok()? == [2.0];
-        ok.then_some(d)
-    })
-    .ok()
-    .flatten()
-}
-
 /// A CartPole-sized batch (512 transitions, 4-dim observations, 2 actions).
 fn batch(n: usize, seed: u64) -> HostBatch {
     let mut rng = StdRng::seed_from_u64(seed);
@@ -76,8 +65,7 @@ fn update_on(device: &Device, host: &HostBatch) -> (Vec<Vec<f32>>, UpdateStats, 
 
 #[test]
 fn one_ppo_update_on_wgpu_matches_flex() {
-    let Some(wgpu) = wgpu_device() else {
-        eprintln!("notice: no wgpu adapter found; skipping the wgpu agreement test");
+    let Some(wgpu) = xlvin_testkit::wgpu_device("the PPO wgpu agreement test") else {
         return;
     };
     let host = batch(512, 21);

@@ -256,24 +256,13 @@ fn flex_and_ndarray_agree() {
 
 #[test]
 fn wgpu_agrees_with_flex() {
-    let Some(device) = wgpu_device() else {
-        eprintln!("NOTICE: no wgpu adapter available; skipping the wgpu agreement test");
+    let Some(device) = xlvin_testkit::wgpu_device("the transition wgpu agreement test") else {
         return;
     };
     let (tree_flex, maze_flex) = outputs_on(&Device::flex());
     let (tree_gpu, maze_gpu) = outputs_on(&device);
     assert!(max_abs_diff(&tree_flex, &tree_gpu) < 1e-4);
     assert!(max_abs_diff(&maze_flex, &maze_gpu) < 1e-4);
-}
-
-fn wgpu_device() -> Option<Device> {
-    std::panic::catch_unwind(|| {
-        let device = Device::wgpu(Default::default());
-        let one: f32 = Tensor::<1>::ones([1], &device).sum().into_scalar();
-        (one == 1.0).then_some(device)
-    })
-    .ok()
-    .flatten()
 }
 
 #[test]
