@@ -117,13 +117,14 @@ impl Default for PretrainedParts {
 }
 
 impl PretrainedParts {
-    /// The table keys of these settings.
-    pub const KEYS: [&'static str; 4] = [
-        "executor_dir",
-        "executor_config",
-        "transe_pretrain_episodes",
-        "transe_pretrain_epochs",
-    ];
+    /// The table keys of these settings (the field names, read off the serialised
+    /// default, so they cannot drift from the struct).
+    pub fn keys() -> Vec<String> {
+        match serde_json::to_value(Self::default()) {
+            Ok(serde_json::Value::Object(map)) => map.keys().cloned().collect(),
+            _ => Vec::new(),
+        }
+    }
 }
 
 /// The `[model]` table of the `xlvin-r`, `xlvin-cp` and `ppo-latent` agents: the agent's
@@ -137,14 +138,14 @@ pub struct XlvinModelConfig {
 }
 
 impl XlvinModelConfig {
-    /// Parses the `[model]` table of `agent`: the [`PretrainedParts::KEYS`] into `parts`,
+    /// Parses the `[model]` table of `agent`: the [`PretrainedParts::keys`] into `parts`,
     /// every other key into the agent's spec (unknown keys are errors).
     pub fn from_table(table: &toml::Table, agent: AgentKind) -> anyhow::Result<Self> {
         let mut spec_table = table.clone();
         let mut parts_table = toml::Table::new();
-        for key in PretrainedParts::KEYS {
-            if let Some(v) = spec_table.remove(key) {
-                parts_table.insert(key.to_string(), v);
+        for key in PretrainedParts::keys() {
+            if let Some(v) = spec_table.remove(&key) {
+                parts_table.insert(key, v);
             }
         }
         let context = || format!("[model] of agent {agent}");

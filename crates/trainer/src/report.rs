@@ -88,7 +88,7 @@ impl Row {
     ) -> anyhow::Result<Self> {
         let mut pretrain = 0.0;
         for seed in &s.seeds {
-            let info = run_dir::read_model_info(&root.join(format!("seed-{seed}")))?;
+            let info = run_dir::read_model_info(&run_dir::seed_dir(root, *seed))?;
             pretrain += info.transe_pretrain_env_steps as f64;
         }
         let n = s.seeds.len().max(1) as f64;

@@ -122,7 +122,7 @@ pub struct SeedSummary {
 
 /// The run directory of `seed`.
 pub fn seed_dir(cfg: &ExperimentConfig, out: &Path, seed: u64) -> PathBuf {
-    out.join(cfg.run_name()).join(format!("seed-{seed}"))
+    run_dir::seed_dir(&out.join(cfg.run_name()), seed)
 }
 
 #[derive(Serialize)]
@@ -394,8 +394,9 @@ fn train_loop<M: ActorCritic>(
 }
 
 /// Saves the trained model, evaluates it and writes `eval.json`, the learning curve and
-/// `summary.json` into `summary`'s run directory.
+/// `summary.json` into the run directory `dir`.
 fn finish<M: ActorCritic>(
+    dir: &Path,
     model: M,
     model_info: &Value,
     cfg: &ExperimentConfig,
@@ -403,7 +404,6 @@ fn finish<M: ActorCritic>(
     mut summary: SeedSummary,
     device: &Device,
 ) -> anyhow::Result<SeedSummary> {
-    let dir = PathBuf::from(&summary.run_dir);
     let model_path = dir.join(run_dir::MODEL);
     model
         .clone()
@@ -475,6 +475,7 @@ pub fn run_seed<M: ActorCritic>(
         return Ok(summary);
     }
     finish(
+        dir,
         learner.into_model(),
         &model_info,
         cfg,

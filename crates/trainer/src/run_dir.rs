@@ -3,7 +3,7 @@
 
 use std::fs::{self, File};
 use std::io::{BufRead, BufReader};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use serde::{Deserialize, Serialize};
@@ -11,6 +11,11 @@ use serde::{Deserialize, Serialize};
 use crate::eval::EvalOutcome;
 use crate::plot::{CurvePoint, moving_average};
 use crate::run::SeedSummary;
+
+/// The run directory of `seed` under an experiment directory `root` (`<root>/seed-<seed>`).
+pub fn seed_dir(root: &Path, seed: u64) -> PathBuf {
+    root.join(format!("seed-{seed}"))
+}
 
 /// The resolved config, written first.
 pub const CONFIG: &str = "config.json";
@@ -76,9 +81,7 @@ pub fn read_curve(path: &Path) -> anyhow::Result<Vec<CurvePoint>> {
 pub fn pooled_curve(root: &Path, seeds: &[u64]) -> anyhow::Result<Vec<CurvePoint>> {
     let mut pts = Vec::new();
     for seed in seeds {
-        pts.extend(read_curve(
-            &root.join(format!("seed-{seed}")).join(EPISODES),
-        )?);
+        pts.extend(read_curve(&seed_dir(root, *seed).join(EPISODES))?);
     }
     pts.sort_by(|a, b| a.0.total_cmp(&b.0));
     Ok(moving_average(&pts, 20 * seeds.len().max(1)))
