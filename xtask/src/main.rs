@@ -11,6 +11,7 @@ mod eval_executor;
 mod lunar;
 mod mazes;
 mod pretrain;
+mod pretrain_transition;
 mod replay;
 mod reproduce;
 mod train;
@@ -32,6 +33,8 @@ enum Command {
     Reproduce(reproduce::Args),
     /// Pretrain the GNN executor to run value iteration on synthetic MDPs.
     PretrainExecutor(pretrain::Args),
+    /// Pretrain an environment's encoder + TransE transition on random-policy episodes, shared by all seeds.
+    PretrainTransition(pretrain_transition::Args),
     /// Evaluate a pretrained executor on MDPs from a JSON file against exact value iteration.
     EvalExecutor(eval_executor::Args),
     /// Replay Gymnasium reference trajectories and report the largest deviations.
@@ -49,6 +52,7 @@ fn main() {
     let result = match cli.command {
         Command::Train(args) => train::run(args),
         Command::PretrainExecutor(args) => pretrain::run(args),
+        Command::PretrainTransition(args) => pretrain_transition::run(args),
         Command::Reproduce(args) => reproduce::run(args),
         Command::EvalExecutor(args) => eval_executor::run(args),
         Command::ReplayReference(args) => replay::run(args),

@@ -1,4 +1,5 @@
-//! `cargo xtask reproduce classic-control`: the paper's classic-control table.
+//! `cargo xtask reproduce classic-control`: the paper's classic-control table;
+//! `cargo xtask reproduce cartpole-protocol`: the protocol study (`xlvin_trainer::study`).
 //!
 //! For every environment (CartPole-v0, Acrobot-v1, MountainCar-v0) and agent (PPO, PPO
 //! with XLVIN's encoder, XLVIN-R, XLVIN-CP) it runs the low-data layers
@@ -7,6 +8,12 @@
 //! (default `docs/results.md`); see `xlvin_trainer::report`. Finished seeds are reused
 //! (runs resume from their checkpoints; `--fresh` starts over), so an interrupted
 //! reproduction continues.
+//!
+//! The protocol study runs every (cell, seed) as its own `cargo xtask train` process:
+//! `--jobs N` at a time (default: the number of cores), or `--plan FILE` writes the
+//! commands (`FILE`, one independent run per line) and their setup (`FILE.setup.sh`, the
+//! shared pretrainings, run first) for GNU parallel or a Slurm job array;
+//! `--report-only` rebuilds `docs/protocol-study.md` from the run directories alone.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -14,6 +21,7 @@ use std::path::PathBuf;
 use xlvin_trainer::report::{
     CLASSIC_CONTROL_AGENTS, CLASSIC_CONTROL_ENVS, ReproduceOptions, reproduce_classic_control,
 };
+use xlvin_trainer::study::{self, STUDY_AGENTS, StudyOptions};
 use xlvin_trainer::{AgentKind, ConfigDir, Override, RunOptions, SeedList};
 
 use crate::util::{print_json_line, workspace_root};
@@ -23,6 +31,8 @@ use crate::util::{print_json_line, workspace_root};
 pub enum Table {
     /// CartPole-v0 (10 trajectories), Acrobot-v1 and MountainCar-v0 (100 each).
     ClassicControl,
+    /// The CartPole-v0 protocol study: pretraining x PPO phase x planner wiring.
+    CartpoleProtocol,
 }
 
 /// Arguments of `cargo xtask reproduce`.
@@ -43,9 +53,20 @@ pub struct Args {
     /// Root directory of the runs (default `runs/` in the workspace root).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// The report to write (relative paths from the workspace root).
-    #[arg(long, default_value = "docs/results.md")]
-    pub report: PathBuf,
+    /// The report to write (relative paths from the workspace root); default
+    /// `docs/results.md` (classic-control) or `docs/protocol-study.md` (cartpole-protocol).
+    #[arg(long)]
+    pub report: Option<PathBuf>,
+    /// cartpole-protocol: runs at once (default: the number of cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// cartpole-protocol: write the plan (FILE: one run command per line; FILE.setup.sh:
+    /// the setup to run first) instead of running it.
+    #[arg(long, value_name = "FILE")]
+    pub plan: Option<PathBuf>,
+    /// cartpole-protocol: rebuild the report from the run directories, run nothing.
+    #[arg(long, conflicts_with = "plan")]
+    pub report_only: bool,
     /// Override a config value in every experiment (repeatable), e.g. `--set eval.episodes=20`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<Override>,
@@ -62,7 +83,10 @@ pub struct Args {
 
 /// The command line that regenerates the report with these arguments.
 fn command_line(args: &Args) -> String {
-    let mut cmd = String::from("cargo xtask reproduce classic-control");
+    let mut cmd = String::from(match args.table {
+        Table::ClassicControl => "cargo xtask reproduce classic-control",
+        Table::CartpoleProtocol => "cargo xtask reproduce cartpole-protocol",
+    });
     if let Some(e) = &args.envs {
         let _ = write!(cmd, " --envs {}", e.join(","));
     }
@@ -82,7 +106,12 @@ fn command_line(args: &Args) -> String {
 
 /// Runs `cargo xtask reproduce`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let Table::ClassicControl = args.table;
+    if args.table == Table::CartpoleProtocol {
+        return protocol(args);
+    }
+    if args.plan.is_some() || args.report_only || args.jobs.is_some() {
+        anyhow::bail!("--plan, --jobs and --report-only belong to `reproduce cartpole-protocol`");
+    }
     let root = workspace_root();
     let opts = ReproduceOptions {
         envs: args
@@ -95,7 +124,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .unwrap_or_else(|| CLASSIC_CONTROL_AGENTS.to_vec()),
         seeds: args.seeds.as_ref().map(|s| s.0.clone()),
         overrides: args.set.clone(),
-        report: root.join(&args.report),
+        report: root.join(
+            args.report
+                .clone()
+                .unwrap_or_else(|| PathBuf::from("docs/results.md")),
+        ),
         command: command_line(&args),
         run: RunOptions {
             out_dir: args.out.clone().unwrap_or_else(|| root.join("runs")),
@@ -108,6 +141,106 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let report = reproduce_classic_control(&opts)?;
     eprintln!("reproduce: wrote {}", report.report.display());
+    if args.json {
+        print_json_line(&report)?;
+    }
+    Ok(())
+}
+
+/// `cargo xtask reproduce cartpole-protocol`.
+fn protocol(args: Args) -> anyhow::Result<()> {
+    if args.envs.is_some() || args.fresh {
+        anyhow::bail!(
+            "--envs and --fresh do not apply to the protocol study (CartPole-v0; delete a run directory to redo it)"
+        );
+    }
+    let root = workspace_root();
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| root.join("runs").join("cartpole-protocol"));
+    let out = if out.is_absolute() {
+        out
+    } else {
+        std::env::current_dir()?.join(out)
+    };
+    let opts = StudyOptions {
+        agents: args.agents.clone().unwrap_or_else(|| STUDY_AGENTS.to_vec()),
+        seeds: args
+            .seeds
+            .as_ref()
+            .map_or_else(|| (0..20).collect(), |s| s.0.clone()),
+        out,
+        overrides: args.set.iter().map(ToString::to_string).collect(),
+        configs: ConfigDir::workspace(),
+    };
+    study::validate(&opts)?;
+    let report_path = root.join(
+        args.report
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("docs/protocol-study.md")),
+    );
+    let plan = study::study_plan(&opts);
+    if let Some(file) = &args.plan {
+        let setup = PathBuf::from(format!("{}.setup.sh", file.display()));
+        std::fs::write(&setup, plan.setup_script())?;
+        std::fs::write(file, plan.runs_file())?;
+        eprintln!(
+            "reproduce: wrote {} ({} setup commands) and {} ({} runs); then `{}`",
+            setup.display(),
+            plan.setup.len(),
+            file.display(),
+            plan.runs.len(),
+            format_args!(
+                "sh {} && parallel -j 8 < {} && {} --report-only",
+                setup.display(),
+                file.display(),
+                command_line(&args)
+            ),
+        );
+        if args.json {
+            print_json_line(&serde_json::json!({
+                "setup": setup, "plan": file, "setup_commands": plan.setup.len(), "runs": plan.runs.len()
+            }))?;
+        }
+        return Ok(());
+    }
+    if !args.report_only {
+        let exe = std::env::current_exe()?;
+        let jobs = args
+            .jobs
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+        let t0 = std::time::Instant::now();
+        let show = |what: &'static str| {
+            move |done: usize, total: usize, o: &study::JobOutcome| {
+                let state = match (o.skipped, o.status) {
+                    (true, _) => "done before".to_string(),
+                    (false, Some(0)) => format!("ok in {:.0} s", o.seconds),
+                    (false, s) => format!("FAILED (status {s:?})"),
+                };
+                eprintln!("[{what} {done}/{total}] {state}: {}", o.command);
+                if let Some(tail) = &o.error_tail {
+                    eprintln!("{tail}");
+                }
+            }
+        };
+        let setup = study::run_commands(&exe, &plan.setup, 1, show("setup"))?;
+        if let Some(bad) = setup.iter().find(|o| o.status != Some(0)) {
+            anyhow::bail!("setup failed: {}", bad.command);
+        }
+        let cmds: Vec<_> = plan.runs.iter().map(|(_, _, c)| c.clone()).collect();
+        let outcomes = study::run_commands(&exe, &cmds, jobs, show("run"))?;
+        let failed = outcomes.iter().filter(|o| o.status != Some(0)).count();
+        eprintln!(
+            "reproduce: {} runs ({} done before, {failed} failed) in {:.0} s with {jobs} jobs",
+            outcomes.len(),
+            outcomes.iter().filter(|o| o.skipped).count(),
+            t0.elapsed().as_secs_f64()
+        );
+    }
+    let report = study::study_report(&opts)?;
+    study::write_study_markdown(&report, &report_path, &command_line(&args), &opts.seeds)?;
+    eprintln!("reproduce: wrote {}", report_path.display());
     if args.json {
         print_json_line(&report)?;
     }

@@ -10,9 +10,12 @@
 //!
 //! Every run writes `<out>/<name>/seed-<n>/` (see `docs/trainer.md`); the table over seeds
 //! goes to `<out>/<name>/summary.md` and to stdout. With `--json` the last stdout line is
-//! `{"agent", "env", "seeds", "eval_mean", "eval_std", "eval_episodes", "env_steps",
-//! "wall_s", "steps_per_s"}` (greedy evaluation pooled over all seeds' episodes; training
-//! wall time and steps summed over seeds).
+//! `{"agent", "env", "seeds", "eval_mean", "eval_std", "eval_episodes", "eval_best_mean",
+//! "eval_best_std", "eval_best_reeval_mean", "eval_best_reeval_std", "env_steps", "wall_s",
+//! "steps_per_s"}`: `eval_*` the final policy's greedy evaluation, `eval_best_*` the best
+//! per-update evaluation and `eval_best_reeval_*` its weights on fresh seeds (null without
+//! `eval.every`), all pooled over all seeds' episodes; training wall time and steps summed
+//! over seeds.
 
 use std::path::PathBuf;
 
@@ -34,11 +37,11 @@ pub struct Args {
     /// Gymnasium environment id, e.g. `CartPole-v1`.
     #[arg(long)]
     pub env: Option<String>,
-    /// Experiment config (TOML, may `extends` others); default the layers
-    /// `configs/lowdata/<env>.toml` (or `configs/standard/<env>.toml`) and
-    /// `configs/agents/<agent>.toml`.
+    /// Experiment config (TOML, may `extends` others); repeat it to layer several files,
+    /// each over the previous ones. Default the layers `configs/lowdata/<env>.toml` (or
+    /// `configs/standard/<env>.toml`) and `configs/agents/<agent>.toml`.
     #[arg(long)]
-    pub config: Option<PathBuf>,
+    pub config: Vec<PathBuf>,
     /// One seed.
     #[arg(long, conflicts_with = "seeds")]
     pub seed: Option<u64>,
@@ -74,9 +77,10 @@ pub struct Args {
 /// Resolves the experiment config and its layers from the arguments.
 fn resolve(args: &Args, configs: &ConfigDir) -> anyhow::Result<(ExperimentConfig, Vec<PathBuf>)> {
     let agent = args.agent.unwrap_or(DEFAULT_AGENT);
-    let layers = match &args.config {
-        Some(p) => vec![p.clone()],
-        None => configs.default_layers(agent, args.env.as_deref().unwrap_or(DEFAULT_ENV)),
+    let layers = if args.config.is_empty() {
+        configs.default_layers(agent, args.env.as_deref().unwrap_or(DEFAULT_ENV))
+    } else {
+        args.config.clone()
     };
     let mut cfg = ExperimentConfig::load_layers(&layers, &args.set)?;
     if let Some(a) = args.agent {

@@ -11,6 +11,7 @@ use xlvin_transition::{LatentModelConfig, Negatives};
 use crate::error::AgentError;
 use crate::policy::XlvinPolicy;
 use crate::spec::defaults;
+use crate::wiring::{EdgeFeatures, HeadInit, Heads};
 
 /// Largest executor depth accepted (the tree has `|A|^K` leaves; the paper uses 1 to 4 and
 /// finds no benefit past 4).
@@ -115,6 +116,27 @@ pub struct XlvinConfig {
     /// [`defaults::TRANSE_COEF`], the authors' code (unconfirmed by the paper).
     #[config(default = "defaults::TRANSE_COEF")]
     pub transe_coef: f64,
+    /// The tree's edge features (default [`defaults::EDGE_FEATURES`], `constant`):
+    /// `(P = 1, gamma)` through the processor's pretrained edge block, or
+    /// `[onehot(a); edge_gamma]` through a trainable `Linear(|A| + 1 -> k_exec)` of the
+    /// policy (the authors' code).
+    #[config(default = "defaults::EDGE_FEATURES")]
+    pub edge_features: EdgeFeatures,
+    /// The `gamma` of `action-onehot` edges (default [`defaults::EDGE_GAMMA`], the RL
+    /// discount the authors write there).
+    #[config(default = "defaults::EDGE_GAMMA")]
+    pub edge_gamma: f64,
+    /// Before every executor step after the first, add the tree's node latents (after the
+    /// adapter) to the node states (default [`defaults::READD_LATENTS`], off; the authors'
+    /// code re-adds them).
+    #[config(default = "defaults::READD_LATENTS")]
+    pub readd_latents: bool,
+    /// What the heads read with a planner (default [`defaults::HEADS`], `root`).
+    #[config(default = "defaults::HEADS")]
+    pub heads: Heads,
+    /// Head initialisation (default [`defaults::HEAD_INIT`], orthogonal).
+    #[config(default = "defaults::HEAD_INIT")]
+    pub head_init: HeadInit,
     /// How the auxiliary loss pairs negatives within a minibatch.
     #[config(default = "Negatives::Roll(1)")]
     pub negatives: Negatives,
@@ -185,9 +207,9 @@ impl XlvinConfig {
             .init(device);
         let latent = model.latent();
         let actions = model.actions();
-        let (processor, adapter, head_in) = if self.planner {
+        let (processor, adapter, edge_proj, head_in) = if self.planner {
             let exec_latent = processor.latent();
-            if processor.edge_dim() != 2 {
+            if self.edge_features == EdgeFeatures::Constant && processor.edge_dim() != 2 {
                 return Err(AgentError::Config(format!(
                     "the tree edges carry (P, gamma): the processor must take 2 edge features, it takes {}",
                     processor.edge_dim()
@@ -204,27 +226,60 @@ impl XlvinConfig {
                     derive(self.seed, component::AGENT_ADAPTER),
                 )
             });
+            // The authors' `edge_proj = nn.Linear(|A| + 1, hidden)`: always trained.
+            let edge_proj = (self.edge_features == EdgeFeatures::ActionOnehot).then(|| {
+                seeded(
+                    LinearConfig::new(actions + 1, exec_latent).init(device),
+                    edge_projection_seed(self.seed),
+                )
+            });
             let processor = if self.fine_tune_executor {
                 processor
             } else {
                 processor.no_grad()
             };
-            (Some(processor), adapter, latent + exec_latent)
+            let head_in = match self.heads {
+                Heads::Root => latent + exec_latent,
+                Heads::PerAction => latent + exec_latent + actions * exec_latent,
+            };
+            (Some(processor), adapter, edge_proj, head_in)
         } else {
-            (None, None, latent)
+            (None, None, None, latent)
         };
-        // Heads as CleanRL's: orthogonal weights, zero biases, gain 0.01 on the actor (the
-        // initial policy is near uniform, so PPO starts from exploration) and 1 on the critic.
-        let mut head_rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(derive(
-            self.seed,
-            component::AGENT_HEADS,
-        ));
-        let actor =
-            xlvin_ppo::init::orthogonal_linear(head_in, actions, 0.01, 0.0, &mut head_rng, device);
-        let critic =
-            xlvin_ppo::init::orthogonal_linear(head_in, 1, 1.0, 0.0, &mut head_rng, device);
+        let (actor, critic) = match self.head_init {
+            // CleanRL's: orthogonal weights, zero biases, gain 0.01 on the actor (the
+            // initial policy is near uniform, so PPO starts from exploration) and 1 on the
+            // critic.
+            HeadInit::Orthogonal => {
+                let mut head_rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(
+                    derive(self.seed, component::AGENT_HEADS),
+                );
+                let actor = xlvin_ppo::init::orthogonal_linear(
+                    head_in,
+                    actions,
+                    0.01,
+                    0.0,
+                    &mut head_rng,
+                    device,
+                );
+                let critic =
+                    xlvin_ppo::init::orthogonal_linear(head_in, 1, 1.0, 0.0, &mut head_rng, device);
+                (actor, critic)
+            }
+            // PyTorch's nn.Linear default (= burn's LinearConfig default), seeded.
+            HeadInit::Pytorch => {
+                let heads = derive(self.seed, component::AGENT_HEADS);
+                (
+                    seeded(
+                        LinearConfig::new(head_in, actions).init(device),
+                        derive(heads, 1),
+                    ),
+                    seeded(LinearConfig::new(head_in, 1).init(device), derive(heads, 2)),
+                )
+            }
+        };
         Ok(XlvinPolicy::from_parts(
-            model, adapter, processor, actor, critic, self,
+            model, adapter, edge_proj, processor, actor, critic, self,
         ))
     }
 
@@ -272,6 +327,12 @@ impl XlvinConfig {
                 self.gamma
             )));
         }
+        if !(self.edge_gamma.is_finite() && (0.0..=1.0).contains(&self.edge_gamma)) {
+            return Err(AgentError::Config(format!(
+                "edge_gamma must be in [0, 1], got {}",
+                self.edge_gamma
+            )));
+        }
         if !(self.transe_coef.is_finite() && self.transe_coef >= 0.0) {
             return Err(AgentError::Config(format!(
                 "transe_coef must be >= 0, got {}",
@@ -280,4 +341,11 @@ impl XlvinConfig {
         }
         Ok(())
     }
+}
+
+/// The seed of the policy's edge projection (`action-onehot` edges): a derive of the
+/// processor's component, since the projection replaces the processor's edge block
+/// (`xlvin_seeds::component` has no constant of its own for it).
+fn edge_projection_seed(seed: u64) -> u64 {
+    derive(derive(seed, component::AGENT_PROCESSOR), 1)
 }

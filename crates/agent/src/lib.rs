@@ -13,7 +13,10 @@
 //!   (encoder, transition, TransE loss), `planner`, `depth` K, `executor_steps` (default
 //!   K), `gamma` of the tree edges, `fine_tune_executor` (default false: frozen), `adapter`
 //!   (linear latent map; required when the latents differ), `transe_coef` c_T,
-//!   `negatives`, `seed`; the defaults are [`spec::defaults`]. Presets:
+//!   `negatives`, `seed`, and the planner wiring: [`EdgeFeatures`] (`constant` or the
+//!   authors' `action-onehot` through a trainable edge projection), `edge_gamma`,
+//!   `readd_latents`, [`Heads`] (`root` or `per-action`), [`HeadInit`] (`orthogonal` or
+//!   `pytorch`); the defaults are [`spec::defaults`]. Presets:
 //!   [`XlvinConfig::classic_control`]; variants: [`XlvinConfig::for_variant`] with
 //!   [`Variant::XlvinR`], [`Variant::XlvinCp`], [`Variant::PpoLatent`] (same encoder, no
 //!   planner).
@@ -56,8 +59,10 @@ mod config;
 mod error;
 mod policy;
 pub mod spec;
+mod wiring;
 
 pub use config::{MAX_DEPTH, Variant, XlvinConfig};
 pub use error::AgentError;
 pub use policy::{PlanOutput, XlvinPolicy};
 pub use spec::{AgentSpec, hidden_for};
+pub use wiring::{EdgeFeatures, HeadInit, Heads};

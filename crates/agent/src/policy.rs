@@ -4,13 +4,14 @@ use std::path::Path;
 
 use burn::nn::Linear;
 use burn::prelude::*;
-use xlvin_executor::Processor;
+use xlvin_executor::{Processor, TreeEdges};
 use xlvin_graph::TreeIndex;
 use xlvin_ppo::{ActorCritic, PolicyOutput, TransitionBatch};
 use xlvin_transition::{LatentModel, Negatives};
 
 use crate::config::XlvinConfig;
 use crate::error::AgentError;
+use crate::wiring::{EdgeFeatures, Heads};
 
 /// The intermediate results of one forward pass (for inspection and tests).
 #[derive(Debug, Clone)]
@@ -34,16 +35,22 @@ pub struct PlanOutput {
 ///    of all level-`l` nodes of all trees at once, reshaped to `[b, A^(l+1), k]`; the
 ///    levels concatenated give `[b, N, k]` in BFS order;
 /// 3. (optional adapter `k -> k_exec`), then the processor's `steps` message-passing
-///    steps over the trees, children to parent, edges `(P = 1, gamma)`
-///    ([`Processor::run_tree`]);
+///    steps over the trees, children to parent ([`Processor::run_tree_with`]), with edges
+///    `(P = 1, gamma)` through the processor's edge block (`constant`) or
+///    `edge_proj([onehot(a); edge_gamma])` (`action-onehot`), and, with `readd_latents`,
+///    the step-3 latents added back before every step after the first;
 /// 4. `chi_s` = the roots' outputs; actor and critic are linear maps of
-///    `concat(h_s, chi_s)` (of `h_s` alone without a planner).
+///    `concat(h_s, chi_s)` (`root` heads), of `concat(h_s, chi_s, executed[1..=A])`
+///    (`per-action` heads), or of `h_s` alone without a planner.
 #[derive(Module, Debug)]
 pub struct XlvinPolicy {
     /// Encoder `z` and transition `T`.
     pub model: LatentModel,
     /// Linear map from the encoder latent to the processor latent, if configured.
     pub adapter: Option<Linear>,
+    /// The trainable projection `|A| + 1 -> k_exec` of `action-onehot` edge features
+    /// (`None` with `constant` edges or without a planner).
+    pub edge_proj: Option<Linear>,
     /// The executor's processor (`None` without a planner).
     pub processor: Option<Processor>,
     /// Actor head: logits of the categorical policy.
@@ -56,12 +63,17 @@ pub struct XlvinPolicy {
     transe_coef: f64,
     #[module(skip)]
     negatives: Negatives,
+    edge_gamma: f64,
+    readd_latents: bool,
+    #[module(skip)]
+    heads: Heads,
 }
 
 impl XlvinPolicy {
     pub(crate) fn from_parts(
         model: LatentModel,
         adapter: Option<Linear>,
+        edge_proj: Option<Linear>,
         processor: Option<Processor>,
         actor: Linear,
         critic: Linear,
@@ -70,6 +82,7 @@ impl XlvinPolicy {
         Self {
             model,
             adapter,
+            edge_proj,
             processor,
             actor,
             critic,
@@ -78,7 +91,24 @@ impl XlvinPolicy {
             gamma: config.gamma,
             transe_coef: config.transe_coef,
             negatives: config.negatives,
+            edge_gamma: config.edge_gamma,
+            readd_latents: config.readd_latents,
+            heads: config.heads,
         }
+    }
+
+    /// The tree's edge features.
+    pub fn edge_features(&self) -> EdgeFeatures {
+        if self.edge_proj.is_some() {
+            EdgeFeatures::ActionOnehot
+        } else {
+            EdgeFeatures::Constant
+        }
+    }
+
+    /// What the heads read.
+    pub fn heads_input(&self) -> Heads {
+        self.heads
     }
 
     /// Number of actions `|A|`.
@@ -130,12 +160,30 @@ impl XlvinPolicy {
     }
 
     /// The tree's edge features `[1, N - 1, 2]`: `(P = 1, gamma)` on every edge.
-    fn edge_features(&self, nodes: usize, device: &Device) -> Tensor<3> {
+    fn constant_edge_features(&self, nodes: usize, device: &Device) -> Tensor<3> {
         let edges = nodes.saturating_sub(1);
         let values: Vec<f32> = (0..edges)
             .flat_map(|_| [1.0f32, self.gamma as f32])
             .collect();
         Tensor::from_data(TensorData::new(values, [1, edges, 2]), device)
+    }
+
+    /// The `action-onehot` edge features `[1, N - 1, A + 1]`: the edge into node `i`
+    /// (position `i - 1`), a child reached by action `(i - 1) mod A`, carries
+    /// `[onehot((i - 1) mod A); edge_gamma]`.
+    pub fn action_edge_features(&self, nodes: usize, device: &Device) -> Tensor<3> {
+        let a = self.actions();
+        let edges = nodes.saturating_sub(1);
+        let values: Vec<f32> = (0..edges)
+            .flat_map(|e| {
+                (0..=a).map(move |j| match j {
+                    j if j == a => self.edge_gamma as f32,
+                    j if j == e % a => 1.0,
+                    _ => 0.0,
+                })
+            })
+            .collect();
+        Tensor::from_data(TensorData::new(values, [1, edges, a + 1]), device)
     }
 
     /// Runs the planner on state embeddings: returns `(tree, executed, chi)` with shapes
@@ -150,8 +198,23 @@ impl XlvinPolicy {
             None => tree.clone(),
         };
         let [_, _, ke] = x.dims();
-        let edges = self.edge_features(nodes, &x.device());
-        let executed = processor.run_tree(x, self.actions(), self.depth, edges, self.steps);
+        let (a, device) = (self.actions(), x.device());
+        let executed = match (&self.edge_proj, self.readd_latents) {
+            // Today's wiring, exactly as before.
+            (None, false) => {
+                let edges = self.constant_edge_features(nodes, &device); // [1, N-1, 2]
+                processor.run_tree(x, a, self.depth, edges, self.steps)
+            }
+            (None, true) => {
+                let edges = TreeEdges::Features(self.constant_edge_features(nodes, &device));
+                processor.run_tree_with(x, a, self.depth, edges, self.steps, true)
+            }
+            (Some(proj), readd) => {
+                let term = proj.forward(self.action_edge_features(nodes, &device)); // [1, N-1, ke]
+                let edges = TreeEdges::Projected(term);
+                processor.run_tree_with(x, a, self.depth, edges, self.steps, readd)
+            }
+        };
         let chi = executed.clone().slice([0..b, 0..1, 0..ke]).reshape([b, ke]);
         Some((tree, executed, chi))
     }
@@ -177,12 +240,31 @@ impl XlvinPolicy {
         }
     }
 
-    /// The heads' input: `concat(h_s, chi_s)` (or `h_s`), `[b, k (+ k_exec)]`.
+    /// The heads' input: `concat(h_s, chi_s)` `[b, k + k_exec]` (`root` heads),
+    /// `concat(h_s, chi_s, executed[root's children 1..=A] flattened)`
+    /// `[b, k + k_exec + A * k_exec]` (`per-action` heads), or `h_s` `[b, k]` without a
+    /// planner.
     pub fn features(&self, obs: Tensor<2>) -> Tensor<2> {
         let parts = self.plan_parts(obs);
-        match parts.chi {
-            Some(chi) => Tensor::cat(vec![parts.h, chi], 1),
-            None => parts.h,
+        self.features_from(parts.h, parts.executed)
+    }
+
+    /// The heads' input from its parts: `h` `[b, k]` and the executed trees
+    /// `[b, N, k_exec]` (`None` without a planner; `chi_s` is node 0). See
+    /// [`XlvinPolicy::features`] for the layouts.
+    pub fn features_from(&self, h: Tensor<2>, executed: Option<Tensor<3>>) -> Tensor<2> {
+        let Some(executed) = executed else {
+            return h;
+        };
+        let [b, _, ke] = executed.dims();
+        let a = self.actions();
+        let chi = executed.clone().slice([0..b, 0..1, 0..ke]).reshape([b, ke]); // [b, ke]
+        match self.heads {
+            Heads::Root => Tensor::cat(vec![h, chi], 1),
+            Heads::PerAction => {
+                let children = executed.slice([0..b, 1..1 + a, 0..ke]).reshape([b, a * ke]);
+                Tensor::cat(vec![h, chi, children], 1) // [b, k + ke + A*ke]
+            }
         }
     }
 

@@ -10,9 +10,12 @@ use xlvin_transition::LatentModelConfig;
 
 use crate::config::{Variant, XlvinConfig};
 use crate::error::AgentError;
+use crate::wiring::{EdgeFeatures, HeadInit, Heads};
 
 /// The defaults of the agent's settings, each with its source (see `docs/agent.md`).
 pub mod defaults {
+    use crate::wiring::{EdgeFeatures, HeadInit, Heads};
+
     /// Latent size `k` of the encoder and the executor (authors' code, unconfirmed by the
     /// paper).
     pub const LATENT: usize = 50;
@@ -30,6 +33,22 @@ pub mod defaults {
     pub const HIDDEN_ACROBOT: usize = 32;
     /// Hidden width `H` on MountainCar.
     pub const HIDDEN_MOUNTAIN_CAR: usize = 16;
+    /// The tree's edge features: `constant` `(P = 1, gamma)` through the pretrained edge
+    /// block (this project's choice; the authors' code uses `action-onehot`).
+    pub const EDGE_FEATURES: EdgeFeatures = EdgeFeatures::Constant;
+    /// The `gamma` written into `action-onehot` edges `[onehot(a); gamma]`: the RL discount
+    /// 0.99, as the authors' `create_graph_v2(latents, transe, args.gamma, ...)` does.
+    pub const EDGE_GAMMA: f64 = 0.99;
+    /// Re-add the tree's latents before every executor step after the first: off (this
+    /// project's choice; the authors' `XLVINPolicy.act` does
+    /// `all_latents = all_latents + node_features`).
+    pub const READD_LATENTS: bool = false;
+    /// What the heads read: `root`, `concat(h, chi)` (the authors' default `cat_enc_gnn`;
+    /// `per-action` is their `vin_attention` option).
+    pub const HEADS: Heads = Heads::Root;
+    /// Head initialisation: `orthogonal` (CleanRL's; the authors' heads are PyTorch's
+    /// default `nn.Linear`, `pytorch`).
+    pub const HEAD_INIT: HeadInit = HeadInit::Orthogonal;
 }
 
 /// The hidden width `H` of the encoder (`in -> 2H -> H -> k`) and the transition MLP on
@@ -65,6 +84,16 @@ pub struct AgentSpec {
     pub adapter: bool,
     /// Coefficient `c_T` of the TransE auxiliary loss.
     pub transe_coef: f64,
+    /// The tree's edge features: `"constant"` or `"action-onehot"`.
+    pub edge_features: EdgeFeatures,
+    /// The `gamma` of `action-onehot` edges.
+    pub edge_gamma: f64,
+    /// Re-add the tree's latents before every executor step after the first.
+    pub readd_latents: bool,
+    /// What the heads read: `"root"` or `"per-action"`.
+    pub heads: Heads,
+    /// Head initialisation: `"orthogonal"` or `"pytorch"`.
+    pub head_init: HeadInit,
 }
 
 impl Default for AgentSpec {
@@ -78,6 +107,11 @@ impl Default for AgentSpec {
             fine_tune_executor: false,
             adapter: false,
             transe_coef: defaults::TRANSE_COEF,
+            edge_features: defaults::EDGE_FEATURES,
+            edge_gamma: defaults::EDGE_GAMMA,
+            readd_latents: defaults::READD_LATENTS,
+            heads: defaults::HEADS,
+            head_init: defaults::HEAD_INIT,
         }
     }
 }
@@ -125,6 +159,11 @@ impl AgentSpec {
         .with_fine_tune_executor(self.fine_tune_executor)
         .with_adapter(self.adapter)
         .with_transe_coef(self.transe_coef)
+        .with_edge_features(self.edge_features)
+        .with_edge_gamma(self.edge_gamma)
+        .with_readd_latents(self.readd_latents)
+        .with_heads(self.heads)
+        .with_head_init(self.head_init)
         .with_seed(seed);
         config.validate()?;
         Ok(config)
@@ -147,6 +186,95 @@ mod tests {
         assert_eq!(cfg.gamma, plain.gamma);
         assert_eq!(cfg.transe_coef, plain.transe_coef);
         assert_eq!(cfg.model.encoder.latent(), plain.model.encoder.latent());
+    }
+
+    // The crate has no TOML parser (`toml` is not among its dependencies): these tests go
+    // through serde_json, which exercises the same derive; the trainer parses the `[model]`
+    // table with `toml` into the same struct.
+    #[test]
+    fn every_wiring_key_is_read_and_carried_into_the_config() {
+        let spec: AgentSpec = serde_json::from_str(
+            r#"{
+                "edge_features": "action-onehot",
+                "edge_gamma": 0.95,
+                "readd_latents": true,
+                "heads": "per-action",
+                "head_init": "pytorch"
+            }"#,
+        )
+        .unwrap();
+        assert_eq!(spec.edge_features, EdgeFeatures::ActionOnehot);
+        assert_eq!(spec.edge_gamma, 0.95);
+        assert!(spec.readd_latents);
+        assert_eq!(spec.heads, Heads::PerAction);
+        assert_eq!(spec.head_init, HeadInit::Pytorch);
+        let cfg = spec
+            .config(Variant::XlvinR, "CartPole-v0", 4, 2, 0)
+            .unwrap();
+        assert_eq!(cfg.edge_features, EdgeFeatures::ActionOnehot);
+        assert_eq!(cfg.edge_gamma, 0.95);
+        assert!(cfg.readd_latents);
+        assert_eq!(cfg.heads, Heads::PerAction);
+        assert_eq!(cfg.head_init, HeadInit::Pytorch);
+        // Written back, the spec reads the same.
+        let text = serde_json::to_string(&spec).unwrap();
+        assert_eq!(serde_json::from_str::<AgentSpec>(&text).unwrap(), spec);
+        // The defaults are today's wiring, in the spec and in the config.
+        let plain = XlvinConfig::classic_control(4, 2, 64);
+        let d = AgentSpec::default();
+        assert_eq!(
+            (
+                d.edge_features,
+                d.edge_gamma,
+                d.readd_latents,
+                d.heads,
+                d.head_init
+            ),
+            (
+                plain.edge_features,
+                plain.edge_gamma,
+                plain.readd_latents,
+                plain.heads,
+                plain.head_init
+            )
+        );
+        assert_eq!(
+            (d.edge_features, d.readd_latents, d.heads, d.head_init),
+            (
+                EdgeFeatures::Constant,
+                false,
+                Heads::Root,
+                HeadInit::Orthogonal
+            )
+        );
+    }
+
+    #[test]
+    fn unknown_wiring_values_name_their_key() {
+        for (key, value) in [
+            ("edge_features", "one-hot"),
+            ("heads", "all"),
+            ("head_init", "xavier"),
+        ] {
+            let text = format!("{{{key:?}: {value:?}}}");
+            let e = serde_json::from_str::<AgentSpec>(&text)
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(&format!("{key}: unknown value {value:?}")),
+                "{e}"
+            );
+        }
+        let spec = AgentSpec {
+            edge_gamma: 1.5,
+            ..AgentSpec::default()
+        };
+        assert_eq!(
+            spec.config(Variant::XlvinR, "CartPole-v0", 4, 2, 0)
+                .unwrap_err()
+                .to_string(),
+            "invalid agent configuration: edge_gamma must be in [0, 1], got 1.5"
+        );
     }
 
     #[test]

@@ -11,7 +11,9 @@
 //!   fan-in, update `LayerNorm(x + aggregated)` (LayerNorm optional).
 //!   [`Processor::step`] is one update of `n` receivers; [`Processor::run_tree`] runs
 //!   `steps` updates over batched complete trees in BFS order with slices and reshapes
-//!   only. This is the fixed API the agent calls.
+//!   only; [`Processor::run_tree_with`] also takes an edge term computed by the caller
+//!   ([`TreeEdges::Projected`]) and can re-add the inputs before every step after the
+//!   first (the authors' wiring). This is the fixed API the agent calls.
 //! - [`ExecutorModel`] ([`ExecutorModelConfig`]): node encoder of `(v_t(s), R(s, a))` per
 //!   (state, action), edge features `(P(s'|s, a), gamma)`, processor, max over actions,
 //!   decoder of `v_{t+1} - v_t`. Graphs are batched as one disjoint union
@@ -22,7 +24,8 @@
 //!   ([`PretrainConfig`], with [`PretrainConfig::for_family`] and
 //!   [`PretrainConfig::held_out_graphs`]), the supervised data ([`ViDataset`]), the
 //!   training loop ([`pretrain()`]: Adam on the MSE over all supervised VI steps with
-//!   teacher forcing, input the exact `v_t`), the evaluation ([`evaluate`] also runs the
+//!   teacher forcing, input the exact `v_t`; or, with [`PretrainConfig::chained_steps`],
+//!   the authors' chained loss on each of several latent-chained steps), the evaluation ([`evaluate`] also runs the
 //!   executor's own multi-step rollout, feeding back its predicted values, and reports
 //!   value MSE and agreement of the greedy action with exact VI per step;
 //!   [`evaluate_graph_file`] does the same for any graphs) and the run's summary
@@ -58,7 +61,7 @@ pub use pretrain::{
     PretrainOverrides, PretrainSummary, Progress, SetSummary, ViDataset, evaluate,
     evaluate_graph_file, pretrain,
 };
-pub use processor::{Aggregation, Processor, ProcessorConfig};
+pub use processor::{Aggregation, Processor, ProcessorConfig, TreeEdges};
 pub use run::pretrain_to_dir;
 
 /// Errors of this crate. Variants caused by another error hold it as their

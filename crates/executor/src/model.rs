@@ -231,6 +231,52 @@ impl ExecutorModel {
         self.decoder.forward(h).reshape([n]) // [N]
     }
 
+    /// The authors' chained pretraining forward (`SparseMPNN.forward` of their
+    /// `gnn_executor/sparse_models.py`): from the encoded inputs `enc = enc(v_t, R)`, `steps`
+    /// processor steps, each followed by the max over actions and the decoder, with the
+    /// encoded inputs re-added before every step after the first:
+    /// `x_1 = enc`, `h_i = max_a P(x_i)`, `x_{i+1} = h_i + enc` (broadcast over actions),
+    /// output `i` = `dec(h_i)`, the prediction of `v_{t+i+1} - v_{t+i}`.
+    ///
+    /// `v`: `[N]`; returns `steps` tensors `[N]`. The first equals [`ExecutorModel::forward`]
+    /// with one processor step per VI step (the chain ignores `processor_steps`).
+    pub fn forward_chained(&self, g: &BatchTensors, v: Tensor<1>, steps: usize) -> Vec<Tensor<1>> {
+        let (n, a, f) = (g.num_states, g.num_actions, g.fan_in);
+        let k = self.processor.latent();
+        let v_sa = v.reshape([n, 1]).expand([n, a]).reshape([n * a, 1]); // [N*A, 1]
+        let input = Tensor::cat(vec![v_sa, g.rewards.clone()], 1); // [N*A, 2]
+        let mut enc = self.encoder.forward(input); // [N*A, k]
+        if self.encoder_relu {
+            enc = relu(enc);
+        }
+        let mut x = enc.clone();
+        let mut outputs = Vec::with_capacity(steps);
+        for i in 0..steps {
+            if i > 0 {
+                x = x + enc.clone();
+            }
+            let senders = x
+                .clone()
+                .select(0, g.senders.clone())
+                .reshape([n * a, f, k]); // [N*A, F, k]
+            let y = self
+                .processor
+                .step(x, senders, g.edges.clone(), g.mask.clone()); // [N*A, k]
+            let h: Tensor<2> = y.reshape([n, a, k]).max_dim(1).reshape([n, k]); // [N, k]
+            x = h
+                .clone()
+                .reshape([n, 1, k])
+                .expand([n, a, k])
+                .reshape([n * a, k]); // [N*A, k]
+            let h = match &self.decoder_hidden {
+                Some(hidden) => relu(hidden.forward(h)),
+                None => h,
+            };
+            outputs.push(self.decoder.forward(h).reshape([n])); // [N]
+        }
+        outputs
+    }
+
     /// The executor's own rollout: `v_0 = 0`, `v_{t+1} = v_t + forward(v_t)`, returning
     /// `v_1..=v_steps` on the host (`steps` vectors of length `N`).
     pub fn rollout(&self, g: &BatchTensors, steps: usize) -> Vec<Vec<f32>> {

@@ -147,13 +147,60 @@ impl Processor {
             senders.dims(),
             edges.dims()
         );
+        self.message_step(receivers, senders, EdgeArg::Features(edges), mask)
+    }
+
+    /// [`Processor::step`] with the edge term of the messages already computed:
+    /// `edge_term[i, j]` replaces `W_e e_ij` (e.g. a projection of other edge features that
+    /// the caller owns; the processor's own `edge` block is not used).
+    ///
+    /// - `receivers`: `[n, k]`; `senders`: `[n, f, k]`; `edge_term`: `[n, f, k]`;
+    /// - `mask`: `[n, f]` or `None`, as in [`Processor::step`].
+    ///
+    /// Returns the updated receivers, `[n, k]`.
+    pub fn step_with_edge_term(
+        &self,
+        receivers: Tensor<2>,
+        senders: Tensor<3>,
+        edge_term: Tensor<3>,
+        mask: Option<Tensor<2>>,
+    ) -> Tensor<2> {
+        let [n, k] = receivers.dims();
+        let [ns, f, ks] = senders.dims();
+        let [ne, fe, ke] = edge_term.dims();
+        assert!(
+            ns == n && ne == n && fe == f && ks == k && ke == k,
+            "step_with_edge_term: shapes {:?} {:?} {:?}",
+            receivers.dims(),
+            senders.dims(),
+            edge_term.dims()
+        );
+        self.message_step(receivers, senders, EdgeArg::Term(edge_term), mask)
+    }
+
+    /// The messages, their aggregation and the update, for shapes already checked. The
+    /// operations are created in the order of the original `step` (sender, edge, receiver
+    /// terms): the order of autodiff's gradient accumulation, hence the pinned bits of
+    /// pretraining, depends on it.
+    fn message_step(
+        &self,
+        receivers: Tensor<2>,
+        senders: Tensor<3>,
+        edges: EdgeArg,
+        mask: Option<Tensor<2>>,
+    ) -> Tensor<2> {
+        let [n, k] = receivers.dims();
+        let [_, f, _] = senders.dims();
         if f == 0 {
             let zeros = receivers.zeros_like();
             return self.update(receivers, zeros);
         }
         // [n, f, k] = W_s x_j + b + W_e e_ij, plus W_r x_i broadcast over the fan-in.
         let mut m = self.sender.forward(senders)
-            + self.edge.forward(edges)
+            + match edges {
+                EdgeArg::Features(e) => self.edge.forward(e),
+                EdgeArg::Term(t) => t,
+            }
             + self
                 .receiver
                 .forward(receivers.clone())
@@ -227,10 +274,86 @@ impl Processor {
             None
         } else {
             let e4: Tensor<4> = edges.reshape([eb, i, arity, e]);
-            Some(e4.expand([b, i, arity, e]).reshape([b * i, arity, e]))
+            Some(TreeEdgeTensor::Features(
+                e4.expand([b, i, arity, e]).reshape([b * i, arity, e]),
+            ))
         };
+        self.run_tree_loop(x, [n, i, k], arity, edges, steps, false)
+    }
+
+    /// [`Processor::run_tree`] with a choice of edge input and of re-adding the inputs
+    /// (the authors' XLVIN wiring, see `docs/executor.md`).
+    ///
+    /// - `x`: `[b, N, k]` node embeddings in BFS order ([`TreeIndex`]);
+    /// - `edges`: [`TreeEdges::Features`] `[1 or b, N - 1, e]` through the processor's own
+    ///   `edge` block (what [`Processor::run_tree`] does), or [`TreeEdges::Projected`]
+    ///   `[1 or b, N - 1, k]`, an edge term computed by the caller that replaces `W_e e`;
+    /// - `readd_inputs`: before every step after the first, `x <- x + x_input` (the input
+    ///   embeddings re-added, as the authors' policy and pretraining do).
+    ///
+    /// Returns `[b, N, k]`. With `TreeEdges::Features` and `readd_inputs = false` it is
+    /// exactly [`Processor::run_tree`].
+    pub fn run_tree_with(
+        &self,
+        x: Tensor<3>,
+        arity: usize,
+        depth: usize,
+        edges: TreeEdges,
+        steps: usize,
+        readd_inputs: bool,
+    ) -> Tensor<3> {
+        let tree = TreeIndex::new(arity, depth).expect("run_tree_with: invalid tree shape");
+        let (n, i) = (tree.num_nodes(), tree.num_internal());
+        let [b, nx, k] = x.dims();
+        assert_eq!(
+            nx, n,
+            "run_tree_with: x has {nx} nodes, a tree of arity {arity} and depth {depth} has {n}"
+        );
+        let (projected, edges) = match edges {
+            TreeEdges::Features(e) => (false, e),
+            TreeEdges::Projected(e) => (true, e),
+        };
+        let [eb, ne, e] = edges.dims();
+        assert!(
+            ne == n - 1 && (eb == b || eb == 1) && (!projected || e == k),
+            "run_tree_with: edges {:?} for {b} trees of {n} nodes, latent {k}",
+            edges.dims()
+        );
+        let edges = (i > 0).then(|| {
+            let e = edges
+                .reshape([eb, i, arity, e])
+                .expand([b, i, arity, e])
+                .reshape([b * i, arity, e]);
+            if projected {
+                TreeEdgeTensor::Projected(e)
+            } else {
+                TreeEdgeTensor::Features(e)
+            }
+        });
+        self.run_tree_loop(x, [n, i, k], arity, edges, steps, readd_inputs)
+    }
+
+    /// The step loop shared by [`Processor::run_tree`] and [`Processor::run_tree_with`]:
+    /// `dims = [N, I, k]`, `edges` `[b * I, arity, e or k]` (`None`: no internal node).
+    fn run_tree_loop(
+        &self,
+        x: Tensor<3>,
+        dims: [usize; 3],
+        arity: usize,
+        edges: Option<TreeEdgeTensor>,
+        steps: usize,
+        readd_inputs: bool,
+    ) -> Tensor<3> {
+        let [n, i, k] = dims;
+        let [b, _, _] = x.dims();
+        let input = readd_inputs.then(|| x.clone());
         let mut x = x;
-        for _ in 0..steps {
+        for s in 0..steps {
+            if s > 0
+                && let Some(input) = &input
+            {
+                x = x + input.clone();
+            }
             let leaves = x.clone().slice([0..b, i..n, 0..k]);
             let leaves = self.update(leaves.clone(), leaves.zeros_like());
             x = match &edges {
@@ -238,15 +361,45 @@ impl Processor {
                 Some(edges) => {
                     let receivers = x.clone().slice([0..b, 0..i, 0..k]).reshape([b * i, k]);
                     let senders = x.slice([0..b, 1..n, 0..k]).reshape([b * i, arity, k]);
-                    let internal = self
-                        .step(receivers, senders, edges.clone(), None)
-                        .reshape([b, i, k]);
+                    let internal = match edges {
+                        TreeEdgeTensor::Features(e) => {
+                            self.step(receivers, senders, e.clone(), None)
+                        }
+                        TreeEdgeTensor::Projected(t) => {
+                            self.step_with_edge_term(receivers, senders, t.clone(), None)
+                        }
+                    }
+                    .reshape([b, i, k]);
                     Tensor::cat(vec![internal, leaves], 1)
                 }
             };
         }
         x
     }
+}
+
+/// The edge input of [`Processor::run_tree_with`], one entry per non-root node `i` at
+/// position `i - 1` (the edge from node `i` to its parent); a batch dimension of 1 is
+/// broadcast to all trees.
+#[derive(Debug, Clone)]
+pub enum TreeEdges {
+    /// Raw edge features `[1 or b, N - 1, e]`, mapped by the processor's `edge` block.
+    Features(Tensor<3>),
+    /// An edge term `[1 or b, N - 1, k]` already in the latent space, used in place of
+    /// `W_e e` (e.g. the XLVIN policy's trainable projection of `[onehot(a); gamma]`).
+    Projected(Tensor<3>),
+}
+
+/// The edge input of one message step: raw features `[n, f, e]` or a term `[n, f, k]`.
+enum EdgeArg {
+    Features(Tensor<3>),
+    Term(Tensor<3>),
+}
+
+/// Edges laid out per receiver, `[b * I, arity, e or k]`.
+enum TreeEdgeTensor {
+    Features(Tensor<3>),
+    Projected(Tensor<3>),
 }
 
 #[cfg(test)]
@@ -360,6 +513,100 @@ mod tests {
             let out = p.step(x.clone(), s, e, Some(Tensor::zeros([1, 4], &device)));
             assert_eq!(vec2(out), vec2(x));
         }
+    }
+
+    /// Seeded values in [-1, 1) from a small LCG.
+    fn lcg(n: usize, seed: u64) -> Vec<f32> {
+        let mut s = seed.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        (0..n)
+            .map(|_| {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((s >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
+            })
+            .collect()
+    }
+
+    #[test]
+    fn run_tree_with_raw_features_and_no_readd_is_run_tree() {
+        let device = Device::flex();
+        let p = lcg_processor(ProcessorConfig::new().with_latent(3), &device);
+        let x = Tensor::<3>::from_data(TensorData::new(lcg(2 * 7 * 3, 1), [2, 7, 3]), &device);
+        let e = Tensor::<3>::from_data(TensorData::new(lcg(6 * 2, 2), [1, 6, 2]), &device);
+        let a = p.run_tree(x.clone(), 2, 2, e.clone(), 3);
+        let b = p.run_tree_with(x, 2, 2, TreeEdges::Features(e), 3, false);
+        assert_eq!(
+            a.into_data().try_to_vec::<f32>().unwrap(),
+            b.into_data().try_to_vec::<f32>().unwrap()
+        );
+    }
+
+    #[test]
+    fn a_projected_edge_term_replaces_the_edge_block_and_readd_adds_the_inputs() {
+        // Projecting the features with the processor's own edge block gives run_tree; the
+        // re-added inputs equal running one step at a time on x + x_input.
+        let device = Device::flex();
+        let p = lcg_processor(
+            ProcessorConfig::new()
+                .with_latent(4)
+                .with_aggregation(Aggregation::Sum)
+                .with_layer_norm(false),
+            &device,
+        );
+        let x = Tensor::<3>::from_data(TensorData::new(lcg(2 * 13 * 4, 3), [2, 13, 4]), &device);
+        let e = Tensor::<3>::from_data(TensorData::new(lcg(12 * 2, 4), [1, 12, 2]), &device);
+        let term = p.edge.forward(e.clone());
+        let raw = vec2(p.run_tree(x.clone(), 3, 2, e.clone(), 2).reshape([26, 4]));
+        let projected = vec2(
+            p.run_tree_with(
+                x.clone(),
+                3,
+                2,
+                TreeEdges::Projected(term.clone()),
+                2,
+                false,
+            )
+            .reshape([26, 4]),
+        );
+        let diff = raw
+            .iter()
+            .zip(&projected)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f32::max);
+        assert!(diff < 1e-6, "{diff}");
+        let readd = vec2(
+            p.run_tree_with(x.clone(), 3, 2, TreeEdges::Projected(term), 2, true)
+                .reshape([26, 4]),
+        );
+        let first = p.run_tree(x.clone(), 3, 2, e.clone(), 1);
+        let want = vec2(p.run_tree(first + x, 3, 2, e, 1).reshape([26, 4]));
+        let diff = readd
+            .iter()
+            .zip(&want)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f32::max);
+        assert!(diff < 1e-5, "{diff}");
+    }
+
+    /// A processor with deterministic weights (the LCG, not burn's global generator).
+    fn lcg_processor(cfg: ProcessorConfig, device: &Device) -> Processor {
+        let mut p = cfg.init(device);
+        let k = cfg.latent;
+        let t = |rows: usize, seed: u64| {
+            Param::from_tensor(Tensor::<2>::from_data(
+                TensorData::new(lcg(rows * k, seed), [rows, k]),
+                device,
+            ))
+        };
+        p.sender.weight = t(k, 10);
+        p.receiver.weight = t(k, 11);
+        p.edge.weight = t(cfg.edge_dim, 12);
+        p.sender.bias = Some(Param::from_tensor(Tensor::<1>::from_data(
+            TensorData::new(lcg(k, 13), [k]),
+            device,
+        )));
+        p
     }
 
     #[test]

@@ -8,9 +8,18 @@
 //! `update_epochs` passes over the whole batch in a fresh random order, each pass split into
 //! `num_minibatches` near-equal minibatches, one Adam step per minibatch (so an update is
 //! `update_epochs * num_minibatches` gradient steps, fewer if `target_kl` stops it early).
+//! With `minibatch_size` set instead, each pass takes `floor(n / minibatch_size)` minibatches
+//! of exactly `minibatch_size` samples and drops the remainder (PyTorch's `drop_last`).
 //! In the step regime every rollout is followed by one update (CleanRL's iteration); in the
-//! episode regime every rollout is followed by `ppo_updates` updates on the same data. For
-//! "one update = one epoch of minibatch steps", set `update_epochs = 1`.
+//! episode and auto-reset regimes every rollout is followed by `ppo_updates` updates on the
+//! same data. For "one update = one epoch of minibatch steps", set `update_epochs = 1`.
+//!
+//! **The authors' phase** (CNAP's `cnap/training/classic_control.py` on CartPole-v0) is
+//! `regime = { kind = "auto_reset", num_envs = 15, rollouts = 1, min_episodes = 10,
+//! ppo_updates = 100 }`, `advantage = "discounted"`, `normalize_advantages_once = true`,
+//! `normalize_advantages = false`, `bootstrap_truncation = false`, `minibatch_size = 128`,
+//! `update_epochs = 1`, `refresh_before_update = false`, no `target_kl`,
+//! `learning_rate = 1e-3`, `adam_eps = 1e-8`, `anneal_lr = false`.
 
 use serde::{Deserialize, Serialize};
 
@@ -47,6 +56,25 @@ pub enum Regime {
         /// Updates on each rollout's data.
         ppo_updates: usize,
     },
+    /// The authors' collection (CNAP's `gather_fixed_episodes_rollout`): `rollouts` times,
+    /// step all `num_envs` environments in lock-step, resetting an environment as soon as
+    /// its episode ends (Gymnasium's auto-reset), until at least `min_episodes` episodes
+    /// have ended in this rollout; then `ppo_updates` updates on that data. The episodes
+    /// still running when the rollout stops stay in the batch, cut there and bootstrapped
+    /// from the critic. Lane `i` of rollout `r` is first reset with
+    /// `train_env_seed(seed, r * num_envs + i)`, its later resets continue the
+    /// environment's generator (`reset(None)`).
+    AutoReset {
+        /// Parallel environments (all step at every time step).
+        num_envs: usize,
+        /// Number of collect-then-update rounds.
+        rollouts: usize,
+        /// The rollout stops after the first time step at which this many episodes have
+        /// ended in it.
+        min_episodes: usize,
+        /// Updates on each rollout's data.
+        ppo_updates: usize,
+    },
 }
 
 impl Regime {
@@ -59,6 +87,7 @@ impl Regime {
                 episodes_per_rollout,
                 ..
             } => num_envs.min(episodes_per_rollout),
+            Regime::AutoReset { num_envs, .. } => num_envs,
         }
     }
 
@@ -70,7 +99,7 @@ impl Regime {
                 num_steps,
                 total_steps,
             } => (total_steps / (num_envs * num_steps).max(1) as u64) as usize,
-            Regime::Episodes { rollouts, .. } => rollouts,
+            Regime::Episodes { rollouts, .. } | Regime::AutoReset { rollouts, .. } => rollouts,
         }
     }
 
@@ -78,7 +107,9 @@ impl Regime {
     pub fn updates_per_iteration(&self) -> usize {
         match *self {
             Regime::Steps { .. } => 1,
-            Regime::Episodes { ppo_updates, .. } => ppo_updates,
+            Regime::Episodes { ppo_updates, .. } | Regime::AutoReset { ppo_updates, .. } => {
+                ppo_updates
+            }
         }
     }
 }
@@ -152,12 +183,32 @@ pub struct PpoConfig {
     /// Passes over the batch per update.
     #[serde(default = "d_four")]
     pub update_epochs: usize,
-    /// Minibatches per pass.
+    /// Minibatches per pass (ignored when `minibatch_size` is set).
     #[serde(default = "d_four")]
     pub num_minibatches: usize,
+    /// Samples per minibatch: when set, each pass takes `floor(n / minibatch_size)`
+    /// minibatches of exactly this size from the shuffled order and drops the remainder
+    /// (PyTorch's `BatchSampler(drop_last=True)`, as the authors); a batch smaller than
+    /// `minibatch_size` is used whole as one minibatch (where PyTorch would take no step).
+    /// Default unset: `num_minibatches` near-equal minibatches.
+    #[serde(default)]
+    pub minibatch_size: Option<usize>,
     /// Normalise advantages per minibatch.
     #[serde(default = "d_true")]
     pub normalize_advantages: bool,
+    /// Normalise advantages once over the whole batch right after estimation, before any
+    /// update, as the authors (`(A - mean) / (std + 1e-5)`, `std` with Bessel's correction
+    /// as `torch.std`; a batch of one sample gets advantage 0). The normalised advantages
+    /// are kept for every update of the rollout (and re-normalised after each
+    /// `refresh_before_update` re-estimation). Independent of the per-minibatch
+    /// `normalize_advantages`. Default false.
+    #[serde(default)]
+    pub normalize_advantages_once: bool,
+    /// Bootstrap the value after a time-limit truncation from the critic (true, the
+    /// default); false treats a truncation as termination (value 0 after it), as the
+    /// authors' code does. Episodes cut by the end of a rollout are bootstrapped either way.
+    #[serde(default = "d_true")]
+    pub bootstrap_truncation: bool,
     /// Surrogate (and value) clipping range.
     #[serde(default = "d_clip")]
     pub clip_coef: f32,
@@ -198,7 +249,10 @@ impl Default for PpoConfig {
             gae_lambda: d_lambda(),
             update_epochs: 4,
             num_minibatches: 4,
+            minibatch_size: None,
             normalize_advantages: true,
+            normalize_advantages_once: false,
+            bootstrap_truncation: true,
             clip_coef: d_clip(),
             clip_value_loss: true,
             entropy_coef: d_ent(),
@@ -243,6 +297,19 @@ impl PpoConfig {
                     return bad("regime.num_envs, rollouts, episodes_per_rollout and ppo_updates must be positive".into());
                 }
             }
+            Regime::AutoReset {
+                num_envs,
+                rollouts,
+                min_episodes,
+                ppo_updates,
+            } => {
+                if num_envs == 0 || rollouts == 0 || min_episodes == 0 || ppo_updates == 0 {
+                    return bad(
+                        "regime.num_envs, rollouts, min_episodes and ppo_updates must be positive"
+                            .into(),
+                    );
+                }
+            }
         }
         if !positive(self.learning_rate) {
             return bad(format!(
@@ -264,6 +331,9 @@ impl PpoConfig {
         }
         if self.update_epochs == 0 || self.num_minibatches == 0 {
             return bad("update_epochs and num_minibatches must be positive".into());
+        }
+        if self.minibatch_size == Some(0) {
+            return bad("minibatch_size = 0 must be positive (or unset)".into());
         }
         if !positive(self.clip_coef as f64) {
             return bad(format!("clip_coef = {} must be positive", self.clip_coef));
@@ -349,6 +419,44 @@ mod tests {
             ..PpoConfig::default()
         };
         assert!(cfg.validate().is_err());
+    }
+
+    #[test]
+    fn the_new_settings_default_to_todays_behaviour() {
+        let cfg: PpoConfig = serde_json::from_str("{}").unwrap();
+        assert_eq!(cfg, PpoConfig::default());
+        assert_eq!(cfg.minibatch_size, None);
+        assert!(!cfg.normalize_advantages_once);
+        assert!(cfg.bootstrap_truncation);
+    }
+
+    #[test]
+    fn the_auto_reset_regime_reads_from_its_kind_and_counts_its_rollouts_and_updates() {
+        let text = r#"{"regime": {"kind": "auto_reset", "num_envs": 15, "rollouts": 1,
+            "min_episodes": 10, "ppo_updates": 100}, "minibatch_size": 128,
+            "normalize_advantages_once": true, "bootstrap_truncation": false}"#;
+        let cfg: PpoConfig = serde_json::from_str(text).unwrap();
+        assert_eq!(
+            cfg.regime,
+            Regime::AutoReset {
+                num_envs: 15,
+                rollouts: 1,
+                min_episodes: 10,
+                ppo_updates: 100
+            }
+        );
+        assert_eq!(cfg.regime.lanes(), 15);
+        assert_eq!(cfg.regime.iterations(), 1);
+        assert_eq!(cfg.regime.updates_per_iteration(), 100);
+        assert_eq!(cfg.total_updates(), 100);
+        assert_eq!(cfg.minibatch_size, Some(128));
+        cfg.validate().unwrap();
+        let zero = PpoConfig {
+            minibatch_size: Some(0),
+            ..cfg
+        };
+        let msg = zero.validate().unwrap_err().to_string();
+        assert!(msg.contains("minibatch_size"), "{msg}");
     }
 
     #[test]

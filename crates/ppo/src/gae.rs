@@ -17,6 +17,11 @@
 //!
 //! Discounted returns: `G_t = r_t + gamma * (end_t ? (1 - term_t) * V(s_{t+1}) : G_{t+1})`,
 //! advantages `G_t - V(s_t)`.
+//!
+//! Treating time-limit truncations as terminations (the authors' code, see
+//! [`PpoConfig::bootstrap_truncation`](crate::PpoConfig::bootstrap_truncation)) is passing
+//! [`absorbing_mask`] as `terminated`. [`normalize_once`] is the authors' whole-batch
+//! advantage normalisation.
 
 use serde::{Deserialize, Serialize};
 
@@ -124,6 +129,51 @@ pub fn compute_advantages(
     Ok(())
 }
 
+/// Epsilon of [`normalize_once`], the authors' (`advantages.std() + 1e-5`).
+pub const ONCE_NORMALIZATION_EPS: f64 = 1e-5;
+
+/// The steps after which nothing is bootstrapped: `terminated`, and also `truncated` when
+/// `bootstrap_truncation` is false (a time limit then counts as termination). Same length
+/// as the inputs (the shorter one's).
+pub fn absorbing_mask(
+    terminated: &[bool],
+    truncated: &[bool],
+    bootstrap_truncation: bool,
+) -> Vec<bool> {
+    terminated
+        .iter()
+        .zip(truncated)
+        .map(|(&term, &trunc)| term || (!bootstrap_truncation && trunc))
+        .collect()
+}
+
+/// Normalises the valid advantages in place over the whole batch, as the authors do once
+/// per rollout: `(A - mean) / (std + 1e-5)` with `std` the sample standard deviation
+/// (Bessel's correction, `torch.std`), computed in `f64`. With a single valid sample the
+/// standard deviation is taken as 0 (PyTorch would give NaN), so its advantage becomes 0.
+/// Invalid slots (`valid[i] == false`) are left untouched.
+pub fn normalize_once(advantages: &mut [f32], valid: Option<&[bool]>) {
+    let is_valid = |i: usize| valid.is_none_or(|v| v.get(i).copied().unwrap_or(false));
+    let idx: Vec<usize> = (0..advantages.len()).filter(|&i| is_valid(i)).collect();
+    let n = idx.len();
+    if n == 0 {
+        return;
+    }
+    let mean = idx.iter().map(|&i| advantages[i] as f64).sum::<f64>() / n as f64;
+    let std = if n > 1 {
+        let ss: f64 = idx
+            .iter()
+            .map(|&i| (advantages[i] as f64 - mean).powi(2))
+            .sum();
+        (ss / (n - 1) as f64).sqrt()
+    } else {
+        0.0
+    };
+    for &i in &idx {
+        advantages[i] = ((advantages[i] as f64 - mean) / (std + ONCE_NORMALIZATION_EPS)) as f32;
+    }
+}
+
 /// `1 - Var(returns - values) / Var(returns)` (NaN when the returns have no variance).
 pub fn explained_variance(values: &[f32], returns: &[f32]) -> f64 {
     let n = values.len().min(returns.len());
@@ -154,6 +204,37 @@ mod tests {
         let v = [mean, mean, mean];
         assert!(explained_variance(&v, &r).abs() < 1e-6);
         assert!(explained_variance(&r, &[2.0, 2.0, 2.0]).is_nan());
+    }
+
+    #[test]
+    fn normalize_once_uses_the_sample_std_and_the_authors_epsilon() {
+        // mean 2.5, sample variance (2.25 + 0.25 + 0.25 + 2.25) / 3 = 5 / 3.
+        let mut a = [1.0f32, 2.0, 3.0, 4.0, 99.0];
+        let valid = [true, true, true, true, false];
+        normalize_once(&mut a, Some(&valid));
+        let std = (5.0f64 / 3.0).sqrt() + 1e-5;
+        let want = [-1.5 / std, -0.5 / std, 0.5 / std, 1.5 / std];
+        for (got, want) in a.iter().zip(want) {
+            assert!((*got as f64 - want).abs() < 1e-6, "{got} vs {want}");
+        }
+        assert_eq!(a[4], 99.0, "invalid slots are untouched");
+        let mut one = [3.0f32];
+        normalize_once(&mut one, None);
+        assert_eq!(one, [0.0]);
+    }
+
+    #[test]
+    fn truncations_are_absorbing_only_without_bootstrapping() {
+        let term = [true, false, false];
+        let trunc = [false, true, false];
+        assert_eq!(
+            absorbing_mask(&term, &trunc, true),
+            vec![true, false, false]
+        );
+        assert_eq!(
+            absorbing_mask(&term, &trunc, false),
+            vec![true, true, false]
+        );
     }
 
     #[test]

@@ -1,14 +1,16 @@
 //! The PPO loop: collect a rollout, estimate advantages, update; with checkpoints.
 //!
-//! Read [`Learner::iterate`] top to bottom: it is CleanRL's `ppo.py` main loop, with the
-//! episode regime beside the step regime.
+//! Read [`Learner::iterate_with`] top to bottom: it is CleanRL's `ppo.py` main loop, with
+//! the episode and auto-reset regimes beside the step regime, and a per-update hook (the
+//! trainer evaluates the policy after every update with it).
 //!
 //! Randomness: every iteration draws actions and minibatch orders from its own generator,
 //! seeded from `(run seed, iteration)` ([`xlvin_seeds::iteration_seed`]), and environments
 //! are reset with seeds from [`xlvin_seeds::train_env_seed`] (after a resume, the step
 //! regime's lanes from [`xlvin_seeds::resumed_lane_seed`]); a run is therefore a
 //! deterministic function of its seed and configuration on a given backend, and a resumed
-//! episode-regime run is identical to an uninterrupted one.
+//! episode- or auto-reset-regime run is identical to an uninterrupted one. The per-update
+//! hook sees the model and the update's statistics, never the training generator.
 
 use std::path::Path;
 use std::time::Instant;
@@ -23,7 +25,9 @@ use xlvin_seeds::train_env_seed;
 
 use crate::config::{PpoConfig, Regime};
 use crate::error::PpoError;
-use crate::gae::{AdvantageInputs, compute_advantages, explained_variance};
+use crate::gae::{
+    AdvantageInputs, absorbing_mask, compute_advantages, explained_variance, normalize_once,
+};
 use crate::optim::Adam;
 use crate::policy::ActorCritic;
 use crate::rollout::{
@@ -138,6 +142,17 @@ impl<M: ActorCritic> Learner<M> {
                 })?;
                 (episodes_per_rollout - lanes + 1) * max
             }
+            Regime::AutoReset { min_episodes, .. } => {
+                let max = pool.max_episode_steps().ok_or_else(|| {
+                    PpoError::Config(format!(
+                        "the auto-reset regime needs a step limit, and {} has none",
+                        pool.env_id()
+                    ))
+                })?;
+                // Every lane ends an episode at least every `max` steps, so the quota is
+                // met within `min_episodes * max` time steps.
+                min_episodes * max
+            }
         };
         let buffer = RolloutBuffer::new(steps, lanes, pool.obs_dim());
         Ok(Self {
@@ -202,8 +217,23 @@ impl<M: ActorCritic> Learner<M> {
     }
 
     /// One iteration: a rollout with the current policy, advantage estimation, then the
-    /// regime's updates.
+    /// regime's updates ([`Learner::iterate_with`] without a hook).
     pub fn iterate(&mut self) -> Result<IterationReport, PpoError> {
+        self.iterate_with(|_, _| Ok::<(), PpoError>(()))
+    }
+
+    /// One iteration, calling `after_update` after every update with the just-updated
+    /// (autodiff) model and that update's statistics (`stats.update` the global 0-based
+    /// update index, `stats.iteration` and `stats.explained_variance` filled in), e.g. to
+    /// evaluate the policy after every update. The hook's time is not counted in
+    /// `update_s` or `elapsed_s`, and it has no access to the training generator, so the
+    /// run does not depend on it. An error from the hook ends the iteration at once: the
+    /// updates made so far stay in the model and in [`LearnerProgress::updates`], the
+    /// iteration is not counted.
+    pub fn iterate_with<E: From<PpoError>>(
+        &mut self,
+        mut after_update: impl FnMut(&M, &UpdateStats) -> Result<(), E>,
+    ) -> Result<IterationReport, E> {
         let iteration = self.progress.iteration;
         let mut rng = iteration_rng(self.progress.seed, iteration);
         let t0 = Instant::now();
@@ -221,10 +251,11 @@ impl<M: ActorCritic> Learner<M> {
         let explained_var = explained_variance(&self.host.values, &self.host.returns);
         let collect_s = t0.elapsed().as_secs_f64();
 
-        // 3. Updates on this rollout's data.
+        // 3. Updates on this rollout's data (the hook's time taken out).
         let t1 = Instant::now();
-        let updates = self.update_on_rollout(iteration, explained_var, &mut rng)?;
-        let update_s = t1.elapsed().as_secs_f64();
+        let (updates, hook_s) =
+            self.update_on_rollout(iteration, explained_var, &mut rng, &mut after_update)?;
+        let update_s = (t1.elapsed().as_secs_f64() - hook_s).max(0.0);
 
         // 4. Bookkeeping.
         self.progress.iteration += 1;
@@ -258,22 +289,30 @@ impl<M: ActorCritic> Learner<M> {
                 episodes_per_rollout,
                 ..
             } => self.collect_episodes(policy, episodes_per_rollout, rng, &mut episodes)?,
+            Regime::AutoReset { min_episodes, .. } => {
+                self.collect_auto_reset(policy, min_episodes, rng, &mut episodes)?
+            }
         }
         Ok(episodes)
     }
 
     /// The regime's updates on the rollout in the host batch (uploaded once, and again after
     /// each refresh of the old policy); `explained_variance` is the rollout's, reported with
-    /// every update.
-    fn update_on_rollout(
+    /// every update. Calls `after_update` after each update; returns the updates' statistics
+    /// and the seconds spent in the hook. Without `refresh_before_update`, nothing here
+    /// touches `pi_old`, `V_old` or the advantages: every update trains on the batch as
+    /// collected.
+    fn update_on_rollout<E: From<PpoError>>(
         &mut self,
         iteration: usize,
         explained_variance: f64,
         rng: &mut StdRng,
-    ) -> Result<Vec<UpdateStats>, PpoError> {
+        after_update: &mut impl FnMut(&M, &UpdateStats) -> Result<(), E>,
+    ) -> Result<(Vec<UpdateStats>, f64), E> {
         let inner = self.device.clone().without_autodiff();
         let mut batch = self.host.upload(&inner);
         let mut updates = Vec::with_capacity(self.config.regime.updates_per_iteration());
+        let mut hook_s = 0.0;
         for u in 0..self.config.regime.updates_per_iteration() {
             if u > 0 && self.config.refresh_before_update {
                 let current = self.model.valid();
@@ -289,22 +328,36 @@ impl<M: ActorCritic> Learner<M> {
             self.model = model;
             stats.iteration = iteration;
             stats.explained_variance = explained_variance;
-            updates.push(stats);
             self.progress.updates += 1;
+            let t_hook = Instant::now();
+            let hooked = after_update(&self.model, &stats);
+            hook_s += t_hook.elapsed().as_secs_f64();
+            hooked?;
+            updates.push(stats);
         }
-        Ok(updates)
+        Ok((updates, hook_s))
     }
 
-    /// Bootstraps the values of truncated episodes and rollout cuts, estimates advantages
-    /// and returns, and copies the rollout into the host batch.
+    /// Bootstraps the values of truncated episodes (unless `bootstrap_truncation` is off)
+    /// and rollout cuts, estimates advantages and returns, normalises the advantages once
+    /// over the batch when `normalize_advantages_once` is set, and copies the rollout into
+    /// the host batch.
     fn estimate_advantages(&mut self, policy: &M) -> Result<(), PpoError> {
         self.bootstrap_values(policy)?;
         let n = self.buffer.used_slots();
+        // Without truncation bootstrapping, a time limit is absorbing like a termination.
+        let absorbing = (!self.config.bootstrap_truncation).then(|| {
+            absorbing_mask(
+                &self.buffer.terminated[..n],
+                &self.buffer.truncated[..n],
+                false,
+            )
+        });
         let inputs = AdvantageInputs {
             rewards: &self.buffer.rewards[..n],
             values: &self.buffer.values[..n],
             next_values: &self.buffer.next_values[..n],
-            terminated: &self.buffer.terminated[..n],
+            terminated: absorbing.as_deref().unwrap_or(&self.buffer.terminated[..n]),
             ends: &self.buffer.ends[..n],
             valid: Some(&self.buffer.valid[..n]),
             lanes: self.buffer.lanes,
@@ -317,6 +370,12 @@ impl<M: ActorCritic> Learner<M> {
             &mut self.buffer.advantages[..n],
             &mut self.buffer.returns[..n],
         )?;
+        if self.config.normalize_advantages_once {
+            normalize_once(
+                &mut self.buffer.advantages[..n],
+                Some(&self.buffer.valid[..n]),
+            );
+        }
         self.host.fill_from(&self.buffer);
         Ok(())
     }
@@ -510,9 +569,61 @@ impl<M: ActorCritic> Learner<M> {
         Ok(())
     }
 
+    /// The auto-reset regime: all lanes step in lock-step, a lane resets as soon as its
+    /// episode ends (the first reset of lane `i` in rollout `r` with
+    /// `train_env_seed(seed, r * lanes + i)`, later ones with `None`, continuing the
+    /// environment's generator), and the rollout stops after the first time step at which
+    /// `min_episodes` episodes have ended in it; that step cuts every lane.
+    fn collect_auto_reset(
+        &mut self,
+        policy: &M,
+        min_episodes: usize,
+        rng: &mut StdRng,
+        episodes: &mut Vec<EpisodeStats>,
+    ) -> Result<(), PpoError> {
+        let lanes = self.buffer.lanes;
+        let a_n = self.pool.num_actions();
+        let first = (self.progress.iteration * lanes) as u64;
+        for lane in 0..lanes {
+            let lane_seed = train_env_seed(self.progress.seed, first + lane as u64);
+            self.pool.reset(lane, Some(lane_seed))?;
+        }
+        self.buffer.clear();
+        let mut t = 0;
+        while episodes.len() < min_episodes {
+            if t >= self.buffer.steps {
+                return Err(PpoError::Shape(format!(
+                    "the auto-reset rollout outgrew its buffer of {} steps per lane",
+                    self.buffer.steps
+                )));
+            }
+            self.scratch_obs.clear();
+            self.scratch_obs.extend_from_slice(self.pool.observations());
+            let (log_probs, values) = self.act(policy, lanes)?;
+            for lane in 0..lanes {
+                let i = t * lanes + lane;
+                let lp = &log_probs[lane * a_n..(lane + 1) * a_n];
+                let s = self.record_step(i, lane, lp, values[lane], rng.random::<f64>())?;
+                if let Some(ep) = s.episode {
+                    episodes.push(ep);
+                    self.pool.reset(lane, None)?;
+                }
+            }
+            t += 1;
+        }
+        // The last time step cuts the episodes still running (and is an end anyway for
+        // the lanes that just finished one).
+        for lane in 0..lanes {
+            self.buffer.ends[(t - 1) * lanes + lane] = true;
+        }
+        self.buffer.used_steps = t;
+        Ok(())
+    }
+
     /// Fills `next_values`: `V(s_{t+1})` is `values` of the lane's next slot where the
     /// trajectory continues, a forward pass on the final observation where it was cut
-    /// without terminating (truncation or rollout end), and unused where it terminated.
+    /// without terminating (truncation or rollout end), and 0 where it terminated (or was
+    /// truncated, when `bootstrap_truncation` is off).
     fn bootstrap_values(&mut self, policy: &M) -> Result<(), PpoError> {
         let lanes = self.buffer.lanes;
         let d = self.buffer.obs_dim;
@@ -525,7 +636,9 @@ impl<M: ActorCritic> Learner<M> {
             }
             if !self.buffer.ends[i] {
                 self.buffer.next_values[i] = self.buffer.values[i + lanes];
-            } else if self.buffer.terminated[i] {
+            } else if self.buffer.terminated[i]
+                || (!self.config.bootstrap_truncation && self.buffer.truncated[i])
+            {
                 self.buffer.next_values[i] = 0.0;
             } else {
                 cut.push(i);

@@ -2,7 +2,7 @@
 //! device, for any policy that implements [`ActorCritic`].
 //!
 //! The algorithm follows CleanRL's `ppo.py` (names from the paper, readable top to
-//! bottom in [`Learner::iterate`]): rollouts in preallocated `steps x envs` storage
+//! bottom in [`Learner::iterate_with`]): rollouts in preallocated `steps x envs` storage
 //! ([`RolloutBuffer`]) with `terminated` and `truncated` kept apart; GAE(lambda) or plain
 //! discounted returns ([`gae`]) that bootstrap from the final observation of truncated
 //! episodes and never from terminated ones; the clipped surrogate, optionally clipped value
@@ -10,10 +10,12 @@
 //! of shuffled minibatches; global gradient-norm clipping and Adam with `eps`
 //! ([`optim::Adam`]); optional linear learning-rate annealing.
 //!
-//! Two data regimes ([`Regime`]): the usual step budget (`envs x steps` per rollout), and
-//! the XLVIN paper's low-data regime (`rollouts x episodes_per_rollout` whole episodes, each
-//! rollout followed by `ppo_updates` updates, nothing else seen from the environment).
-//! [`config`] defines an *update* precisely.
+//! Three data regimes ([`Regime`]): the usual step budget (`envs x steps` per rollout), the
+//! XLVIN paper's low-data regime (`rollouts x episodes_per_rollout` whole episodes, each
+//! rollout followed by `ppo_updates` updates, nothing else seen from the environment), and
+//! the authors' auto-reset collection (all envs in lock-step until `min_episodes` episodes
+//! have ended, unfinished ones cut and bootstrapped). [`config`] defines an *update*
+//! precisely and lists the settings of the authors' PPO phase.
 //!
 //! Design choices:
 //! - The policy is a trait, not a type: PPO only calls [`ActorCritic::forward`] and
@@ -59,11 +61,13 @@ pub mod update;
 pub use config::{PpoConfig, Regime};
 pub use error::PpoError;
 pub use eval::{EvalMode, EvalReport, evaluate};
-pub use gae::{AdvantageEstimator, AdvantageInputs, compute_advantages};
+pub use gae::{
+    AdvantageEstimator, AdvantageInputs, absorbing_mask, compute_advantages, normalize_once,
+};
 pub use learner::{IterationReport, Learner, LearnerProgress};
 pub use loss::{LossSettings, PpoLoss, ppo_loss};
 pub use mlp::{Activation, MlpActorCritic, MlpActorCriticConfig};
 pub use optim::{Adam, AdamSettings};
 pub use policy::{ActorCritic, PolicyOutput, TransitionBatch};
 pub use rollout::{DeviceBatch, EnvPool, EpisodeStats, HostBatch, RolloutBuffer};
-pub use update::{PpoUpdater, UpdateStats};
+pub use update::{PpoUpdater, UpdateStats, minibatch_ranges};

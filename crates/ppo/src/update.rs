@@ -2,7 +2,8 @@
 //!
 //! [`PpoUpdater::update`] is the optimisation phase of CleanRL's iteration: `update_epochs`
 //! passes over the batch in a fresh random order (drawn from the caller's generator), each
-//! split into `num_minibatches` near-equal minibatches gathered on the device; per
+//! split into `num_minibatches` near-equal minibatches (or minibatches of `minibatch_size`
+//! with `drop_last`, [`minibatch_ranges`]) gathered on the device; per
 //! minibatch the PPO loss plus the policy's auxiliary loss, backward, global gradient-norm
 //! clipping and one Adam step. Each step's seven diagnostics (policy and value loss, entropy,
 //! approximate KL, clip fraction, gradient norm, auxiliary loss) are stacked into one row on
@@ -185,6 +186,22 @@ impl DiagnosticSums {
     }
 }
 
+/// The `[start, end)` ranges of one epoch's minibatches in the shuffled order of `n`
+/// samples: `num_minibatches` (at most `n`) near-equal ranges covering all samples, or with
+/// `minibatch_size = Some(m)`, `floor(n / m)` ranges of exactly `m` samples with the
+/// remainder dropped (PyTorch's `drop_last`), and one range of all `n` samples when
+/// `n < m`.
+pub fn minibatch_ranges(n: usize, config: &PpoConfig) -> Vec<(usize, usize)> {
+    match config.minibatch_size {
+        Some(m) if m > 0 && n >= m => (0..n / m).map(|j| (j * m, (j + 1) * m)).collect(),
+        Some(_) => vec![(0, n)],
+        None => {
+            let k = config.num_minibatches.min(n);
+            (0..k).map(|j| (j * n / k, (j + 1) * n / k)).collect()
+        }
+    }
+}
+
 /// The optimiser state of PPO and the settings of its updates.
 #[derive(Debug, Clone)]
 pub struct PpoUpdater {
@@ -231,7 +248,8 @@ impl PpoUpdater {
         if n == 0 {
             return Err(PpoError::Shape("an update needs a non-empty batch".into()));
         }
-        let num_minibatches = self.config.num_minibatches.min(n);
+        let ranges = minibatch_ranges(n, &self.config);
+        let num_minibatches = ranges.len();
         let inner: Device = batch.log_probs.device();
         let zero = Tensor::<1>::zeros([1], &inner);
         let mut order: Vec<i64> = (0..n as i64).collect();
@@ -241,8 +259,7 @@ impl PpoUpdater {
             order.shuffle(rng);
             let perm = Tensor::<1, Int>::from_data(TensorData::new(order.clone(), [n]), &inner);
             let mut epoch_kl: Option<Tensor<1>> = None;
-            for j in 0..num_minibatches {
-                let (start, end) = (j * n / num_minibatches, (j + 1) * n / num_minibatches);
+            for &(start, end) in &ranges {
                 let minibatch = perm.clone().slice(start..end); // [mb]
                 let step = self.minibatch_step(model, batch, minibatch, lr, &zero);
                 model = step.model;
@@ -347,5 +364,32 @@ impl PpoUpdater {
             .map_err(PpoError::readback("the epoch's approximate KL"))?[0] as f64
             / num_minibatches as f64;
         Ok(kl > target as f64)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_minibatches_split_the_batch_into_near_equal_parts() {
+        let cfg = PpoConfig::default();
+        assert_eq!(
+            minibatch_ranges(10, &cfg),
+            vec![(0, 2), (2, 5), (5, 7), (7, 10)]
+        );
+        assert_eq!(minibatch_ranges(2, &cfg), vec![(0, 1), (1, 2)]);
+    }
+
+    #[test]
+    fn a_minibatch_size_drops_the_remainder_and_keeps_a_small_batch_whole() {
+        let cfg = PpoConfig {
+            minibatch_size: Some(128),
+            ..PpoConfig::default()
+        };
+        assert_eq!(minibatch_ranges(300, &cfg), vec![(0, 128), (128, 256)]);
+        assert_eq!(minibatch_ranges(256, &cfg), vec![(0, 128), (128, 256)]);
+        assert_eq!(minibatch_ranges(128, &cfg), vec![(0, 128)]);
+        assert_eq!(minibatch_ranges(127, &cfg), vec![(0, 127)]);
     }
 }

@@ -11,6 +11,7 @@
 //! | the `k`-th training reset of run `r` | [`train_env_seed`]`(r, k)` = `r * 10^6 + k` | `xlvin-ppo` |
 //! | lane resets after a resume (iteration `i`, `L` lanes) | [`resumed_lane_seed`] | `xlvin-ppo` |
 //! | the `i`-th evaluation episode of run `r` | [`eval_env_seed`]`(r, i)` = `2^42 + r * 10^6 + i` | `xlvin-trainer` |
+//! | the `i`-th re-evaluation episode of run `r` (the best update's weights, again) | [`reeval_env_seed`]`(r, i)` = `2^43 + r * 10^6 + i` | `xlvin-trainer` |
 //! | action sampling of iteration `i` of run `r` | [`iteration_seed`]`(r, i)` | `xlvin-ppo` |
 //! | action sampling of the sampled evaluation | [`eval_sample_seed`]`(r)` = `r ^ 0x5EED` | `xlvin-trainer` |
 //! | random-policy TransE pretraining data of run `r` | [`transe_pretrain_seed`]`(r)` | `xlvin-trainer` |
@@ -19,7 +20,9 @@
 //!
 //! Training seeds of run `r < 10^6` lie in `[r * 10^6, (r + 1) * 10^6)`; evaluation seeds
 //! start at `2^42`, above every training seed, so evaluation never replays a training
-//! episode. The values are those the project has always used (the published numbers depend
+//! episode; re-evaluation seeds start at `2^43`, above every evaluation seed, so the
+//! re-evaluation of the best update's weights measures them on episodes no earlier
+//! evaluation saw. The values are those the project has always used (the published numbers depend
 //! on them); this crate only names them.
 //!
 //! The one stream not drawn from a private generator is the executor's initial weights:
@@ -37,6 +40,10 @@ pub const TRAIN_SEED_STRIDE: u64 = 1_000_000;
 
 /// Evaluation seeds start here, far above every training seed of runs with seed < 10^6.
 pub const EVAL_SEED_BASE: u64 = 1 << 42;
+
+/// Re-evaluation seeds start here, above every evaluation seed of runs with seed < 10^6
+/// (`2^42 + 10^12 < 2^43`).
+pub const REEVAL_SEED_BASE: u64 = 1 << 43;
 
 /// The largest run seed (exclusive) for which the streams above stay disjoint.
 pub const MAX_RUN_SEED: u64 = TRAIN_SEED_STRIDE;
@@ -94,6 +101,12 @@ pub fn resumed_lane_seed(run_seed: u64, iteration: usize, lanes: usize, lane: us
 /// The seed of the `i`-th evaluation episode of run `run_seed` (disjoint from training).
 pub fn eval_env_seed(run_seed: u64, i: u64) -> u64 {
     EVAL_SEED_BASE + run_seed.wrapping_mul(TRAIN_SEED_STRIDE) + i % TRAIN_SEED_STRIDE
+}
+
+/// The seed of the `i`-th re-evaluation episode of run `run_seed`: disjoint from training
+/// and from every evaluation episode ([`eval_env_seed`]) of every run.
+pub fn reeval_env_seed(run_seed: u64, i: u64) -> u64 {
+    REEVAL_SEED_BASE + run_seed.wrapping_mul(TRAIN_SEED_STRIDE) + i % TRAIN_SEED_STRIDE
 }
 
 /// The seed of the action-sampling generator of iteration `iteration` of run `run_seed`.
@@ -155,6 +168,16 @@ mod tests {
         }
         assert_eq!(train_env_seed(3, 7), 3_000_007);
         assert_eq!(eval_env_seed(2, 5), (1 << 42) + 2_000_005);
+    }
+
+    #[test]
+    fn reevaluation_seeds_lie_above_every_evaluation_seed() {
+        let highest_eval = eval_env_seed(MAX_RUN_SEED - 1, TRAIN_SEED_STRIDE - 1);
+        for run in [0, 1, 41, MAX_RUN_SEED - 1] {
+            assert!(reeval_env_seed(run, 0) > highest_eval);
+            assert!(reeval_env_seed(run, 0) > train_env_seed(run, u64::MAX));
+        }
+        assert_eq!(reeval_env_seed(2, 5), (1 << 43) + 2_000_005);
     }
 
     #[test]

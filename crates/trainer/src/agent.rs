@@ -19,6 +19,7 @@ use xlvin_ppo::{Activation, MlpActorCriticConfig};
 use crate::config::{AgentKind, ExperimentConfig};
 use crate::eval::make_env;
 use crate::run::{RunOptions, SeedSummary, run_seed};
+use crate::transition::{ensure_transition, load_transition, read_transition_summary};
 
 /// Hidden-layer nonlinearity, as written in configs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -90,9 +91,9 @@ impl MlpModelConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct PretrainedParts {
-    /// The pretrained executor: a `pretrain-executor` output directory. Default
-    /// `<out>/executor-<graphs>`; when it holds no processor, the executor is pretrained
-    /// there first.
+    /// The pretrained executor: a `pretrain-executor` output directory (relative paths
+    /// from the workspace root). Default `<out>/executor-<graphs>`; when it holds no
+    /// processor, the executor is pretrained there first.
     pub executor_dir: Option<PathBuf>,
     /// Pretraining config used when the executor is missing (relative paths from the
     /// workspace root). Default `configs/executor/<graphs>.toml` if it exists, else
@@ -103,6 +104,13 @@ pub struct PretrainedParts {
     pub transe_pretrain_episodes: usize,
     /// Epochs of that pretraining.
     pub transe_pretrain_epochs: usize,
+    /// A shared transition model: a `pretrain-transition` output directory (relative
+    /// paths from the workspace root), e.g. `runs/transition-cartpole-v0`. Its encoder
+    /// and transition replace the agent's initial ones before PPO, for every seed alike
+    /// (the pretraining has its own seed). When the directory holds no `summary.json` it is
+    /// pretrained there first, with the authors' defaults (the environment's default
+    /// episodes, 1 epoch, seed 0, on the CPU). Excludes `transe_pretrain_episodes > 0`.
+    pub transition_weights: Option<PathBuf>,
 }
 
 impl Default for PretrainedParts {
@@ -112,6 +120,7 @@ impl Default for PretrainedParts {
             executor_config: None,
             transe_pretrain_episodes: 0,
             transe_pretrain_epochs: xlvin_transition::PretrainConfig::new().epochs,
+            transition_weights: None,
         }
     }
 }
@@ -156,15 +165,25 @@ impl XlvinModelConfig {
         let parts: PretrainedParts = toml::Value::Table(parts_table)
             .try_into()
             .with_context(context)?;
+        if parts.transition_weights.is_some() && parts.transe_pretrain_episodes > 0 {
+            anyhow::bail!(
+                "[model] of agent {agent}: transition_weights and transe_pretrain_episodes = {} both pretrain the transition model; set only one",
+                parts.transe_pretrain_episodes
+            );
+        }
         Ok(Self { spec, parts })
     }
 
-    /// The table as one JSON object (what `model.json` records).
+    /// The table as one JSON object (what `model.json` records; `transition_weights` only
+    /// when set, so the records of runs without it are unchanged).
     pub fn to_json(&self) -> serde_json::Value {
         let mut v = serde_json::to_value(&self.spec).unwrap_or_default();
-        if let (Some(obj), Ok(serde_json::Value::Object(parts))) =
+        if let (Some(obj), Ok(serde_json::Value::Object(mut parts))) =
             (v.as_object_mut(), serde_json::to_value(&self.parts))
         {
+            if parts.get("transition_weights").is_some_and(|w| w.is_null()) {
+                parts.remove("transition_weights");
+            }
             obj.extend(parts);
         }
         v
@@ -178,10 +197,10 @@ fn executor_location(
     graphs: GraphFamily,
     opts: &RunOptions,
 ) -> anyhow::Result<(PathBuf, PretrainConfig, String)> {
-    let dir = parts
-        .executor_dir
-        .clone()
-        .unwrap_or_else(|| opts.out_dir.join(format!("executor-{graphs}")));
+    let dir = match &parts.executor_dir {
+        Some(d) => opts.configs.resolve(d),
+        None => opts.out_dir.join(format!("executor-{graphs}")),
+    };
     let file = match &parts.executor_config {
         Some(p) => Some(opts.configs.resolve(p)),
         None => opts.configs.executor(graphs),
@@ -314,7 +333,24 @@ pub fn train_agent(
         policy.model = latent;
         pretrain_steps = report.transitions;
     }
-    let info = json!({
+    let mut shared = None;
+    if let Some(weights) = &m.parts.transition_weights {
+        let tdir = opts.configs.resolve(weights);
+        ensure_transition(&tdir, &cfg.env, &xc.model, opts.progress)?;
+        policy.model = load_transition(&tdir, &xc.model, device)
+            .with_context(|| format!("[model] transition_weights of agent {}", cfg.agent))?;
+        let summary = read_transition_summary(&tdir)?;
+        if summary.report.env != cfg.env {
+            eprintln!(
+                "warning: the transition model in {} was pretrained on {}, the run is on {}",
+                tdir.display(),
+                summary.report.env,
+                cfg.env
+            );
+        }
+        shared = Some((tdir.display().to_string(), summary.report.env_steps));
+    }
+    let mut info = json!({
         "agent": cfg.agent.as_str(),
         "module": "xlvin_agent::XlvinPolicy",
         "obs_dim": obs_dim,
@@ -324,5 +360,52 @@ pub fn train_agent(
         "executor_dir": executor,
         "transe_pretrain_env_steps": pretrain_steps,
     });
+    if let (Some((tdir, steps)), Some(obj)) = (shared, info.as_object_mut()) {
+        obj.insert("transition_weights".into(), json!(tdir));
+        obj.insert("transition_pretrain_env_steps".into(), json!(steps));
+    }
     run_seed(policy, info, cfg, seed, dir, device, opts)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table(text: &str) -> toml::Table {
+        text.parse().unwrap()
+    }
+
+    #[test]
+    fn transition_weights_is_a_pretrained_part_not_an_agent_setting() {
+        let m = XlvinModelConfig::from_table(
+            &table("transition_weights = \"runs/transition-cartpole-v0\"\nlatent = 8"),
+            AgentKind::XlvinR,
+        )
+        .unwrap();
+        assert_eq!(
+            m.parts.transition_weights,
+            Some(PathBuf::from("runs/transition-cartpole-v0"))
+        );
+        assert_eq!(m.spec.latent, 8);
+        assert_eq!(
+            m.to_json()["transition_weights"],
+            "runs/transition-cartpole-v0"
+        );
+        let unset = XlvinModelConfig::from_table(&table(""), AgentKind::XlvinR).unwrap();
+        assert!(unset.to_json().get("transition_weights").is_none());
+    }
+
+    #[test]
+    fn transition_weights_with_per_seed_pretraining_is_an_error_naming_both_keys() {
+        let err = XlvinModelConfig::from_table(
+            &table("transition_weights = \"x\"\ntranse_pretrain_episodes = 10"),
+            AgentKind::XlvinR,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains("transition_weights") && err.contains("transe_pretrain_episodes = 10"),
+            "{err}"
+        );
+    }
 }

@@ -110,6 +110,10 @@ pub struct EvalConfig {
     pub lanes: usize,
     /// Also evaluate the sampled (stochastic) policy.
     pub sampled: bool,
+    /// Evaluate the greedy policy on the same `episodes` seeds after every `every`-th PPO
+    /// update as well, keep the best update's weights and re-evaluate them on fresh seeds
+    /// at the end (0: only the final policy is evaluated). The authors' protocol: 1.
+    pub every: usize,
 }
 
 impl Default for EvalConfig {
@@ -118,6 +122,7 @@ impl Default for EvalConfig {
             episodes: 100,
             lanes: 16,
             sampled: true,
+            every: 0,
         }
     }
 }

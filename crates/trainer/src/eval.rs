@@ -10,7 +10,7 @@ use burn::tensor::Device;
 use serde::{Deserialize, Serialize};
 use xlvin_envs::Env;
 use xlvin_ppo::{ActorCritic, EvalMode, EvalReport, evaluate};
-use xlvin_seeds::{eval_env_seed, eval_sample_seed};
+use xlvin_seeds::{eval_env_seed, eval_sample_seed, reeval_env_seed};
 
 use crate::config::EvalConfig;
 
@@ -32,6 +32,14 @@ pub fn make_env(id: &str) -> anyhow::Result<Box<dyn Env + Send>> {
 pub fn eval_seeds(seed: u64, episodes: usize) -> Vec<u64> {
     (0..episodes as u64)
         .map(|i| eval_env_seed(seed, i))
+        .collect()
+}
+
+/// The re-evaluation seeds of run `seed` (the best update's weights played again on
+/// episodes no earlier evaluation saw: [`crate::update_eval`]).
+pub fn reeval_seeds(seed: u64, episodes: usize) -> Vec<u64> {
+    (0..episodes as u64)
+        .map(|i| reeval_env_seed(seed, i))
         .collect()
 }
 
@@ -82,6 +90,15 @@ mod tests {
             let mut sorted = eval.clone();
             sorted.dedup();
             assert_eq!(sorted.len(), 1000);
+        }
+        // Re-evaluation never replays an evaluation episode of any run.
+        let all_eval: Vec<u64> = (0..5).flat_map(|r| eval_seeds(r, 1000)).collect();
+        for run in 0..5u64 {
+            assert!(
+                reeval_seeds(run, 1000)
+                    .iter()
+                    .all(|s| !all_eval.contains(s))
+            );
         }
         // Different runs evaluate on different episodes.
         assert!(

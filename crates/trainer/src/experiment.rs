@@ -13,8 +13,51 @@ use xlvin_ppo::eval::mean_std;
 
 use crate::agent::train_agent;
 use crate::config::ExperimentConfig;
-use crate::run::{RunOptions, SeedSummary, seed_dir};
+use crate::run::{EvalSummary, RunOptions, SeedSummary, seed_dir};
 use crate::run_dir;
+
+/// Evaluations of several seeds pooled: over all their episodes, and over the seeds'
+/// means.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Pooled {
+    /// Mean over all episodes of all seeds.
+    pub mean: f64,
+    /// Population std over all those episodes.
+    pub std: f64,
+    /// Episodes in total.
+    pub episodes: usize,
+    /// Mean over seeds of each seed's mean.
+    pub seed_mean: f64,
+    /// Population std over seeds of the seeds' means.
+    pub seed_std: f64,
+}
+
+impl Pooled {
+    /// Pools per-seed summaries exactly from their means, stds and counts (`None` when
+    /// there are none): the pooled variance is the count-weighted mean of
+    /// `std^2 + mean^2` minus the pooled mean squared.
+    pub fn from_seeds(seeds: &[EvalSummary]) -> Option<Self> {
+        let n: usize = seeds.iter().map(|s| s.episodes).sum();
+        if seeds.is_empty() || n == 0 {
+            return None;
+        }
+        let w = |s: &EvalSummary| s.episodes as f64 / n as f64;
+        let mean: f64 = seeds.iter().map(|s| w(s) * s.mean).sum();
+        let second: f64 = seeds
+            .iter()
+            .map(|s| w(s) * (s.std * s.std + s.mean * s.mean))
+            .sum();
+        let means: Vec<f64> = seeds.iter().map(|s| s.mean).collect();
+        let (seed_mean, seed_std) = mean_std(&means);
+        Some(Self {
+            mean,
+            std: (second - mean * mean).max(0.0).sqrt(),
+            episodes: n,
+            seed_mean,
+            seed_std,
+        })
+    }
+}
 
 /// The aggregate of an experiment's seeds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -39,6 +82,12 @@ pub struct ExperimentSummary {
     pub sampled_mean: Option<f64>,
     /// Sampled-policy std over all episodes.
     pub sampled_std: Option<f64>,
+    /// The best per-update evaluation of every seed, pooled (runs with `eval.every > 0`).
+    #[serde(default)]
+    pub best: Option<Pooled>,
+    /// The best update's weights of every seed re-evaluated on fresh seeds, pooled.
+    #[serde(default)]
+    pub best_reevaluated: Option<Pooled>,
     /// Training environment steps, all seeds.
     pub env_steps: u64,
     /// Training seconds, all seeds (evaluation excluded).
@@ -50,7 +99,9 @@ pub struct ExperimentSummary {
 }
 
 impl ExperimentSummary {
-    /// The `--json` line of `cargo xtask train`.
+    /// The `--json` line of `cargo xtask train`: `eval_*` the final policy, `eval_best_*`
+    /// the best per-update evaluation and `eval_best_reeval_*` its re-evaluation (pooled
+    /// over all seeds' episodes; null without evaluation during training).
     pub fn json_line(&self) -> Value {
         json!({
             "agent": self.agent,
@@ -59,6 +110,10 @@ impl ExperimentSummary {
             "eval_mean": self.eval_mean,
             "eval_std": self.eval_std,
             "eval_episodes": self.eval_episodes,
+            "eval_best_mean": self.best.map(|b| b.mean),
+            "eval_best_std": self.best.map(|b| b.std),
+            "eval_best_reeval_mean": self.best_reevaluated.map(|b| b.mean),
+            "eval_best_reeval_std": self.best_reevaluated.map(|b| b.std),
             "env_steps": self.env_steps,
             "wall_s": self.wall_s,
             "steps_per_s": self.steps_per_s,
@@ -84,6 +139,14 @@ pub fn aggregate(
     let (sm, ss) = mean_std(&sampled);
     let env_steps = runs.iter().map(|r| r.env_steps).sum();
     let wall_s: f64 = runs.iter().map(|r| r.wall_s).sum();
+    let bests: Vec<_> = runs.iter().filter_map(|r| r.best).collect();
+    let all_best = !bests.is_empty() && bests.len() == runs.len();
+    let best = all_best
+        .then(|| Pooled::from_seeds(&bests.iter().map(|b| b.best).collect::<Vec<_>>()))
+        .flatten();
+    let best_reevaluated = all_best
+        .then(|| Pooled::from_seeds(&bests.iter().map(|b| b.reevaluated).collect::<Vec<_>>()))
+        .flatten();
     ExperimentSummary {
         agent: runs.first().map(|r| r.agent.clone()).unwrap_or_default(),
         env: runs.first().map(|r| r.env.clone()).unwrap_or_default(),
@@ -95,6 +158,8 @@ pub fn aggregate(
         seed_std,
         sampled_mean: (!sampled.is_empty()).then_some(sm),
         sampled_std: (!sampled.is_empty()).then_some(ss),
+        best,
+        best_reevaluated,
         env_steps,
         wall_s,
         steps_per_s: env_steps as f64 / wall_s.max(1e-9),
@@ -102,21 +167,39 @@ pub fn aggregate(
     }
 }
 
-/// A markdown table of the summary: one row per seed and the mean over seeds.
+/// A markdown table of the summary: one row per seed and the mean over seeds. Runs
+/// evaluated during training add two columns: the best per-update evaluation (and its
+/// update) and that update's weights re-evaluated on fresh seeds.
 pub fn markdown_table(s: &ExperimentSummary) -> String {
     let fmt =
         |m: Option<(f64, f64)>| m.map_or("-".to_string(), |(a, b)| format!("{a:.1} ± {b:.1}"));
+    let with_best = s.best.is_some();
     let mut out = String::new();
     let _ = writeln!(out, "## {} on {}\n", s.agent, s.env);
+    let (best_head, best_rule) = if with_best {
+        (" best greedy (update) | best re-evaluated |", "---:|---:|")
+    } else {
+        ("", "")
+    };
     let _ = writeln!(
         out,
-        "| seed | greedy return | sampled return | final train return (last 20) | env steps | train s | steps/s |"
+        "| seed | greedy return |{best_head} sampled return | final train return (last 20) | env steps | train s | steps/s |"
     );
-    let _ = writeln!(out, "|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(out, "|---:|---:|{best_rule}---:|---:|---:|---:|---:|");
     for r in &s.runs {
+        let best = match (with_best, r.best) {
+            (false, _) => String::new(),
+            (true, None) => " - | - |".to_string(),
+            (true, Some(b)) => format!(
+                " {} ({}) | {} |",
+                fmt(Some((b.best.mean, b.best.std))),
+                b.update,
+                fmt(Some((b.reevaluated.mean, b.reevaluated.std)))
+            ),
+        };
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {} | {} | {:.1} | {:.0} |",
+            "| {} | {} |{best} {} | {} | {} | {:.1} | {:.0} |",
             r.seed,
             fmt(r.greedy.map(|g| (g.mean, g.std))),
             fmt(r.sampled.map(|g| (g.mean, g.std))),
@@ -127,9 +210,18 @@ pub fn markdown_table(s: &ExperimentSummary) -> String {
             r.steps_per_s
         );
     }
+    let best = match (s.best, s.best_reevaluated) {
+        (Some(b), Some(r)) => format!(
+            " {} | {} |",
+            fmt(Some((b.seed_mean, b.seed_std))),
+            fmt(Some((r.seed_mean, r.seed_std)))
+        ),
+        _ if with_best => " - | - |".to_string(),
+        _ => String::new(),
+    };
     let _ = writeln!(
         out,
-        "| **mean over {} seeds** | {} | {} | | {} | {:.1} | {:.0} |",
+        "| **mean over {} seeds** | {} |{best} {} | | {} | {:.1} | {:.0} |",
         s.runs.len(),
         fmt(Some((s.seed_mean, s.seed_std))),
         fmt(s.sampled_mean.map(|m| {
@@ -146,9 +238,16 @@ pub fn markdown_table(s: &ExperimentSummary) -> String {
     );
     let _ = writeln!(
         out,
-        "\nGreedy return over all {} evaluation episodes: {:.1} ± {:.1} (± is the std over episodes; the seed row's ± is the std over seed means).",
+        "\nGreedy return of the final policy over all {} evaluation episodes: {:.1} ± {:.1} (± is the std over episodes; the seed row's ± is the std over seed means).",
         s.eval_episodes, s.eval_mean, s.eval_std
     );
+    if let (Some(b), Some(r)) = (s.best, s.best_reevaluated) {
+        let _ = writeln!(
+            out,
+            "Best over the per-update evaluations (the authors' \"largest average reward\"): {:.1} ± {:.1} over all {} episodes; the same weights re-evaluated on fresh seeds: {:.1} ± {:.1}.",
+            b.mean, b.std, b.episodes, r.mean, r.std
+        );
+    }
     out
 }
 
@@ -233,8 +332,31 @@ mod tests {
                 episodes: 2,
             }),
             sampled: None,
+            best: None,
             run_dir: String::new(),
         }
+    }
+
+    #[test]
+    fn pooling_from_means_and_stds_equals_pooling_the_episodes() {
+        let a = [1.0, 3.0, 8.0];
+        let b = [10.0, 20.0];
+        let summary = |xs: &[f64]| {
+            let (mean, std) = mean_std(xs);
+            EvalSummary {
+                mean,
+                std,
+                episodes: xs.len(),
+            }
+        };
+        let p = Pooled::from_seeds(&[summary(&a), summary(&b)]).unwrap();
+        let all: Vec<f64> = a.iter().chain(&b).copied().collect();
+        let (mean, std) = mean_std(&all);
+        assert!((p.mean - mean).abs() < 1e-12);
+        assert!((p.std - std).abs() < 1e-12);
+        assert_eq!(p.episodes, 5);
+        assert!((p.seed_mean - 8.5).abs() < 1e-12);
+        assert_eq!(Pooled::from_seeds(&[]), None);
     }
 
     #[test]
@@ -253,6 +375,7 @@ mod tests {
         assert!((s.steps_per_s - 500.0).abs() < 1e-9);
         assert_eq!(s.sampled_mean, None);
         let line = s.json_line();
+        assert!(line["eval_best_mean"].is_null());
         for key in [
             "agent",
             "env",

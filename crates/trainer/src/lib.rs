@@ -9,10 +9,16 @@
 //! - [`run`]: one run per seed in its own directory (`config.json` first, metrics as JSON
 //!   lines, checkpoints for `--resume`, final burnpack model, evaluation, learning curve);
 //!   [`run_dir`] reads those directories back, typed.
-//! - [`eval`]: greedy and sampled evaluation on seeds disjoint from training.
+//! - [`eval`]: greedy and sampled evaluation on seeds disjoint from training;
+//!   [`update_eval`]: evaluation after every N-th update, the best update's weights and
+//!   their re-evaluation on fresh seeds (final / best / best re-evaluated).
 //! - [`experiment`]: all seeds of a config and the aggregate (JSON and a markdown table).
-//! - [`report`]: the paper's classic-control table, rebuilt from run directories.
+//! - [`report`]: the paper's classic-control table, rebuilt from run directories;
+//!   [`study`]: the CartPole-v0 protocol study (a factorial of independent, resumable run
+//!   processes, run N at a time or exported as a plan, reported from run directories).
 //! - [`agent`]: the only place that knows concrete agents.
+//! - [`transition`]: the shared transition-model pretraining (one directory per
+//!   environment, loaded by every seed that names it in `[model] transition_weights`).
 //!
 //! Design: the run loop is generic over [`xlvin_ppo::ActorCritic`], so the PPO baseline
 //! and the XLVIN agents share every line of it; an agent is a config table plus a
@@ -32,6 +38,9 @@ pub mod plot;
 pub mod report;
 pub mod run;
 pub mod run_dir;
+pub mod study;
+pub mod transition;
+pub mod update_eval;
 
 pub use backend::{BackendChoice, CPU_BACKEND};
 pub use config::{

@@ -1,4 +1,5 @@
-//! Learning-curve plots (plotters): training episode returns against environment steps.
+//! Learning-curve plots (plotters): training episode returns against environment steps,
+//! and the greedy evaluations during training against PPO updates.
 
 use std::path::Path;
 
@@ -23,6 +24,9 @@ pub fn moving_average(points: &[CurvePoint], window: usize) -> Vec<CurvePoint> {
     out
 }
 
+/// The x axis of learning curves.
+pub const STEPS: &str = "environment steps";
+
 /// A chart over (environment steps, return).
 type Chart<'a, DB> = ChartContext<
     'a,
@@ -30,12 +34,12 @@ type Chart<'a, DB> = ChartContext<
     Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
 >;
 
-/// A chart with the learning-curve axes: environment steps `0..x_max` against returns in
-/// `y` (padded by 5%).
+/// A chart with the learning-curve axes: `x_desc` (environment steps, updates) `0..x_max`
+/// against returns in `y` (padded by 5%).
 fn axes<'a, DB: DrawingBackend>(
     root: &'a DrawingArea<DB, Shift>,
     title: &str,
-    x_max: f64,
+    (x_max, x_desc): (f64, &str),
     (y_min, y_max): (f64, f64),
     y_desc: &str,
 ) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
@@ -48,7 +52,7 @@ fn axes<'a, DB: DrawingBackend>(
         .build_cartesian_2d(0.0..x_max * 1.02, (y_min - pad)..(y_max + pad))?;
     chart
         .configure_mesh()
-        .x_desc("environment steps")
+        .x_desc(x_desc)
         .y_desc(y_desc)
         .draw()?;
     Ok(chart)
@@ -68,10 +72,12 @@ fn legend_and_present<'a, DB: DrawingBackend + 'a>(
     root.present()
 }
 
-/// Several named curves on one chart (e.g. one per agent), as SVG.
+/// Several named curves on one chart (e.g. one per agent), as SVG, with the axes named
+/// `(x_desc, y_desc)`.
 pub fn plot_comparison(
     svg: &Path,
     title: &str,
+    (x_desc, y_desc): (&str, &str),
     series: &[(String, Vec<CurvePoint>)],
 ) -> anyhow::Result<()> {
     let root = SVGBackend::new(svg, (900, 540)).into_drawing_area();
@@ -88,7 +94,7 @@ pub fn plot_comparison(
     } else {
         (y_min.clamp(-1e9, 0.0) - 1.0, y_max.clamp(0.0, 1e9) + 1.0)
     };
-    let mut chart = axes(&root, title, x_max, y, "training return (moving mean)").map_err(e)?;
+    let mut chart = axes(&root, title, (x_max, x_desc), y, y_desc).map_err(e)?;
     let colors = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
     for (i, (name, pts)) in series.iter().enumerate() {
         let c = colors[i % colors.len()];
@@ -129,7 +135,7 @@ where
     let mut chart = axes(
         &root,
         title,
-        x_max,
+        (x_max, STEPS),
         (y_min, y_max),
         "training episode return",
     )
@@ -185,6 +191,99 @@ pub fn plot_learning_curve(
             title,
             points,
             eval_mean,
+        )
+        .map_err(|e| anyhow::anyhow!("plotting {}: {e}", png.display()))?;
+    }
+    Ok(())
+}
+
+/// The per-update greedy evaluations `(update, mean)`, the best one marked and the
+/// re-evaluation of its weights as a level.
+fn draw_update_evals<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    title: &str,
+    points: &[CurvePoint],
+    best: Option<CurvePoint>,
+    reevaluated: Option<f64>,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| format!("{err:?}");
+    root.fill(&WHITE).map_err(e)?;
+    let x_max = points.iter().map(|p| p.0).fold(1.0, f64::max);
+    let ys = points.iter().map(|p| p.1).chain(reevaluated);
+    let mut y_min = ys.clone().fold(f64::INFINITY, f64::min);
+    let mut y_max = ys.fold(f64::NEG_INFINITY, f64::max);
+    if !y_min.is_finite() || !y_max.is_finite() {
+        (y_min, y_max) = (0.0, 1.0);
+    }
+    if y_max - y_min < 1e-9 {
+        y_max += 1.0;
+        y_min -= 1.0;
+    }
+    let mut chart = axes(
+        &root,
+        title,
+        (x_max, "PPO updates"),
+        (y_min, y_max),
+        "greedy evaluation mean",
+    )
+    .map_err(e)?;
+    chart
+        .draw_series(LineSeries::new(
+            points.iter().copied(),
+            BLUE.stroke_width(2),
+        ))
+        .map_err(e)?
+        .label("greedy mean after the update")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+    if let Some((x, y)) = best {
+        chart
+            .draw_series(std::iter::once(Circle::new((x, y), 5, RED.filled())))
+            .map_err(e)?
+            .label(format!("best: {y:.1} after update {x:.0}"))
+            .legend(|(x, y)| Circle::new((x + 10, y), 4, RED.filled()));
+    }
+    if let Some(m) = reevaluated {
+        chart
+            .draw_series(LineSeries::new(
+                vec![(0.0, m), (x_max * 1.02, m)],
+                GREEN.stroke_width(2),
+            ))
+            .map_err(e)?
+            .label(format!("best update re-evaluated on fresh seeds {m:.1}"))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREEN.stroke_width(2)));
+    }
+    legend_and_present(&mut chart, &root).map_err(e)
+}
+
+/// Writes the per-update evaluation chart as SVG (always) and PNG (when `png` is given):
+/// `points` are `(update, greedy mean)` (updates counted from 1), `best` the best point,
+/// `reevaluated` the best weights' mean on fresh seeds.
+pub fn plot_update_evals(
+    svg: &Path,
+    png: Option<&Path>,
+    title: &str,
+    points: &[CurvePoint],
+    best: Option<CurvePoint>,
+    reevaluated: Option<f64>,
+) -> anyhow::Result<()> {
+    draw_update_evals(
+        SVGBackend::new(svg, (900, 540)).into_drawing_area(),
+        title,
+        points,
+        best,
+        reevaluated,
+    )
+    .map_err(|e| anyhow::anyhow!("plotting {}: {e}", svg.display()))?;
+    if let Some(png) = png {
+        draw_update_evals(
+            BitMapBackend::new(png, (900, 540)).into_drawing_area(),
+            title,
+            points,
+            best,
+            reevaluated,
         )
         .map_err(|e| anyhow::anyhow!("plotting {}: {e}", png.display()))?;
     }

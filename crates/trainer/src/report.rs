@@ -17,7 +17,7 @@ use serde::Serialize;
 
 use crate::config::{AgentKind, ConfigDir, ExperimentConfig, Override};
 use crate::experiment::{ExperimentSummary, run_experiment};
-use crate::plot::{CurvePoint, plot_comparison};
+use crate::plot::{CurvePoint, STEPS, plot_comparison};
 use crate::run::RunOptions;
 use crate::run_dir;
 
@@ -70,7 +70,8 @@ pub struct Row {
     pub eval_episodes: usize,
     /// PPO's environment transitions per seed.
     pub env_steps_per_seed: f64,
-    /// TransE pretraining's environment transitions per seed.
+    /// Pretraining's environment transitions per seed (per-seed TransE pretraining and the
+    /// shared transition-model pretraining).
     pub transe_pretrain_steps_per_seed: f64,
     /// Training seconds, all seeds.
     pub wall_s: f64,
@@ -89,7 +90,7 @@ impl Row {
         let mut pretrain = 0.0;
         for seed in &s.seeds {
             let info = run_dir::read_model_info(&run_dir::seed_dir(root, *seed))?;
-            pretrain += info.transe_pretrain_env_steps as f64;
+            pretrain += info.pretrain_env_steps() as f64;
         }
         let n = s.seeds.len().max(1) as f64;
         Ok(Self {
@@ -188,7 +189,12 @@ pub fn reproduce_classic_control(opts: &ReproduceOptions) -> anyhow::Result<Clas
     let mut plots = Vec::new();
     for (env, series) in &curves {
         let file = plot_dir.join(format!("{}.svg", env.to_ascii_lowercase()));
-        plot_comparison(&file, &format!("{env}: training episode returns"), series)?;
+        plot_comparison(
+            &file,
+            &format!("{env}: training episode returns"),
+            (STEPS, "training return (moving mean)"),
+            series,
+        )?;
         plots.push((env.clone(), file));
     }
     let kept = std::fs::read_to_string(&opts.report)

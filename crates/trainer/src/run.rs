@@ -10,7 +10,11 @@
 //! | `checkpoint/` | every `run.checkpoint_every` iterations and at the end | weights, optimizer, counters |
 //! | `model.bpk`, `model.json` | at the end | final weights (burnpack) and what builds the model |
 //! | `eval.json` | at the end | greedy and sampled evaluation, per episode |
+//! | `evals.jsonl` | per iteration (`eval.every > 0`) | the greedy evaluation after every `every`-th update |
+//! | `best/` | when an evaluation beats the best (`eval.every > 0`) | the best update's weights and line |
+//! | `eval_best.json` | at the end (`eval.every > 0`) | the best update, re-evaluated on fresh seeds |
 //! | `learning_curve.svg`, `.png` | at the end | training returns against steps |
+//! | `eval_curve.svg`, `.png` | at the end (`eval.every > 0`) | greedy evaluation against updates |
 //! | `summary.json` | last | the numbers of [`SeedSummary`] |
 //!
 //! `--resume` reloads `checkpoint/`, cuts `metrics.jsonl` and `episodes.jsonl` back to the
@@ -30,8 +34,9 @@ use xlvin_ppo::{ActorCritic, EvalReport, IterationReport, Learner, UpdateStats};
 use crate::config::{ConfigDir, ExperimentConfig};
 use crate::error::TrainerError;
 use crate::eval::{EvalOutcome, evaluate_policy, make_env};
-use crate::plot::{CurvePoint, plot_learning_curve};
+use crate::plot::{CurvePoint, plot_learning_curve, plot_update_evals};
 use crate::run_dir;
+use crate::update_eval::{UpdateEvals, reevaluate_best};
 
 /// How a run treats its directory and the terminal.
 #[derive(Debug, Clone)]
@@ -85,6 +90,21 @@ impl From<&EvalReport> for EvalSummary {
     }
 }
 
+/// The best update of a run and its re-evaluation ([`crate::update_eval`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BestSummary {
+    /// The best update (0-based).
+    pub update: usize,
+    /// Environment steps of training at that update.
+    pub env_steps: u64,
+    /// Its greedy evaluation on the run's evaluation seeds (the maximum over updates).
+    pub best: EvalSummary,
+    /// Its weights evaluated again on fresh seeds.
+    pub reevaluated: EvalSummary,
+    /// Evaluations during training.
+    pub evaluations: usize,
+}
+
 /// The outcome of one run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SeedSummary {
@@ -116,6 +136,9 @@ pub struct SeedSummary {
     pub greedy: Option<EvalSummary>,
     /// Sampled evaluation.
     pub sampled: Option<EvalSummary>,
+    /// The best update and its re-evaluation (runs with `eval.every > 0`).
+    #[serde(default)]
+    pub best: Option<BestSummary>,
     /// The run directory.
     pub run_dir: String,
 }
@@ -155,7 +178,7 @@ fn write_json(path: &Path, value: &impl Serialize) -> anyhow::Result<()> {
 }
 
 /// Keeps the lines of a JSONL file whose `key` is below `limit`.
-fn truncate_jsonl(path: &Path, key: &str, limit: u64) -> anyhow::Result<()> {
+pub(crate) fn truncate_jsonl(path: &Path, key: &str, limit: u64) -> anyhow::Result<()> {
     if !path.exists() {
         return Ok(());
     }
@@ -266,10 +289,12 @@ impl RunFiles {
             if opts.overwrite {
                 fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
             } else if opts.resume {
-                bail!(
-                    "{} has no checkpoint to resume from; pass --overwrite to start over",
+                // Interrupted before its first checkpoint: nothing to keep, start over.
+                eprintln!(
+                    "{} has no checkpoint to resume from: starting it over",
                     dir.display()
                 );
+                fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
             } else {
                 return Err(TrainerError::RunExists(dir.display().to_string()).into());
             }
@@ -349,6 +374,14 @@ fn train_loop<M: ActorCritic>(
     opts: &RunOptions,
 ) -> anyhow::Result<()> {
     let (mut metrics, mut episodes) = files.start(learner)?;
+    let mut evals = UpdateEvals::open(
+        cfg,
+        seed,
+        &files.dir,
+        files.resuming,
+        learner.progress().updates,
+    )?;
+    let device = learner.device().clone();
     let bar = progress_bar(cfg, seed, learner.total_iterations(), opts);
     bar.set_position(learner.progress().iteration as u64);
     let mut recent: Vec<f64> = Vec::with_capacity(20);
@@ -357,7 +390,13 @@ fn train_loop<M: ActorCritic>(
         if opts.stop_after.is_some_and(|s| done_here >= s) {
             break;
         }
-        let report = learner.iterate()?;
+        let report = learner.iterate_with(|model, stats| match evals.as_mut() {
+            Some(e) => e.after_update(model, stats, &device),
+            None => Ok(()),
+        })?;
+        if let Some(e) = evals.as_mut() {
+            e.end_iteration(report.env_steps)?;
+        }
         log_iteration(&report, &mut metrics, &mut episodes)?;
         for ep in &report.episodes {
             if recent.len() == 20 {
@@ -416,6 +455,35 @@ fn finish<M: ActorCritic>(
     write_json(&dir.join(run_dir::EVAL), &outcome)?;
     summary.greedy = Some((&outcome.greedy).into());
     summary.sampled = outcome.sampled.as_ref().map(Into::into);
+    if let Some(best) = reevaluate_best(dir, model, cfg, summary.seed, device)? {
+        summary.best = Some(BestSummary {
+            update: best.best.update,
+            env_steps: best.best.env_steps,
+            best: EvalSummary {
+                mean: best.best.mean,
+                std: best.best.std,
+                episodes: best.best.episodes,
+            },
+            reevaluated: (&best.reevaluated).into(),
+            evaluations: best.evaluations,
+        });
+        let evals = run_dir::read_update_evals(dir)?;
+        let points: Vec<(f64, f64)> = evals
+            .iter()
+            .map(|e| ((e.update + 1) as f64, e.mean))
+            .collect();
+        plot_update_evals(
+            &dir.join("eval_curve.svg"),
+            Some(&dir.join("eval_curve.png")),
+            &format!(
+                "{} on {} (seed {}): greedy evaluation",
+                cfg.agent, cfg.env, summary.seed
+            ),
+            &points,
+            Some(((best.best.update + 1) as f64, best.best.mean)),
+            Some(best.reevaluated.mean),
+        )?;
+    }
 
     let title = format!("{} on {} (seed {})", cfg.agent, cfg.env, summary.seed);
     plot_learning_curve(
@@ -469,6 +537,7 @@ pub fn run_seed<M: ActorCritic>(
         final_train_return,
         greedy: None,
         sampled: None,
+        best: None,
         run_dir: dir.display().to_string(),
     };
     if !finished {

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use crate::eval::EvalOutcome;
 use crate::plot::{CurvePoint, moving_average};
 use crate::run::SeedSummary;
+use xlvin_ppo::EvalReport;
 
 /// The run directory of `seed` under an experiment directory `root` (`<root>/seed-<seed>`).
 pub fn seed_dir(root: &Path, seed: u64) -> PathBuf {
@@ -33,6 +34,77 @@ pub const MODEL_INFO: &str = "model.json";
 pub const EVAL: &str = "eval.json";
 /// The run's [`SeedSummary`], written last.
 pub const SUMMARY: &str = "summary.json";
+/// One line per evaluation during training ([`UpdateEvalLine`]; with `eval.every > 0`).
+pub const UPDATE_EVALS: &str = "evals.jsonl";
+/// The weights of the best update so far (a directory: [`BEST_MODEL`], [`BEST_INFO`]).
+pub const BEST: &str = "best";
+/// The best update's weights (burnpack), inside [`BEST`].
+pub const BEST_MODEL: &str = "model.bpk";
+/// The best update's [`UpdateEvalLine`], inside [`BEST`].
+pub const BEST_INFO: &str = "best.json";
+/// The best update's evaluation reproduced from its saved weights and its re-evaluation on
+/// fresh seeds ([`BestEval`]).
+pub const EVAL_BEST: &str = "eval_best.json";
+
+/// The greedy evaluation after one PPO update, a line of [`UPDATE_EVALS`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct UpdateEvalLine {
+    /// Global 0-based update index (the evaluation follows this update).
+    pub update: usize,
+    /// The iteration (rollout) the update trained on.
+    pub iteration: usize,
+    /// Environment steps of training at that point.
+    pub env_steps: u64,
+    /// Mean greedy return.
+    pub mean: f64,
+    /// Population std of the returns.
+    pub std: f64,
+    /// Episodes.
+    pub episodes: usize,
+    /// Seconds the evaluation took.
+    #[serde(default)]
+    pub seconds: f64,
+}
+
+/// The best update of a run, evaluated twice from its saved weights: on the evaluation
+/// seeds again (which must reproduce the per-update evaluation exactly) and on fresh seeds
+/// ([`xlvin_seeds::reeval_env_seed`]) that no earlier evaluation used.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BestEval {
+    /// The best per-update evaluation (the first maximum of the mean).
+    pub best: UpdateEvalLine,
+    /// Evaluations done during training.
+    pub evaluations: usize,
+    /// The re-evaluation on fresh seeds (greedy).
+    pub reevaluated: EvalReport,
+}
+
+/// The [`UpdateEvalLine`]s of a run directory, in file order (empty without the file).
+pub fn read_update_evals(dir: &Path) -> anyhow::Result<Vec<UpdateEvalLine>> {
+    let path = dir.join(UPDATE_EVALS);
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let file = File::open(&path).with_context(|| format!("reading {}", path.display()))?;
+    let mut out = Vec::new();
+    for (i, line) in BufReader::new(file).lines().enumerate() {
+        let e: UpdateEvalLine = serde_json::from_str(&line?)
+            .with_context(|| format!("{} line {}", path.display(), i + 1))?;
+        out.push(e);
+    }
+    Ok(out)
+}
+
+/// The best of `evals`: the first one with the largest mean (`None` when empty).
+pub fn best_update(evals: &[UpdateEvalLine]) -> Option<UpdateEvalLine> {
+    evals
+        .iter()
+        .copied()
+        .fold(None, |best: Option<UpdateEvalLine>, e| match best {
+            Some(b) if b.mean >= e.mean => Some(b),
+            _ => Some(e),
+        })
+}
 
 /// One finished training episode, a line of [`EPISODES`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -57,6 +129,17 @@ pub struct ModelInfo {
     /// for agents without one).
     #[serde(default)]
     pub transe_pretrain_env_steps: u64,
+    /// Environment transitions of the shared transition-model pretraining the run loaded
+    /// (`model.transition_weights`; 0: none).
+    #[serde(default)]
+    pub transition_pretrain_env_steps: u64,
+}
+
+impl ModelInfo {
+    /// Every environment transition spent before PPO (both pretrainings).
+    pub fn pretrain_env_steps(&self) -> u64 {
+        self.transe_pretrain_env_steps + self.transition_pretrain_env_steps
+    }
 }
 
 /// The `(env steps, return)` points of an episodes file, in file order (empty when the
@@ -102,6 +185,15 @@ pub fn read_eval(dir: &Path) -> anyhow::Result<EvalOutcome> {
     read_json(&dir.join(EVAL))
 }
 
+/// The [`EVAL_BEST`] of a run directory, when it evaluated during training.
+pub fn read_eval_best(dir: &Path) -> anyhow::Result<Option<BestEval>> {
+    let path = dir.join(EVAL_BEST);
+    if !path.exists() {
+        return Ok(None);
+    }
+    read_json(&path).map(Some)
+}
+
 /// The [`ModelInfo`] of a run directory (the default when the run wrote none yet).
 pub fn read_model_info(dir: &Path) -> anyhow::Result<ModelInfo> {
     let path = dir.join(MODEL_INFO);
@@ -114,6 +206,25 @@ pub fn read_model_info(dir: &Path) -> anyhow::Result<ModelInfo> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn line(update: usize, mean: f64) -> UpdateEvalLine {
+        UpdateEvalLine {
+            update,
+            iteration: 0,
+            env_steps: 100,
+            mean,
+            std: 0.0,
+            episodes: 10,
+            seconds: 0.0,
+        }
+    }
+
+    #[test]
+    fn the_best_update_is_the_first_largest_mean() {
+        let evals = [line(0, 10.0), line(1, 30.0), line(2, 30.0), line(3, 5.0)];
+        assert_eq!(best_update(&evals).unwrap().update, 1);
+        assert_eq!(best_update(&[]), None);
+    }
 
     #[test]
     fn an_episodes_file_reads_back_as_its_curve() {

@@ -19,6 +19,9 @@
 //! - [`model`]: [`LatentModel`], encoder + transition with the loss, save/load (burnpack).
 //! - [`pretrain`](mod@pretrain): random-policy data collection from any [`xlvin_envs::Env`] and Adam
 //!   pretraining; the report gives the number of environment transitions used.
+//! - [`shared`]: the authors' shared pretraining, one model per environment for all seeds
+//!   ([`pretrain_shared`]: random-policy episodes without their episode-ending steps,
+//!   batch 128, Adam 1e-3; [`default_pretrain_episodes`]).
 //! - [`init`]: seeded weight initialisation, independent of burn's process-global generator.
 //!
 //! # Design choices
@@ -42,6 +45,7 @@ pub mod init;
 pub mod loss;
 pub mod model;
 pub mod pretrain;
+pub mod shared;
 pub mod transition;
 
 pub use encoder::{
@@ -54,5 +58,9 @@ pub use model::{LatentModel, LatentModelConfig};
 pub use pretrain::{
     PretrainConfig, PretrainReport, Transitions, collect_random_transitions, pretrain,
     pretrain_random_policy,
+};
+pub use shared::{
+    SharedPretrainConfig, SharedPretrainReport, collect_random_transitions_skipping_done,
+    default_pretrain_episodes, pretrain_shared,
 };
 pub use transition::{Transition, TransitionConfig};

@@ -78,6 +78,19 @@ pub fn collect_random_transitions(
     max_steps: Option<usize>,
     seed: u64,
 ) -> Result<Transitions, TransitionError> {
+    collect(env, episodes, max_steps, seed, false).map(|(data, _)| data)
+}
+
+/// The random-policy loop of [`collect_random_transitions`]; with `skip_done` the step
+/// that ends an episode (terminated or truncated by the environment) is not recorded.
+/// Returns the transitions and the environment steps taken (recorded or not).
+pub(crate) fn collect(
+    env: &mut dyn Env,
+    episodes: usize,
+    max_steps: Option<usize>,
+    seed: u64,
+    skip_done: bool,
+) -> Result<(Transitions, usize), TransitionError> {
     let num_actions = match env.action_space() {
         Space::Discrete { n } => *n,
         other => {
@@ -95,6 +108,7 @@ pub fn collect_random_transitions(
         episodes,
         ..Default::default()
     };
+    let mut env_steps = 0usize;
     let mut current = vec![0.0f32; obs_dim];
     for episode in 0..episodes {
         let first = env.reset(if episode == 0 { Some(seed) } else { None })?;
@@ -113,17 +127,20 @@ pub fn collect_random_transitions(
                 return Err(wrong_length(env, len, obs_dim));
             }
             let done = step.done();
-            data.obs.extend_from_slice(&current);
-            data.actions.push(action as i64);
-            data.next_obs.extend_from_slice(step.observation);
+            if !(skip_done && done) {
+                data.obs.extend_from_slice(&current);
+                data.actions.push(action as i64);
+                data.next_obs.extend_from_slice(step.observation);
+            }
             current.copy_from_slice(step.observation);
             steps += 1;
+            env_steps += 1;
             if done || max_steps.is_some_and(|m| steps >= m) {
                 break;
             }
         }
     }
-    Ok(data)
+    Ok((data, env_steps))
 }
 
 fn wrong_length(env: &dyn Env, len: usize, obs_dim: usize) -> TransitionError {

@@ -57,6 +57,14 @@ pub struct PretrainConfig {
     /// Rollouts in evaluation run for `ceil(factor * T)` steps, `T` = the most exact VI
     /// steps of the set (longer horizons test stability past convergence).
     pub horizon_factor: f64,
+    /// Executor steps chained per training sample (the authors' `gnn_steps`,
+    /// `old_xlvin/gnn_executor/main.py`): 1 (default) is the teacher-forced one-step loss;
+    /// `n > 1` runs [`ExecutorModel::forward_chained`](crate::ExecutorModel::forward_chained)
+    /// from the exact `v_t` for `n` steps (latents chained, encoded inputs re-added before
+    /// every step after the first) and sums the MSE of each step's decoded output against
+    /// `v_{t+i+1} - v_{t+i}` over the steps the graph's VI trace has. Requires
+    /// `model.processor_steps = 1`.
+    pub chained_steps: usize,
 }
 
 impl Default for PretrainConfig {
@@ -93,6 +101,7 @@ impl Default for PretrainConfig {
                 },
             ],
             horizon_factor: 2.0,
+            chained_steps: 1,
         }
     }
 }
@@ -184,6 +193,14 @@ impl PretrainConfig {
         }
         if self.horizon_factor.is_nan() || self.horizon_factor < 1.0 {
             return bad("horizon_factor must be >= 1");
+        }
+        if self.chained_steps == 0 {
+            return bad("chained_steps must be at least 1");
+        }
+        if self.chained_steps > 1 && self.model.processor_steps != 1 {
+            return bad(
+                "chained_steps > 1 chains single processor steps: model.processor_steps must be 1",
+            );
         }
         if self.model.processor.edge_dim != 2 {
             return bad(

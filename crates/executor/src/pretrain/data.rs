@@ -72,6 +72,39 @@ impl ViDataset {
         }
         Ok((gb, v, target))
     }
+
+    /// Host arrays of a minibatch for the chained loss of `steps` executor steps: the
+    /// graph layout, `v_t`, and per chain step `i` the target `v_{t+i+1} - v_{t+i}` and a
+    /// mask (1 where graph step `t + i` exists, else 0 with target 0), each `[N]`.
+    #[allow(clippy::type_complexity)]
+    pub fn batch_chained(
+        &self,
+        samples: &[(usize, usize)],
+        steps: usize,
+    ) -> Result<(GraphBatch, Vec<f32>, Vec<Vec<f32>>, Vec<Vec<f32>>), ExecutorError> {
+        let (gb, v, first) = self.batch(samples)?;
+        let mut targets = vec![first];
+        let mut masks = vec![vec![1.0f32; gb.num_states]];
+        for i in 1..steps {
+            let mut target = Vec::with_capacity(gb.num_states);
+            let mut mask = Vec::with_capacity(gb.num_states);
+            for &(g, t) in samples {
+                let tr = &self.traces[g];
+                let states = self.graphs[g].num_states();
+                if t + i < tr.steps() {
+                    let (now, next) = (tr.iterate(t + i), tr.iterate(t + i + 1));
+                    target.extend(next.iter().zip(now).map(|(&b, &a)| (b - a) as f32));
+                    mask.extend(std::iter::repeat_n(1.0f32, states));
+                } else {
+                    target.extend(std::iter::repeat_n(0.0f32, states));
+                    mask.extend(std::iter::repeat_n(0.0f32, states));
+                }
+            }
+            targets.push(target);
+            masks.push(mask);
+        }
+        Ok((gb, v, targets, masks))
+    }
 }
 
 #[cfg(test)]
@@ -99,5 +132,32 @@ mod tests {
         }
         let tr = &d.traces[0];
         assert!((f64::from(target[5]) - (tr.iterate(4)[1] - tr.iterate(3)[1])).abs() < 1e-6);
+    }
+
+    #[test]
+    fn chained_targets_are_the_following_vi_differences_masked_past_the_trace() {
+        let mut rng = StdRng::seed_from_u64(0);
+        let kind = GraphKind::Random(RandomDeterministic {
+            num_states: 4,
+            num_actions: 2,
+        });
+        let d = ViDataset::generate(&kind, 2, &ViConfig::default(), &mut rng).unwrap();
+        let last = d.traces[0].steps() - 1;
+        let (_, v, targets, masks) = d.batch_chained(&[(1, 0), (0, last)], 3).unwrap();
+        let (_, v1, t1) = d.batch(&[(1, 0), (0, last)]).unwrap();
+        assert_eq!((v, targets[0].clone()), (v1, t1));
+        let tr = &d.traces[1];
+        for i in 1..3 {
+            // Graph 1 from t = 0: step i is v_{i+1} - v_i, unmasked.
+            for s in 0..4 {
+                let want = tr.iterate(i + 1)[s] - tr.iterate(i)[s];
+                assert!((f64::from(targets[i][s]) - want).abs() < 1e-6);
+                assert_eq!(masks[i][s], 1.0);
+            }
+            // Graph 0 from its last step: nothing follows, masked with target 0.
+            assert!(targets[i][4..].iter().all(|&x| x == 0.0));
+            assert!(masks[i][4..].iter().all(|&x| x == 0.0));
+        }
+        assert!(masks[0].iter().all(|&x| x == 1.0));
     }
 }

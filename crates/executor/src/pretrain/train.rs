@@ -97,12 +97,16 @@ pub fn pretrain(
         samples.shuffle(&mut rng);
         let mut total = 0.0;
         for chunk in samples.chunks(cfg.batch_size) {
-            let (gb, v, target) = train.batch(chunk)?;
-            let bt = gb.to_tensors(&ad);
-            let n = gb.num_states;
-            let v = Tensor::<1>::from_data(TensorData::new(v, [n]), &ad);
-            let target = Tensor::<1>::from_data(TensorData::new(target, [n]), &ad);
-            let loss = (model.forward(&bt, v) - target).powi_scalar(2).mean();
+            let loss = if cfg.chained_steps > 1 {
+                chained_loss(&model, &train, chunk, cfg.chained_steps, &ad)?
+            } else {
+                let (gb, v, target) = train.batch(chunk)?;
+                let bt = gb.to_tensors(&ad);
+                let n = gb.num_states;
+                let v = Tensor::<1>::from_data(TensorData::new(v, [n]), &ad);
+                let target = Tensor::<1>::from_data(TensorData::new(target, [n]), &ad);
+                (model.forward(&bt, v) - target).powi_scalar(2).mean()
+            };
             let value = f64::from(loss.clone().into_scalar::<f32>());
             if !value.is_finite() {
                 return Err(ExecutorError::Diverged { epoch });
@@ -143,4 +147,39 @@ pub fn pretrain(
             eval,
         },
     ))
+}
+
+/// The authors' chained loss of one minibatch (`train` of `old_xlvin/gnn_executor/main.py`):
+/// `sum_i MSE_i`, `MSE_i` the mean squared error of chain step `i`'s output against
+/// `v_{t+i+1} - v_{t+i}` over the states whose graph has step `t + i` (step 0: all states,
+/// the one-step loss). Returns `[1]`.
+fn chained_loss(
+    model: &ExecutorModel,
+    data: &ViDataset,
+    chunk: &[(usize, usize)],
+    steps: usize,
+    device: &Device,
+) -> Result<Tensor<1>, ExecutorError> {
+    let (gb, v, targets, masks) = data.batch_chained(chunk, steps)?;
+    let bt = gb.to_tensors(device);
+    let n = gb.num_states;
+    let v = Tensor::<1>::from_data(TensorData::new(v, [n]), device);
+    let outputs = model.forward_chained(&bt, v, steps);
+    let mut loss: Option<Tensor<1>> = None;
+    for ((out, target), mask) in outputs.into_iter().zip(targets).zip(masks) {
+        let count: f32 = mask.iter().sum();
+        if count == 0.0 {
+            continue;
+        }
+        let target = Tensor::<1>::from_data(TensorData::new(target, [n]), device);
+        let mask = Tensor::<1>::from_data(TensorData::new(mask, [n]), device);
+        let term = ((out - target).powi_scalar(2) * mask)
+            .sum()
+            .div_scalar(count); // [1]
+        loss = Some(match loss {
+            Some(l) => l + term,
+            None => term,
+        });
+    }
+    loss.ok_or(ExecutorError::EmptyBatch)
 }

@@ -1,0 +1,874 @@
+//! The CartPole-v0 protocol study: where XLVIN's reported gain comes from, factor by factor.
+//!
+//! A [`Cell`] is one combination of the factors, for one agent:
+//!
+//! | factor | levels | how it is set |
+//! |---|---|---|
+//! | transition pretraining | `none` / `shared` (50,000 random-policy episodes, one file for all seeds) | `model.transition_weights` |
+//! | PPO phase | `ours` (`configs/lowdata/cartpole-v0.toml`) / `authors` (`configs/authors/ppo-phase.toml`) | the first config layer |
+//! | planner wiring (XLVIN only) | `ours` / `authors` (`configs/wiring/authors.toml`) / `per-action` (`configs/wiring/per-action.toml`) | a `[model]` layer, and the executor pretrained for it |
+//!
+//! Agents: `ppo` (the MLP agent: no transition model, so no pretraining level), `ppo-latent`
+//! (the same encoder and TransE loss without a planner: the baseline XLVIN must beat),
+//! `xlvin-r`, `xlvin-cp`. Every cell evaluates the greedy policy on 100 episodes after
+//! every PPO update (`eval.every = 1`), so each run reports final, best and best
+//! re-evaluated ([`crate::update_eval`]).
+//!
+//! **Runs are processes.** Each (cell, seed) is one `cargo xtask train` command whose run
+//! directory `<out>/<cell>/seed-<seed>` is its key: the command is idempotent (a finished
+//! run is skipped, an interrupted one resumes, a run killed before its first checkpoint
+//! starts over). [`StudyPlan`] holds the commands; `--jobs N` runs them N at a time here,
+//! `--plan FILE` writes them for GNU parallel or a Slurm job array, and the report is
+//! rebuilt from the run directories alone ([`study_report`]), so a laptop run and a cluster
+//! run of the same plan give the same report. The setup commands (the executors and the
+//! shared transition model, each guarded by a test of its output) run first, once.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use anyhow::{Context, bail};
+use serde::{Deserialize, Serialize};
+use xlvin_graph::GraphFamily;
+use xlvin_ppo::eval::mean_std;
+
+use crate::config::{AgentKind, ConfigDir};
+use crate::plot::{CurvePoint, plot_comparison};
+use crate::report::ANALYSIS_MARKER;
+use crate::run_dir;
+
+/// The environment of the study.
+pub const STUDY_ENV: &str = "CartPole-v0";
+
+/// Transition-model pretraining.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Pretraining {
+    /// None: the encoder and transition model start from their initial weights.
+    None,
+    /// The shared random-policy pretraining (`cargo xtask pretrain-transition`).
+    Shared,
+}
+
+/// The PPO phase.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PpoPhase {
+    /// `configs/lowdata/cartpole-v0.toml`: 1 env, 10 whole episodes, 100 refreshed updates.
+    Ours,
+    /// `configs/authors/ppo-phase.toml`: 15 auto-resetting envs until 10 episodes end, 100
+    /// updates of one epoch with everything fixed at collection.
+    Authors,
+}
+
+/// The planner wiring of an XLVIN agent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Wiring {
+    /// Constant `(P = 1, gamma)` edges through the pretrained edge block, frozen executor.
+    Ours,
+    /// `configs/wiring/authors.toml`: one-hot action edges through a trainable projection,
+    /// latents re-added, the executor pretrained their way and fine-tuned.
+    Authors,
+    /// `configs/wiring/per-action.toml`: the authors' wiring, heads also reading the root's
+    /// children.
+    PerAction,
+}
+
+fn kebab<T: Serialize>(v: T) -> String {
+    serde_json::to_value(v)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
+/// One combination of the factors for one agent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Cell {
+    /// The agent.
+    pub agent: AgentKind,
+    /// Transition pretraining (always `None` for `ppo`).
+    pub pretraining: Pretraining,
+    /// The PPO phase.
+    pub phase: PpoPhase,
+    /// The planner wiring (XLVIN agents only).
+    pub wiring: Option<Wiring>,
+}
+
+/// The agents of the study.
+pub const STUDY_AGENTS: [AgentKind; 4] = [
+    AgentKind::Ppo,
+    AgentKind::PpoLatent,
+    AgentKind::XlvinR,
+    AgentKind::XlvinCp,
+];
+
+impl Cell {
+    /// Every cell of the factorial for `agents`.
+    pub fn all(agents: &[AgentKind]) -> Vec<Cell> {
+        let mut cells = Vec::new();
+        for &agent in agents {
+            let pretraining: &[Pretraining] = match agent {
+                AgentKind::Ppo => &[Pretraining::None],
+                _ => &[Pretraining::None, Pretraining::Shared],
+            };
+            let wirings: &[Option<Wiring>] = match agent.variant().and_then(|v| v.executor_graphs())
+            {
+                Some(_) => &[
+                    Some(Wiring::Ours),
+                    Some(Wiring::Authors),
+                    Some(Wiring::PerAction),
+                ],
+                None => &[None],
+            };
+            for &pretraining in pretraining {
+                for phase in [PpoPhase::Ours, PpoPhase::Authors] {
+                    for &wiring in wirings {
+                        cells.push(Cell {
+                            agent,
+                            pretraining,
+                            phase,
+                            wiring,
+                        });
+                    }
+                }
+            }
+        }
+        cells
+    }
+
+    /// The run-directory name: `<agent>.pre-<p>.ppo-<phase>[.wiring-<w>]`.
+    pub fn name(&self) -> String {
+        let mut name = format!(
+            "{}.pre-{}.ppo-{}",
+            self.agent,
+            kebab(self.pretraining),
+            kebab(self.phase)
+        );
+        if let Some(w) = self.wiring {
+            let _ = write!(name, ".wiring-{}", kebab(w));
+        }
+        name
+    }
+
+    /// The executor's graph family (XLVIN agents).
+    fn graphs(&self) -> Option<GraphFamily> {
+        self.agent.variant().and_then(|v| v.executor_graphs())
+    }
+
+    /// The config layers of the cell, relative to the workspace root.
+    pub fn layers(&self) -> Vec<PathBuf> {
+        let mut layers = vec![PathBuf::from(match self.phase {
+            PpoPhase::Ours => "configs/lowdata/cartpole-v0.toml",
+            PpoPhase::Authors => "configs/authors/ppo-phase.toml",
+        })];
+        layers.push(PathBuf::from(format!("configs/agents/{}.toml", self.agent)));
+        match self.wiring {
+            Some(Wiring::Authors) => layers.push("configs/wiring/authors.toml".into()),
+            Some(Wiring::PerAction) => layers.push("configs/wiring/per-action.toml".into()),
+            Some(Wiring::Ours) | None => {}
+        }
+        layers
+    }
+
+    /// The executor directory this cell's agent needs under the study's `out`, with the
+    /// pretraining config that creates it (relative to the workspace root).
+    pub fn executor(&self, out: &Path) -> Option<(PathBuf, PathBuf)> {
+        let graphs = self.graphs()?;
+        Some(match self.wiring {
+            Some(Wiring::Authors | Wiring::PerAction) => (
+                out.join(format!("executor-authors-{graphs}")),
+                PathBuf::from(format!("configs/executor/authors-{graphs}.toml")),
+            ),
+            _ => (
+                out.join(format!("executor-{graphs}")),
+                PathBuf::from(format!("configs/executor/{graphs}.toml")),
+            ),
+        })
+    }
+}
+
+/// The shared transition model's directory under the study's `out`.
+pub fn transition_dir(out: &Path) -> PathBuf {
+    out.join(format!("transition-{}", STUDY_ENV.to_ascii_lowercase()))
+}
+
+/// The settings every run of the study gets (beside its layers).
+pub const STUDY_SETTINGS: [&str; 3] = ["eval.every=1", "eval.lanes=100", "eval.sampled=false"];
+
+/// One command of a plan: its arguments after `cargo xtask`, and the file whose presence
+/// means it is done (`None`: the command itself decides, as `train --resume` does).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PlanCommand {
+    /// Arguments of `cargo xtask`.
+    pub args: Vec<String>,
+    /// Skip the command when this file exists.
+    pub done_when: Option<PathBuf>,
+    /// The run directory (runs only).
+    pub run_dir: Option<PathBuf>,
+}
+
+fn quote(arg: &str) -> String {
+    if !arg.is_empty()
+        && arg
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_./=,:+".contains(c))
+    {
+        arg.to_string()
+    } else {
+        format!("'{}'", arg.replace('\'', "'\\''"))
+    }
+}
+
+impl PlanCommand {
+    /// The shell line: `cargo xtask ARGS`, guarded by `test -e DONE ||` when it has one.
+    pub fn shell(&self) -> String {
+        let cmd: Vec<String> = std::iter::once("cargo xtask".to_string())
+            .chain(self.args.iter().map(|a| quote(a)))
+            .collect();
+        match &self.done_when {
+            Some(done) => format!(
+                "test -e {} || {}",
+                quote(&done.display().to_string()),
+                cmd.join(" ")
+            ),
+            None => cmd.join(" "),
+        }
+    }
+}
+
+/// Everything the study runs: setup commands (run once, in order) and the runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StudyPlan {
+    /// Pretrainings the runs share.
+    pub setup: Vec<PlanCommand>,
+    /// One command per (cell, seed), seed-major (every cell's first seed first).
+    pub runs: Vec<(Cell, u64, PlanCommand)>,
+}
+
+/// What the study covers and where it writes.
+#[derive(Debug, Clone)]
+pub struct StudyOptions {
+    /// Agents (default [`STUDY_AGENTS`]).
+    pub agents: Vec<AgentKind>,
+    /// Seeds of every cell.
+    pub seeds: Vec<u64>,
+    /// Root of the study's run directories (absolute, so commands run from anywhere).
+    pub out: PathBuf,
+    /// Extra overrides for every run (`KEY=VALUE`).
+    pub overrides: Vec<String>,
+    /// Where the config files are.
+    pub configs: ConfigDir,
+}
+
+/// The plan of the study.
+pub fn study_plan(opts: &StudyOptions) -> StudyPlan {
+    let cells = Cell::all(&opts.agents);
+    let mut setup = Vec::new();
+    let mut executors: BTreeMap<PathBuf, PathBuf> = BTreeMap::new();
+    for c in &cells {
+        if let Some((dir, config)) = c.executor(&opts.out) {
+            executors.insert(dir, config);
+        }
+    }
+    for (dir, config) in &executors {
+        setup.push(PlanCommand {
+            args: vec![
+                "pretrain-executor".into(),
+                "--config".into(),
+                opts.configs.resolve(config).display().to_string(),
+                "--out".into(),
+                dir.display().to_string(),
+            ],
+            done_when: Some(dir.join("processor").join("processor.bpk")),
+            run_dir: None,
+        });
+    }
+    if cells.iter().any(|c| c.pretraining == Pretraining::Shared) {
+        let dir = transition_dir(&opts.out);
+        setup.push(PlanCommand {
+            args: vec![
+                "pretrain-transition".into(),
+                "--env".into(),
+                STUDY_ENV.into(),
+                "--out".into(),
+                dir.display().to_string(),
+            ],
+            done_when: Some(dir.join("summary.json")),
+            run_dir: None,
+        });
+    }
+    // Seed-major: a study stopped part-way has every cell at fewer seeds rather than some
+    // cells complete and others empty.
+    let mut runs = Vec::new();
+    for &seed in &opts.seeds {
+        for c in &cells {
+            let mut args = vec!["train".to_string()];
+            for layer in c.layers() {
+                args.push("--config".into());
+                args.push(opts.configs.resolve(&layer).display().to_string());
+            }
+            let mut sets: Vec<String> = vec![format!("name=\"{}\"", c.name())];
+            sets.extend(STUDY_SETTINGS.iter().map(|s| s.to_string()));
+            if let Some((dir, config)) = c.executor(&opts.out) {
+                sets.push(format!("model.executor_dir=\"{}\"", dir.display()));
+                sets.push(format!(
+                    "model.executor_config=\"{}\"",
+                    opts.configs.resolve(&config).display()
+                ));
+            }
+            if c.pretraining == Pretraining::Shared {
+                sets.push(format!(
+                    "model.transition_weights=\"{}\"",
+                    transition_dir(&opts.out).display()
+                ));
+            }
+            sets.extend(opts.overrides.iter().cloned());
+            for s in sets {
+                args.push("--set".into());
+                args.push(s);
+            }
+            args.extend([
+                "--seed".to_string(),
+                seed.to_string(),
+                "--out".to_string(),
+                opts.out.display().to_string(),
+                "--resume".to_string(),
+                "--quiet".to_string(),
+                "--json".to_string(),
+            ]);
+            let dir = run_dir::seed_dir(&opts.out.join(c.name()), seed);
+            runs.push((
+                *c,
+                seed,
+                PlanCommand {
+                    args,
+                    done_when: None,
+                    run_dir: Some(dir),
+                },
+            ));
+        }
+    }
+    StudyPlan { setup, runs }
+}
+
+impl StudyPlan {
+    /// The setup script: one guarded command per line, to run in order before the runs.
+    pub fn setup_script(&self) -> String {
+        let mut out = String::from(
+            "#!/bin/sh\n# Setup of the protocol study: run once, before the runs.\nset -e\n",
+        );
+        for c in &self.setup {
+            out.push_str(&c.shell());
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The runs: one independent command per line (for `parallel -j N < FILE` or as the
+    /// lines of a Slurm job array).
+    pub fn runs_file(&self) -> String {
+        self.runs.iter().map(|(_, _, c)| c.shell() + "\n").collect()
+    }
+}
+
+/// The result of running one command.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JobOutcome {
+    /// The shell form of the command.
+    pub command: String,
+    /// Skipped because it was done already.
+    pub skipped: bool,
+    /// Exit status (0 ok).
+    pub status: Option<i32>,
+    /// Wall seconds.
+    pub seconds: f64,
+    /// The last lines of its stderr when it failed.
+    pub error_tail: Option<String>,
+}
+
+/// A run whose `summary.json` says it finished: nothing left to do.
+fn run_finished(dir: &Path) -> bool {
+    run_dir::read_summary(dir).is_ok_and(|s| s.finished)
+}
+
+/// Runs `commands` through the binary `exe` (the `cargo xtask` binary itself), `jobs` at a
+/// time, each with its own process; done commands are skipped. `progress` is called after
+/// each command with (done, total, outcome).
+pub fn run_commands(
+    exe: &Path,
+    commands: &[PlanCommand],
+    jobs: usize,
+    mut progress: impl FnMut(usize, usize, &JobOutcome),
+) -> anyhow::Result<Vec<JobOutcome>> {
+    use std::sync::mpsc;
+    let total = commands.len();
+    let mut outcomes: Vec<Option<JobOutcome>> = vec![None; total];
+    let (tx, rx) = mpsc::channel::<(usize, JobOutcome)>();
+    let mut next = 0usize;
+    let mut running = 0usize;
+    let mut done = 0usize;
+    let jobs = jobs.max(1);
+    while done < total {
+        while running < jobs && next < total {
+            let i = next;
+            next += 1;
+            let cmd = commands[i].clone();
+            let skip = cmd.done_when.as_ref().is_some_and(|p| p.exists())
+                || cmd.run_dir.as_ref().is_some_and(|d| run_finished(d));
+            if skip {
+                let o = JobOutcome {
+                    command: cmd.shell(),
+                    skipped: true,
+                    status: Some(0),
+                    seconds: 0.0,
+                    error_tail: None,
+                };
+                done += 1;
+                progress(done, total, &o);
+                outcomes[i] = Some(o);
+                continue;
+            }
+            running += 1;
+            let tx = tx.clone();
+            let exe = exe.to_path_buf();
+            std::thread::spawn(move || {
+                let t0 = std::time::Instant::now();
+                let out = Command::new(&exe)
+                    .args(&cmd.args)
+                    .stdin(Stdio::null())
+                    .stdout(Stdio::piped())
+                    .stderr(Stdio::piped())
+                    .output();
+                let (status, tail) = match out {
+                    Ok(o) => {
+                        let err = String::from_utf8_lossy(&o.stderr);
+                        let lines: Vec<&str> = err.lines().collect();
+                        let tail = lines[lines.len().saturating_sub(12)..].join("\n");
+                        (o.status.code(), (!o.status.success()).then_some(tail))
+                    }
+                    Err(e) => (
+                        None,
+                        Some(format!("could not start {}: {e}", exe.display())),
+                    ),
+                };
+                let _ = tx.send((
+                    i,
+                    JobOutcome {
+                        command: cmd.shell(),
+                        skipped: false,
+                        status,
+                        seconds: t0.elapsed().as_secs_f64(),
+                        error_tail: tail,
+                    },
+                ));
+            });
+        }
+        if running == 0 {
+            continue;
+        }
+        let (i, o) = rx.recv().context("a job thread vanished")?;
+        running -= 1;
+        done += 1;
+        progress(done, total, &o);
+        outcomes[i] = Some(o);
+    }
+    Ok(outcomes.into_iter().flatten().collect())
+}
+
+/// Mean and standard error (sample std / sqrt(n)) of `xs`.
+pub fn mean_se(xs: &[f64]) -> Option<(f64, f64)> {
+    let n = xs.len();
+    if n == 0 {
+        return None;
+    }
+    let mean = xs.iter().sum::<f64>() / n as f64;
+    if n == 1 {
+        return Some((mean, f64::NAN));
+    }
+    let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+    Some((mean, (var / n as f64).sqrt()))
+}
+
+/// One cell's numbers over its finished seeds, rebuilt from the run directories.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CellResult {
+    /// The cell.
+    pub cell: Cell,
+    /// Its name.
+    pub name: String,
+    /// Seeds whose runs finished.
+    pub seeds: Vec<u64>,
+    /// Seeds planned but not (yet) finished.
+    pub missing: Vec<u64>,
+    /// Final policy: mean over seeds of the greedy means, and its standard error.
+    pub final_mean_se: Option<(f64, f64)>,
+    /// Best per-update evaluation: mean over seeds and standard error.
+    pub best_mean_se: Option<(f64, f64)>,
+    /// The best update re-evaluated on fresh seeds: mean over seeds and standard error.
+    pub reeval_mean_se: Option<(f64, f64)>,
+    /// Mean best update (0-based).
+    pub best_update_mean: Option<f64>,
+    /// PPO's environment transitions per seed (mean).
+    pub env_steps_per_seed: f64,
+    /// Pretraining's environment transitions per seed (the shared file counted for
+    /// every seed that used it).
+    pub pretrain_env_steps: f64,
+    /// Mean training seconds per run (collection and updates).
+    pub train_s: f64,
+    /// Mean seconds per run spent in the per-update evaluations.
+    pub eval_s: f64,
+    /// Mean greedy evaluation after each update, over seeds (`(update + 1, mean)`).
+    pub curve: Vec<CurvePoint>,
+}
+
+/// Reads one cell's finished runs under `out`.
+pub fn cell_result(out: &Path, cell: Cell, seeds: &[u64]) -> anyhow::Result<CellResult> {
+    let root = out.join(cell.name());
+    let (mut done, mut missing) = (Vec::new(), Vec::new());
+    let (mut finals, mut bests, mut reevals, mut best_updates) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut steps, mut pre, mut train_s, mut eval_s) = (0.0, 0.0, 0.0, 0.0);
+    let mut curve_sum: BTreeMap<usize, (f64, usize)> = BTreeMap::new();
+    for &seed in seeds {
+        let dir = run_dir::seed_dir(&root, seed);
+        let summary = match run_dir::read_summary(&dir) {
+            Ok(s) if s.finished => s,
+            _ => {
+                missing.push(seed);
+                continue;
+            }
+        };
+        done.push(seed);
+        if let Some(g) = summary.greedy {
+            finals.push(g.mean);
+        }
+        if let Some(b) = summary.best {
+            bests.push(b.best.mean);
+            reevals.push(b.reevaluated.mean);
+            best_updates.push(b.update as f64);
+        }
+        steps += summary.env_steps as f64;
+        train_s += summary.wall_s;
+        pre += run_dir::read_model_info(&dir)?.pretrain_env_steps() as f64;
+        for e in run_dir::read_update_evals(&dir)? {
+            let slot = curve_sum.entry(e.update).or_insert((0.0, 0));
+            slot.0 += e.mean;
+            slot.1 += 1;
+            eval_s += e.seconds;
+        }
+    }
+    let n = done.len().max(1) as f64;
+    Ok(CellResult {
+        cell,
+        name: cell.name(),
+        seeds: done,
+        missing,
+        final_mean_se: mean_se(&finals),
+        best_mean_se: mean_se(&bests),
+        reeval_mean_se: mean_se(&reevals),
+        best_update_mean: mean_std(&best_updates)
+            .0
+            .is_finite()
+            .then(|| mean_std(&best_updates).0),
+        env_steps_per_seed: steps / n,
+        pretrain_env_steps: pre / n,
+        train_s: train_s / n,
+        eval_s: eval_s / n,
+        curve: curve_sum
+            .into_iter()
+            .map(|(u, (s, k))| ((u + 1) as f64, s / k as f64))
+            .collect(),
+    })
+}
+
+/// An XLVIN cell beside the `ppo-latent` cell of the same pretraining and PPO phase.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Comparison {
+    /// The XLVIN cell's name.
+    pub xlvin: String,
+    /// The baseline cell's name.
+    pub baseline: String,
+    /// `(difference of means, its standard error)` for final, best and re-evaluated.
+    pub final_diff: Option<(f64, f64)>,
+    /// Best.
+    pub best_diff: Option<(f64, f64)>,
+    /// Best, re-evaluated.
+    pub reeval_diff: Option<(f64, f64)>,
+}
+
+fn diff(a: Option<(f64, f64)>, b: Option<(f64, f64)>) -> Option<(f64, f64)> {
+    let ((ma, sa), (mb, sb)) = (a?, b?);
+    Some((ma - mb, (sa * sa + sb * sb).sqrt()))
+}
+
+/// Every XLVIN cell against its same-data `ppo-latent` cell.
+pub fn comparisons(results: &[CellResult]) -> Vec<Comparison> {
+    let mut out = Vec::new();
+    for r in results.iter().filter(|r| r.cell.wiring.is_some()) {
+        let Some(base) = results.iter().find(|b| {
+            b.cell.agent == AgentKind::PpoLatent
+                && b.cell.pretraining == r.cell.pretraining
+                && b.cell.phase == r.cell.phase
+        }) else {
+            continue;
+        };
+        out.push(Comparison {
+            xlvin: r.name.clone(),
+            baseline: base.name.clone(),
+            final_diff: diff(r.final_mean_se, base.final_mean_se),
+            best_diff: diff(r.best_mean_se, base.best_mean_se),
+            reeval_diff: diff(r.reeval_mean_se, base.reeval_mean_se),
+        });
+    }
+    out
+}
+
+/// The study's report: every cell and every comparison.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StudyReport {
+    /// Cells in plan order.
+    pub cells: Vec<CellResult>,
+    /// XLVIN against the same-encoder baseline.
+    pub comparisons: Vec<Comparison>,
+}
+
+/// Rebuilds the report of the plan's cells from the run directories under `opts.out`.
+pub fn study_report(opts: &StudyOptions) -> anyhow::Result<StudyReport> {
+    let cells = Cell::all(&opts.agents)
+        .into_iter()
+        .map(|c| cell_result(&opts.out, c, &opts.seeds))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let comparisons = comparisons(&cells);
+    Ok(StudyReport { cells, comparisons })
+}
+
+fn pm(x: Option<(f64, f64)>) -> String {
+    match x {
+        Some((m, s)) if s.is_finite() => format!("{m:.1} ± {s:.1}"),
+        Some((m, _)) => format!("{m:.1}"),
+        None => "-".into(),
+    }
+}
+
+fn flag(d: Option<(f64, f64)>) -> String {
+    match d {
+        Some((m, s)) if s.is_finite() && s > 0.0 && m.abs() > 2.0 * s => {
+            format!("**{m:+.1} ± {s:.1}**")
+        }
+        Some((m, s)) => format!("{m:+.1} ± {s:.1}"),
+        None => "-".into(),
+    }
+}
+
+/// Writes the markdown report (keeping everything from [`ANALYSIS_MARKER`] on in an
+/// existing file) and its plots in `results/` beside it.
+pub fn write_study_markdown(
+    report: &StudyReport,
+    path: &Path,
+    command: &str,
+    seeds: &[u64],
+) -> anyhow::Result<()> {
+    let plot_dir = path.with_file_name("results");
+    std::fs::create_dir_all(&plot_dir)
+        .with_context(|| format!("creating {}", plot_dir.display()))?;
+    let mut md = String::new();
+    let _ = writeln!(md, "# The CartPole-v0 protocol study\n");
+    let _ = writeln!(
+        md,
+        "Generated by `{command}` from the run directories alone (`--report-only` rebuilds it).\n\
+         Every cell: {} seeds planned; greedy policy; 100 evaluation episodes per evaluation,\n\
+         after every PPO update. **final**: the policy after the last update; **best**: the\n\
+         maximum over the per-update evaluations (the authors' \"largest average reward\");\n\
+         **re-eval**: the best update's weights on 100 fresh episodes (disjoint seeds). Each\n\
+         entry: mean over seeds ± standard error. \"PPO steps\": environment transitions of the\n\
+         PPO phase per seed; \"pretrain steps\": those of the shared transition-model\n\
+         pretraining (random policy), which every seed of the cell used. Time: mean seconds per\n\
+         run in training (collection + updates) and in the per-update evaluations.\n",
+        seeds.len()
+    );
+    let _ = writeln!(
+        md,
+        "| cell | agent | pretraining | PPO phase | wiring | seeds | final | best | re-eval | best update | PPO steps | pretrain steps | train s | eval s |"
+    );
+    let _ = writeln!(
+        md,
+        "|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    for r in &report.cells {
+        let _ = writeln!(
+            md,
+            "| `{}` | {} | {} | {} | {} | {}{} | {} | {} | {} | {} | {:.0} | {:.0} | {:.1} | {:.1} |",
+            r.name,
+            r.cell.agent,
+            kebab(r.cell.pretraining),
+            kebab(r.cell.phase),
+            r.cell.wiring.map_or("-".into(), kebab),
+            r.seeds.len(),
+            if r.missing.is_empty() {
+                String::new()
+            } else {
+                format!(" ({} missing)", r.missing.len())
+            },
+            pm(r.final_mean_se),
+            pm(r.best_mean_se),
+            pm(r.reeval_mean_se),
+            r.best_update_mean.map_or("-".into(), |u| format!("{u:.0}")),
+            r.env_steps_per_seed,
+            r.pretrain_env_steps,
+            r.train_s,
+            r.eval_s
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\n## XLVIN against the same-encoder baseline (`ppo-latent`, same data)\n\n\
+         Difference of the means ± its standard error; **bold** where it exceeds two standard errors.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| XLVIN cell | baseline cell | final | best | re-eval |"
+    );
+    let _ = writeln!(md, "|---|---|---:|---:|---:|");
+    for c in &report.comparisons {
+        let _ = writeln!(
+            md,
+            "| `{}` | `{}` | {} | {} | {} |",
+            c.xlvin,
+            c.baseline,
+            flag(c.final_diff),
+            flag(c.best_diff),
+            flag(c.reeval_diff)
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\n## Greedy evaluation after each update (mean over seeds)\n"
+    );
+    for phase in [PpoPhase::Ours, PpoPhase::Authors] {
+        for pre in [Pretraining::None, Pretraining::Shared] {
+            let series: Vec<(String, Vec<CurvePoint>)> = report
+                .cells
+                .iter()
+                .filter(|r| {
+                    r.cell.phase == phase
+                        && (r.cell.pretraining == pre || r.cell.agent == AgentKind::Ppo)
+                        && !r.curve.is_empty()
+                })
+                .map(|r| {
+                    let label = match r.cell.wiring {
+                        Some(w) => format!("{} ({} wiring)", r.cell.agent, kebab(w)),
+                        None => r.cell.agent.to_string(),
+                    };
+                    (label, r.curve.clone())
+                })
+                .collect();
+            if series.is_empty() {
+                continue;
+            }
+            let file = plot_dir.join(format!(
+                "protocol-ppo-{}-pre-{}.svg",
+                kebab(phase),
+                kebab(pre)
+            ));
+            plot_comparison(
+                &file,
+                &format!(
+                    "CartPole-v0, PPO phase {}, pretraining {}",
+                    kebab(phase),
+                    kebab(pre)
+                ),
+                ("PPO updates", "greedy evaluation mean"),
+                &series,
+            )?;
+            let rel = file
+                .strip_prefix(path.parent().unwrap_or(Path::new(".")))
+                .unwrap_or(&file);
+            let _ = writeln!(
+                md,
+                "![PPO phase {}, pretraining {}]({})\n",
+                kebab(phase),
+                kebab(pre),
+                rel.display()
+            );
+        }
+    }
+    let kept = std::fs::read_to_string(path)
+        .ok()
+        .and_then(|old| old.find(ANALYSIS_MARKER).map(|i| old[i..].to_string()))
+        .unwrap_or_else(|| format!("{ANALYSIS_MARKER}\n"));
+    std::fs::write(path, md + "\n" + &kept).with_context(|| format!("writing {}", path.display()))
+}
+
+/// Checks that `seeds` and `agents` are usable.
+pub fn validate(opts: &StudyOptions) -> anyhow::Result<()> {
+    if opts.seeds.is_empty() {
+        bail!("the study needs at least one seed");
+    }
+    if opts.agents.is_empty() {
+        bail!("the study needs at least one agent");
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_factorial_has_thirty_cells_with_unique_names() {
+        let cells = Cell::all(&STUDY_AGENTS);
+        // ppo: 2 phases; ppo-latent: 2 x 2; each XLVIN: 2 x 2 x 3.
+        assert_eq!(cells.len(), 2 + 4 + 12 + 12);
+        let mut names: Vec<String> = cells.iter().map(Cell::name).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), 30);
+        assert!(names.contains(&"xlvin-r.pre-shared.ppo-authors.wiring-per-action".to_string()));
+        assert!(names.contains(&"ppo.pre-none.ppo-ours".to_string()));
+    }
+
+    #[test]
+    fn every_layer_of_every_cell_exists() {
+        let configs = ConfigDir::workspace();
+        for c in Cell::all(&STUDY_AGENTS) {
+            for l in c.layers() {
+                assert!(
+                    configs.resolve(&l).exists(),
+                    "{}: {}",
+                    c.name(),
+                    l.display()
+                );
+            }
+            if let Some((_, cfg)) = c.executor(Path::new("/tmp")) {
+                assert!(configs.resolve(&cfg).exists(), "{}", cfg.display());
+            }
+        }
+    }
+
+    #[test]
+    fn shell_lines_quote_what_the_shell_would_split() {
+        let c = PlanCommand {
+            args: vec!["train".into(), "--set".into(), "name=\"a b\"".into()],
+            done_when: Some(PathBuf::from("/r/x y")),
+            run_dir: None,
+        };
+        assert_eq!(
+            c.shell(),
+            "test -e '/r/x y' || cargo xtask train --set 'name=\"a b\"'"
+        );
+    }
+
+    #[test]
+    fn standard_errors_and_differences_are_the_textbook_ones() {
+        let (m, se) = mean_se(&[1.0, 2.0, 3.0, 4.0]).unwrap();
+        assert!((m - 2.5).abs() < 1e-12);
+        // sample variance 5/3, se = sqrt(5/3 / 4)
+        assert!((se - (5.0f64 / 12.0).sqrt()).abs() < 1e-12);
+        let (d, s) = diff(Some((10.0, 3.0)), Some((4.0, 4.0))).unwrap();
+        assert_eq!((d, s), (6.0, 5.0));
+        assert_eq!(flag(Some((11.0, 5.0))), "**+11.0 ± 5.0**");
+        assert_eq!(flag(Some((9.0, 5.0))), "+9.0 ± 5.0");
+    }
+}
