@@ -355,7 +355,7 @@ mod tests {
         assert!((p.mean - mean).abs() < 1e-12);
         assert!((p.std - std).abs() < 1e-12);
         assert_eq!(p.episodes, 5);
-        assert!((p.seed_mean - 8.5).abs() < 1e-12);
+        assert!((p.seed_mean - 9.5).abs() < 1e-12); // (4 + 15) / 2
         assert_eq!(Pooled::from_seeds(&[]), None);
     }
 

@@ -58,6 +58,36 @@ fn axes<'a, DB: DrawingBackend>(
     Ok(chart)
 }
 
+/// The y range of `ys`: `(0, 1)` without finite values, widened by 1 each way when flat.
+fn y_range(ys: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
+    let y_min = ys.clone().fold(f64::INFINITY, f64::min);
+    let y_max = ys.fold(f64::NEG_INFINITY, f64::max);
+    if !y_min.is_finite() || !y_max.is_finite() {
+        (0.0, 1.0)
+    } else if y_max - y_min < 1e-9 {
+        (y_min - 1.0, y_max + 1.0)
+    } else {
+        (y_min, y_max)
+    }
+}
+
+/// A horizontal green line at `y` across the chart, with its legend entry.
+fn level<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    y: f64,
+    x_max: f64,
+    label: String,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    chart
+        .draw_series(LineSeries::new(
+            vec![(0.0, y), (x_max * 1.02, y)],
+            GREEN.stroke_width(2),
+        ))?
+        .label(label)
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREEN.stroke_width(2)));
+    Ok(())
+}
+
 /// Draws the legend (lower right) and writes the chart out.
 fn legend_and_present<'a, DB: DrawingBackend + 'a>(
     chart: &mut Chart<'a, DB>,
@@ -119,19 +149,7 @@ where
     let e = |err: DrawingAreaErrorKind<DB::ErrorType>| format!("{err:?}");
     root.fill(&WHITE).map_err(e)?;
     let x_max = points.iter().map(|p| p.0).fold(1.0, f64::max);
-    let mut y_min = points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-    let mut y_max = points.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-    if let Some(m) = eval_mean {
-        y_min = y_min.min(m);
-        y_max = y_max.max(m);
-    }
-    if !y_min.is_finite() || !y_max.is_finite() {
-        (y_min, y_max) = (0.0, 1.0);
-    }
-    if y_max - y_min < 1e-9 {
-        y_max += 1.0;
-        y_min -= 1.0;
-    }
+    let (y_min, y_max) = y_range(points.iter().map(|p| p.1).chain(eval_mean));
     let mut chart = axes(
         &root,
         title,
@@ -158,14 +176,13 @@ where
         .label("mean of last 20 episodes")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(2)));
     if let Some(m) = eval_mean {
-        chart
-            .draw_series(LineSeries::new(
-                vec![(0.0, m), (x_max * 1.02, m)],
-                GREEN.stroke_width(2),
-            ))
-            .map_err(e)?
-            .label(format!("greedy evaluation mean {m:.1}"))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREEN.stroke_width(2)));
+        level(
+            &mut chart,
+            m,
+            x_max,
+            format!("greedy evaluation mean {m:.1}"),
+        )
+        .map_err(e)?;
     }
     legend_and_present(&mut chart, &root).map_err(e)
 }
@@ -212,16 +229,7 @@ where
     let e = |err: DrawingAreaErrorKind<DB::ErrorType>| format!("{err:?}");
     root.fill(&WHITE).map_err(e)?;
     let x_max = points.iter().map(|p| p.0).fold(1.0, f64::max);
-    let ys = points.iter().map(|p| p.1).chain(reevaluated);
-    let mut y_min = ys.clone().fold(f64::INFINITY, f64::min);
-    let mut y_max = ys.fold(f64::NEG_INFINITY, f64::max);
-    if !y_min.is_finite() || !y_max.is_finite() {
-        (y_min, y_max) = (0.0, 1.0);
-    }
-    if y_max - y_min < 1e-9 {
-        y_max += 1.0;
-        y_min -= 1.0;
-    }
+    let (y_min, y_max) = y_range(points.iter().map(|p| p.1).chain(reevaluated));
     let mut chart = axes(
         &root,
         title,
@@ -246,14 +254,8 @@ where
             .legend(|(x, y)| Circle::new((x + 10, y), 4, RED.filled()));
     }
     if let Some(m) = reevaluated {
-        chart
-            .draw_series(LineSeries::new(
-                vec![(0.0, m), (x_max * 1.02, m)],
-                GREEN.stroke_width(2),
-            ))
-            .map_err(e)?
-            .label(format!("best update re-evaluated on fresh seeds {m:.1}"))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREEN.stroke_width(2)));
+        let label = format!("best update re-evaluated on fresh seeds {m:.1}");
+        level(&mut chart, m, x_max, label).map_err(e)?;
     }
     legend_and_present(&mut chart, &root).map_err(e)
 }

@@ -6,7 +6,7 @@
 //! |---|---|---|
 //! | transition pretraining | `none` / `shared` (50,000 random-policy episodes, one file for all seeds) | `model.transition_weights` |
 //! | PPO phase | `ours` (`configs/lowdata/cartpole-v0.toml`) / `authors` (`configs/authors/ppo-phase.toml`) | the first config layer |
-//! | planner wiring (XLVIN only) | `ours` / `authors` (`configs/wiring/authors.toml`) / `per-action` (`configs/wiring/per-action.toml`) | a `[model]` layer, and the executor pretrained for it |
+//! | planner wiring (XLVIN only) | `ours` / `authors` (`configs/wiring/authors.toml`) / `per-action` (`configs/wiring/per-action.toml`) / `authors-orthogonal-heads` (the authors' wiring with our head initialisation) | a `[model]` layer, and the executor pretrained for it |
 //!
 //! Agents: `ppo` (the MLP agent: no transition model, so no pretraining level), `ppo-latent`
 //! (the same encoder and TransE loss without a planner: the baseline XLVIN must beat),
@@ -74,6 +74,10 @@ pub enum Wiring {
     /// `configs/wiring/per-action.toml`: the authors' wiring, heads also reading the root's
     /// children.
     PerAction,
+    /// `configs/wiring/authors-orthogonal-heads.toml`: the authors' wiring with this
+    /// project's head initialisation (orthogonal, near-uniform initial policy) instead of
+    /// PyTorch's default: isolates the head initialisation.
+    AuthorsOrthogonalHeads,
 }
 
 fn kebab<T: Serialize>(v: T) -> String {
@@ -119,6 +123,7 @@ impl Cell {
                     Some(Wiring::Ours),
                     Some(Wiring::Authors),
                     Some(Wiring::PerAction),
+                    Some(Wiring::AuthorsOrthogonalHeads),
                 ],
                 None => &[None],
             };
@@ -167,6 +172,9 @@ impl Cell {
         match self.wiring {
             Some(Wiring::Authors) => layers.push("configs/wiring/authors.toml".into()),
             Some(Wiring::PerAction) => layers.push("configs/wiring/per-action.toml".into()),
+            Some(Wiring::AuthorsOrthogonalHeads) => {
+                layers.push("configs/wiring/authors-orthogonal-heads.toml".into())
+            }
             Some(Wiring::Ours) | None => {}
         }
         layers
@@ -177,7 +185,7 @@ impl Cell {
     pub fn executor(&self, out: &Path) -> Option<(PathBuf, PathBuf)> {
         let graphs = self.graphs()?;
         Some(match self.wiring {
-            Some(Wiring::Authors | Wiring::PerAction) => (
+            Some(Wiring::Authors | Wiring::PerAction | Wiring::AuthorsOrthogonalHeads) => (
                 out.join(format!("executor-authors-{graphs}")),
                 PathBuf::from(format!("configs/executor/authors-{graphs}.toml")),
             ),
@@ -817,14 +825,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_factorial_has_thirty_cells_with_unique_names() {
+    fn the_factorial_has_thirty_eight_cells_with_unique_names() {
         let cells = Cell::all(&STUDY_AGENTS);
-        // ppo: 2 phases; ppo-latent: 2 x 2; each XLVIN: 2 x 2 x 3.
-        assert_eq!(cells.len(), 2 + 4 + 12 + 12);
+        // ppo: 2 phases; ppo-latent: 2 x 2; each XLVIN: 2 x 2 x 4.
+        assert_eq!(cells.len(), 2 + 4 + 16 + 16);
         let mut names: Vec<String> = cells.iter().map(Cell::name).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 30);
+        assert_eq!(names.len(), 38);
         assert!(names.contains(&"xlvin-r.pre-shared.ppo-authors.wiring-per-action".to_string()));
         assert!(names.contains(&"ppo.pre-none.ppo-ours".to_string()));
     }
