@@ -293,3 +293,36 @@ fn wgpu_agrees_with_flex() {
     assert!(max_abs_diff(&l1, &l2) < 1e-4, "{l1:?} vs {l2:?}");
     assert!(max_abs_diff(&v1, &v2) < 1e-4);
 }
+
+/// The authors' wiring: one-hot action edges through the trainable projection, latents
+/// re-added, a sum-aggregating linear-message processor, per-action heads, PyTorch init.
+fn authors_forward_on(device: &Device) -> (Vec<f32>, Vec<f32>) {
+    let policy = XlvinConfig::classic_control(4, 3, 16)
+        .with_processor(
+            ProcessorConfig::new()
+                .with_aggregation(xlvin_executor::Aggregation::Sum)
+                .with_message_relu(false)
+                .with_layer_norm(false),
+        )
+        .with_depth(2)
+        .with_edge_features(xlvin_agent::EdgeFeatures::ActionOnehot)
+        .with_readd_latents(true)
+        .with_heads(xlvin_agent::Heads::PerAction)
+        .with_head_init(xlvin_agent::HeadInit::Pytorch)
+        .with_seed(5)
+        .init(device)
+        .unwrap();
+    let out = policy.forward(obs(6, 4, 12, device));
+    (to_vec(out.logits), to_vec(out.value))
+}
+
+#[test]
+fn the_authors_wiring_agrees_on_wgpu_and_flex() {
+    let Some(device) = xlvin_testkit::wgpu_device("the authors' wiring wgpu agreement test") else {
+        return;
+    };
+    let (l1, v1) = authors_forward_on(&Device::flex());
+    let (l2, v2) = authors_forward_on(&device);
+    assert!(max_abs_diff(&l1, &l2) < 1e-4, "{l1:?} vs {l2:?}");
+    assert!(max_abs_diff(&v1, &v2) < 1e-4);
+}
