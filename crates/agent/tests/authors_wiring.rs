@@ -4,16 +4,14 @@
 //! heads, against a node-by-node restatement of their forward; gradients; save/load of
 //! every combination.
 
-use burn::module::{Module, ModuleVisitor, Param};
 use burn::prelude::*;
-use burn::tensor::Gradients;
 use xlvin_agent::{EdgeFeatures, HeadInit, Heads, XlvinConfig, XlvinPolicy};
 use xlvin_executor::{Aggregation, ProcessorConfig};
 use xlvin_ppo::ActorCritic;
 use xlvin_transition::LatentModelConfig;
 
 mod common;
-use common::{max_abs_diff, obs, to_vec, values};
+use common::{forward_loss, grad_paths, max_abs_diff, obs, to_vec};
 
 const ACTIONS: usize = 2;
 const LATENT: usize = 5;
@@ -261,54 +259,6 @@ fn per_action_heads_read_exactly_the_roots_children() {
     let root = authors_config(5).init(&device).unwrap();
     let f = root.features_from(parts.h.clone(), Some(executed));
     assert_eq!(f.dims(), [b, LATENT + k]);
-}
-
-/// Parameter paths with a non-zero gradient, and all parameter paths.
-struct Grads<'a> {
-    grads: &'a Gradients,
-    path: Vec<String>,
-    with_grad: Vec<String>,
-    all: Vec<String>,
-}
-
-impl ModuleVisitor for Grads<'_> {
-    fn enter_module(&mut self, name: &str, _: &str) {
-        self.path.push(name.to_string());
-    }
-    fn exit_module(&mut self, _: &str, _: &str) {
-        self.path.pop();
-    }
-    fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<D>>) {
-        let path = self.path.join(".");
-        if let Some(g) = param.val().grad(self.grads) {
-            let norm: f32 = g.abs().sum().into_scalar();
-            if norm > 0.0 {
-                self.with_grad.push(path.clone());
-            }
-        }
-        self.all.push(path);
-    }
-}
-
-fn grad_paths(policy: &XlvinPolicy, grads: &Gradients) -> (Vec<String>, Vec<String>) {
-    let mut v = Grads {
-        grads,
-        path: vec![],
-        with_grad: vec![],
-        all: vec![],
-    };
-    policy.visit(&mut v);
-    (v.with_grad, v.all)
-}
-
-fn forward_loss(policy: &XlvinPolicy, o: Tensor<2>) -> Tensor<1> {
-    let out = policy.forward(o);
-    let [b, a] = out.logits.dims();
-    let w = Tensor::<2>::from_data(
-        TensorData::new(values(b * a, 77), [b, a]),
-        &out.logits.device(),
-    );
-    (out.logits * w).sum() + out.value.sum().mul_scalar(0.5)
 }
 
 #[test]

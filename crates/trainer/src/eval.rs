@@ -43,6 +43,30 @@ pub fn reeval_seeds(seed: u64, episodes: usize) -> Vec<u64> {
         .collect()
 }
 
+/// `lanes` environments `env_id` for an evaluation of `episodes` episodes (at least one,
+/// at most one per episode).
+fn eval_envs(
+    env_id: &str,
+    lanes: usize,
+    episodes: usize,
+) -> anyhow::Result<Vec<Box<dyn Env + Send>>> {
+    (0..lanes.min(episodes).max(1))
+        .map(|_| make_env(env_id))
+        .collect()
+}
+
+/// Greedy evaluation of `policy` (non-autodiff) on `seeds`, on up to `cfg.lanes` lanes.
+pub fn evaluate_greedy<M: ActorCritic>(
+    policy: &M,
+    env_id: &str,
+    cfg: &EvalConfig,
+    seeds: &[u64],
+    device: &Device,
+) -> anyhow::Result<EvalReport> {
+    let envs = eval_envs(env_id, cfg.lanes, seeds.len())?;
+    Ok(evaluate(policy, envs, seeds, EvalMode::Greedy, 0, device)?)
+}
+
 /// Evaluates `policy` (a non-autodiff module, e.g. `model.valid()`) on `env_id`.
 pub fn evaluate_policy<M: ActorCritic>(
     policy: &M,
@@ -52,15 +76,11 @@ pub fn evaluate_policy<M: ActorCritic>(
     device: &Device,
 ) -> anyhow::Result<EvalOutcome> {
     let seeds = eval_seeds(seed, cfg.episodes);
-    let lanes = cfg.lanes.min(cfg.episodes).max(1);
-    let envs = || -> anyhow::Result<Vec<Box<dyn Env + Send>>> {
-        (0..lanes).map(|_| make_env(env_id)).collect()
-    };
-    let greedy = evaluate(policy, envs()?, &seeds, EvalMode::Greedy, seed, device)?;
+    let greedy = evaluate_greedy(policy, env_id, cfg, &seeds, device)?;
     let sampled = if cfg.sampled {
         Some(evaluate(
             policy,
-            envs()?,
+            eval_envs(env_id, cfg.lanes, seeds.len())?,
             &seeds,
             EvalMode::Sampled,
             eval_sample_seed(seed),

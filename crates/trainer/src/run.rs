@@ -455,7 +455,8 @@ fn finish<M: ActorCritic>(
     write_json(&dir.join(run_dir::EVAL), &outcome)?;
     summary.greedy = Some((&outcome.greedy).into());
     summary.sampled = outcome.sampled.as_ref().map(Into::into);
-    if let Some(best) = reevaluate_best(dir, model, cfg, summary.seed, device)? {
+    let evals = run_dir::read_update_evals(dir)?;
+    if let Some(best) = reevaluate_best(dir, &evals, model, cfg, summary.seed, device)? {
         summary.best = Some(BestSummary {
             update: best.best.update,
             env_steps: best.best.env_steps,
@@ -467,7 +468,6 @@ fn finish<M: ActorCritic>(
             reevaluated: (&best.reevaluated).into(),
             evaluations: best.evaluations,
         });
-        let evals = run_dir::read_update_evals(dir)?;
         let points: Vec<(f64, f64)> = evals
             .iter()
             .map(|e| ((e.update + 1) as f64, e.mean))

@@ -81,16 +81,21 @@ pub struct BestEval {
 
 /// The [`UpdateEvalLine`]s of a run directory, in file order (empty without the file).
 pub fn read_update_evals(dir: &Path) -> anyhow::Result<Vec<UpdateEvalLine>> {
-    let path = dir.join(UPDATE_EVALS);
+    read_jsonl(&dir.join(UPDATE_EVALS))
+}
+
+/// Every line of a JSON-lines file as a `T`, in file order (empty when the file does not
+/// exist yet); a bad line is an error naming the file and the line number.
+fn read_jsonl<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
     if !path.exists() {
         return Ok(Vec::new());
     }
-    let file = File::open(&path).with_context(|| format!("reading {}", path.display()))?;
+    let file = File::open(path).with_context(|| format!("reading {}", path.display()))?;
     let mut out = Vec::new();
     for (i, line) in BufReader::new(file).lines().enumerate() {
-        let e: UpdateEvalLine = serde_json::from_str(&line?)
+        let v: T = serde_json::from_str(&line?)
             .with_context(|| format!("{} line {}", path.display(), i + 1))?;
-        out.push(e);
+        out.push(v);
     }
     Ok(out)
 }
@@ -145,17 +150,11 @@ impl ModelInfo {
 /// The `(env steps, return)` points of an episodes file, in file order (empty when the
 /// file does not exist yet).
 pub fn read_curve(path: &Path) -> anyhow::Result<Vec<CurvePoint>> {
-    if !path.exists() {
-        return Ok(Vec::new());
-    }
-    let file = File::open(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut pts = Vec::new();
-    for (i, line) in BufReader::new(file).lines().enumerate() {
-        let e: EpisodeLine = serde_json::from_str(&line?)
-            .with_context(|| format!("{} line {}", path.display(), i + 1))?;
-        pts.push((e.env_steps as f64, e.episode_return));
-    }
-    Ok(pts)
+    let lines: Vec<EpisodeLine> = read_jsonl(path)?;
+    Ok(lines
+        .iter()
+        .map(|e| (e.env_steps as f64, e.episode_return))
+        .collect())
 }
 
 /// Every seed's training episodes under an experiment directory `root`, pooled, sorted by

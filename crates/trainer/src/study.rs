@@ -31,7 +31,6 @@ use std::process::{Command, Stdio};
 use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 use xlvin_graph::GraphFamily;
-use xlvin_ppo::eval::mean_std;
 
 use crate::config::{AgentKind, ConfigDir};
 use crate::plot::{CurvePoint, plot_comparison};
@@ -576,10 +575,7 @@ pub fn cell_result(out: &Path, cell: Cell, seeds: &[u64]) -> anyhow::Result<Cell
         final_mean_se: mean_se(&finals),
         best_mean_se: mean_se(&bests),
         reeval_mean_se: mean_se(&reevals),
-        best_update_mean: mean_std(&best_updates)
-            .0
-            .is_finite()
-            .then(|| mean_std(&best_updates).0),
+        best_update_mean: mean_se(&best_updates).map(|(m, _)| m),
         env_steps_per_seed: steps / n,
         pretrain_env_steps: pre / n,
         train_s: train_s / n,

@@ -28,26 +28,11 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 use burn::tensor::Device;
-use xlvin_ppo::{ActorCritic, EvalMode, EvalReport, UpdateStats, evaluate};
+use xlvin_ppo::{ActorCritic, UpdateStats};
 
 use crate::config::{EvalConfig, ExperimentConfig};
-use crate::eval::{eval_seeds, make_env, reeval_seeds};
+use crate::eval::{eval_seeds, evaluate_greedy, reeval_seeds};
 use crate::run_dir::{self, BestEval, UpdateEvalLine};
-
-/// Greedy evaluation of `policy` (non-autodiff) on `seeds`, on up to `cfg.lanes` lanes.
-pub fn evaluate_greedy<M: ActorCritic>(
-    policy: &M,
-    env_id: &str,
-    cfg: &EvalConfig,
-    seeds: &[u64],
-    device: &Device,
-) -> anyhow::Result<EvalReport> {
-    let lanes = cfg.lanes.min(seeds.len()).max(1);
-    let envs = (0..lanes)
-        .map(|_| make_env(env_id))
-        .collect::<anyhow::Result<Vec<_>>>()?;
-    Ok(evaluate(policy, envs, seeds, EvalMode::Greedy, 0, device)?)
-}
 
 /// The state of evaluation during one run: which updates to evaluate, the lines of the
 /// current iteration (written once its environment-step count is known) and the best.
@@ -175,19 +160,19 @@ impl UpdateEvals {
     }
 }
 
-/// At the end of a finished run in `dir`: loads the best update's weights into `model`
-/// (any instance of the run's architecture), checks that they reproduce that update's
-/// evaluation exactly, re-evaluates them on fresh seeds and writes `eval_best.json`.
-/// `None` when the run did not evaluate during training.
+/// At the end of a finished run in `dir` whose `evals.jsonl` holds `evals`: loads the best
+/// update's weights into `model` (any instance of the run's architecture), checks that they
+/// reproduce that update's evaluation exactly, re-evaluates them on fresh seeds and writes
+/// `eval_best.json`. `None` when the run did not evaluate during training.
 pub fn reevaluate_best<M: ActorCritic>(
     dir: &Path,
+    evals: &[UpdateEvalLine],
     model: M,
     cfg: &ExperimentConfig,
     seed: u64,
     device: &Device,
 ) -> anyhow::Result<Option<BestEval>> {
-    let evals = run_dir::read_update_evals(dir)?;
-    let Some(best) = run_dir::best_update(&evals) else {
+    let Some(best) = run_dir::best_update(evals) else {
         return Ok(None);
     };
     let best_dir = dir.join(run_dir::BEST);
