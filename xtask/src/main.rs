@@ -6,6 +6,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod bench_planner;
 mod env_throughput;
 mod eval_executor;
 mod lunar;
@@ -39,6 +40,8 @@ enum Command {
     EvalExecutor(eval_executor::Args),
     /// Replay Gymnasium reference trajectories and report the largest deviations.
     ReplayReference(replay::Args),
+    /// Time the planner alone at the paper's shapes (optionally beside PyTorch).
+    BenchPlanner(bench_planner::Args),
     /// Measure environment steps per second with random actions.
     EnvThroughput(env_throughput::Args),
     /// Run Gymnasium's LunarLander heuristic controller and report its returns.
@@ -56,6 +59,7 @@ fn main() {
         Command::Reproduce(args) => reproduce::run(args),
         Command::EvalExecutor(args) => eval_executor::run(args),
         Command::ReplayReference(args) => replay::run(args),
+        Command::BenchPlanner(args) => bench_planner::run(args),
         Command::EnvThroughput(args) => env_throughput::run(args),
         Command::LunarHeuristic(args) => lunar::run(args),
         Command::Mazes(args) => mazes::run(args),

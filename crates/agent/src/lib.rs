@@ -55,6 +55,7 @@
 //! See `docs/agent.md` for the shapes, the defaults and their sources.
 #![deny(missing_docs)]
 
+pub mod bench;
 mod config;
 mod error;
 mod policy;

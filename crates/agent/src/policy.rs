@@ -32,13 +32,15 @@ pub struct PlanOutput {
 /// Forward pass for a batch of `b` observations (Algorithm 1 of the paper):
 /// 1. `h_s = z(s)`, `[b, k]`;
 /// 2. `K` expansions: level `l + 1` is [`Transition::expand_all`](xlvin_transition::Transition::expand_all)
-///    of all level-`l` nodes of all trees at once, reshaped to `[b, A^(l+1), k]`; the
-///    levels concatenated give `[b, N, k]` in BFS order;
+///    of all level-`l` nodes of all trees at once, `[b * A^(l+1), k]` (the levels
+///    concatenated give `[b, N, k]` in BFS order, [`XlvinPolicy::expand_tree`]);
 /// 3. (optional adapter `k -> k_exec`), then the processor's `steps` message-passing
-///    steps over the trees, children to parent ([`Processor::run_tree_with`]), with edges
-///    `(P = 1, gamma)` through the processor's edge block (`constant`) or
-///    `edge_proj([onehot(a); edge_gamma])` (`action-onehot`), and, with `readd_latents`,
-///    the step-3 latents added back before every step after the first;
+///    steps over the trees, children to parent, level by level
+///    ([`Processor::run_tree_levels`]), with edges `(P = 1, gamma)` through the
+///    processor's edge block (`constant`) or `edge_proj([onehot(a); edge_gamma])`
+///    (`action-onehot`), and, with `readd_latents`, the step-3 latents added back before
+///    every step after the first. The forward pass updates only the nodes the heads
+///    depend on ([`XlvinPolicy::plan_for_heads`]); [`XlvinPolicy::plan`] computes all;
 /// 4. `chi_s` = the roots' outputs; actor and critic are linear maps of
 ///    `concat(h_s, chi_s)` (`root` heads), of `concat(h_s, chi_s, executed[1..=A])`
 ///    (`per-action` heads), or of `h_s` alone without a planner.
@@ -141,22 +143,29 @@ impl XlvinPolicy {
     /// Expands complete trees of depth `K` from the state embeddings, level by level, every
     /// level with one [`expand_all`](xlvin_transition::Transition::expand_all).
     ///
+    /// `h`: `[b, k]` -> levels `0..=K`, level `l` `[b * A^l, k]`, tree-major: row
+    /// `t * A^l + j` is node `j` of level `l` of tree `t`, and the children of row `r` are
+    /// rows `r * A .. (r + 1) * A` of the next level (by action).
+    pub fn expand_levels(&self, h: Tensor<2>) -> Vec<Tensor<2>> {
+        let [_, k] = h.dims();
+        let mut levels: Vec<Tensor<2>> = Vec::with_capacity(self.depth + 1);
+        levels.push(h);
+        for _ in 0..self.depth {
+            let parents = levels.last().expect("the root level").clone();
+            let [n, _] = parents.dims();
+            let children = self.model.transition.expand_all(parents); // [n, A, k]
+            levels.push(children.reshape([n * self.actions(), k]));
+        }
+        levels
+    }
+
+    /// Expands complete trees of depth `K` from the state embeddings
+    /// ([`XlvinPolicy::expand_levels`] concatenated).
+    ///
     /// `h`: `[b, k]` -> `[b, N, k]` in BFS order.
     pub fn expand_tree(&self, h: Tensor<2>) -> Tensor<3> {
-        let [b, k] = h.dims();
-        let a = self.actions();
-        let mut levels: Vec<Tensor<3>> = Vec::with_capacity(self.depth + 1);
-        levels.push(h.clone().unsqueeze_dim(1)); // [b, 1, k]
-        let mut level = h; // [b * A^l, k], tree-major
-        let mut width = 1;
-        for _ in 0..self.depth {
-            let children = self.model.transition.expand_all(level); // [b * A^l, A, k]
-            width *= a;
-            let children: Tensor<3> = children.reshape([b, width, k]); // node j, action c -> j*A + c
-            level = children.clone().reshape([b * width, k]);
-            levels.push(children);
-        }
-        Tensor::cat(levels, 1)
+        let [b, _] = h.dims();
+        levels_to_tree(self.expand_levels(h), b)
     }
 
     /// The tree's edge features `[1, N - 1, 2]`: `(P = 1, gamma)` on every edge.
@@ -187,36 +196,48 @@ impl XlvinPolicy {
     }
 
     /// Runs the planner on state embeddings: returns `(tree, executed, chi)` with shapes
-    /// `[b, N, k]`, `[b, N, k_exec]`, `[b, k_exec]`; `None` without a planner.
+    /// `[b, N, k]`, `[b, N, k_exec]`, `[b, k_exec]`; `None` without a planner. Every node's
+    /// executed state is computed (for inspection); the forward pass computes only what the
+    /// heads read ([`XlvinPolicy::plan_for_heads`]).
     pub fn plan(&self, h: Tensor<2>) -> Option<(Tensor<3>, Tensor<3>, Tensor<2>)> {
-        let processor = self.processor.as_ref()?;
         let [b, _] = h.dims();
-        let tree = self.expand_tree(h); // [b, N, k]
-        let [_, nodes, _] = tree.dims();
-        let x = match &self.adapter {
-            Some(adapter) => adapter.forward(tree.clone()), // [b, N, k_exec]
-            None => tree.clone(),
-        };
-        let [_, _, ke] = x.dims();
-        let (a, device) = (self.actions(), x.device());
-        let executed = match (&self.edge_proj, self.readd_latents) {
-            // Today's wiring, exactly as before.
-            (None, false) => {
-                let edges = self.constant_edge_features(nodes, &device); // [1, N-1, 2]
-                processor.run_tree(x, a, self.depth, edges, self.steps)
-            }
-            (None, true) => {
-                let edges = TreeEdges::Features(self.constant_edge_features(nodes, &device));
-                processor.run_tree_with(x, a, self.depth, edges, self.steps, true)
-            }
-            (Some(proj), readd) => {
-                let term = proj.forward(self.action_edge_features(nodes, &device)); // [1, N-1, ke]
-                let edges = TreeEdges::Projected(term);
-                processor.run_tree_with(x, a, self.depth, edges, self.steps, readd)
-            }
-        };
+        let levels = self.expand_levels(h);
+        let tree = levels_to_tree(levels.clone(), b);
+        let executed = levels_to_tree(self.execute(levels, self.depth + 1)?, b);
+        let [_, _, ke] = executed.dims();
         let chi = executed.clone().slice([0..b, 0..1, 0..ke]).reshape([b, ke]);
         Some((tree, executed, chi))
+    }
+
+    /// The planner's levels `0..outputs` after the executor's steps, from the expanded
+    /// levels (`None` without a planner).
+    fn execute(&self, levels: Vec<Tensor<2>>, outputs: usize) -> Option<Vec<Tensor<2>>> {
+        let processor = self.processor.as_ref()?;
+        let levels: Vec<Tensor<2>> = match &self.adapter {
+            Some(adapter) => levels.into_iter().map(|l| adapter.forward(l)).collect(),
+            None => levels,
+        };
+        let nodes = self.tree_nodes();
+        let (a, device) = (self.actions(), levels[0].device());
+        let edges = match &self.edge_proj {
+            None => TreeEdges::Features(self.constant_edge_features(nodes, &device)),
+            Some(proj) => {
+                TreeEdges::Projected(proj.forward(self.action_edge_features(nodes, &device)))
+            }
+        };
+        Some(processor.run_tree_levels(levels, a, edges, self.steps, self.readd_latents, outputs))
+    }
+
+    /// The executed levels the heads read from state embeddings `h` `[b, k]`: the roots
+    /// `[b, k_exec]` (`root` heads) and, for `per-action` heads, their children
+    /// `[b * A, k_exec]`; `None` without a planner. Equal to the same nodes of
+    /// [`XlvinPolicy::plan`], without updating the nodes they do not depend on.
+    pub fn plan_for_heads(&self, h: Tensor<2>) -> Option<Vec<Tensor<2>>> {
+        let outputs = match self.heads {
+            Heads::Root => 1,
+            Heads::PerAction => 2,
+        };
+        self.execute(self.expand_levels(h), outputs)
     }
 
     /// The forward pass with its intermediate results.
@@ -245,8 +266,31 @@ impl XlvinPolicy {
     /// `[b, k + k_exec + A * k_exec]` (`per-action` heads), or `h_s` `[b, k]` without a
     /// planner.
     pub fn features(&self, obs: Tensor<2>) -> Tensor<2> {
-        let parts = self.plan_parts(obs);
-        self.features_from(parts.h, parts.executed)
+        let h = self.model.encode(obs);
+        let executed = self.plan_for_heads(h.clone());
+        self.features_from_levels(h, executed)
+    }
+
+    /// The heads' input from `h` `[b, k]` and the executed levels of
+    /// [`XlvinPolicy::plan_for_heads`] (`None` without a planner).
+    pub fn features_from_levels(
+        &self,
+        h: Tensor<2>,
+        executed: Option<Vec<Tensor<2>>>,
+    ) -> Tensor<2> {
+        let Some(executed) = executed else {
+            return h;
+        };
+        let [b, _] = h.dims();
+        let chi = executed[0].clone(); // [b, ke]
+        match self.heads {
+            Heads::Root => Tensor::cat(vec![h, chi], 1),
+            Heads::PerAction => {
+                let [_, ke] = chi.dims();
+                let children = executed[1].clone().reshape([b, self.actions() * ke]);
+                Tensor::cat(vec![h, chi, children], 1) // [b, k + ke + A*ke]
+            }
+        }
     }
 
     /// The heads' input from its parts: `h` `[b, k]` and the executed trees
@@ -319,6 +363,18 @@ impl XlvinPolicy {
                 source,
             })
     }
+}
+
+/// Levels `[b * A^l, k]` (tree-major) concatenated into trees `[b, N, k]` in BFS order.
+fn levels_to_tree(levels: Vec<Tensor<2>>, b: usize) -> Tensor<3> {
+    let levels: Vec<Tensor<3>> = levels
+        .into_iter()
+        .map(|level| {
+            let [rows, k] = level.dims();
+            level.reshape([b, rows / b, k])
+        })
+        .collect();
+    Tensor::cat(levels, 1)
 }
 
 impl ActorCritic for XlvinPolicy {

@@ -13,7 +13,11 @@
 //!   `steps` updates over batched complete trees in BFS order with slices and reshapes
 //!   only; [`Processor::run_tree_with`] also takes an edge term computed by the caller
 //!   ([`TreeEdges::Projected`]) and can re-add the inputs before every step after the
-//!   first (the authors' wiring). This is the fixed API the agent calls.
+//!   first (the authors' wiring). Both run on [`Processor::run_tree_levels`], which keeps
+//!   the trees level by level (one batched message computation per level and step, the
+//!   edge block once per call) and updates only the nodes the requested levels depend on:
+//!   the agent's forward pass asks for the root (and its children), so at step `s` of `K`
+//!   only levels `0..=K-s` are updated. This is the fixed API the agent calls.
 //! - [`ExecutorModel`] ([`ExecutorModelConfig`]): node encoder of `(v_t(s), R(s, a))` per
 //!   (state, action), edge features `(P(s'|s, a), gamma)`, processor, max over actions,
 //!   decoder of `v_{t+1} - v_t`. Graphs are batched as one disjoint union

@@ -241,8 +241,8 @@ impl Processor {
     ///   (node `i` at position `i - 1`) or `[b, I, arity, e]` (`I` internal nodes); a batch
     ///   dimension of 1 is broadcast to all trees.
     ///
-    /// Returns `[b, N, k]`. Implemented with slices and reshapes only: the children of
-    /// internal nodes `0..I` are exactly nodes `1..N`.
+    /// Returns `[b, N, k]`. The tree is processed level by level
+    /// ([`Processor::run_tree_levels`]); the edge block runs once, not once per step.
     pub fn run_tree<const D: usize>(
         &self,
         x: Tensor<3>,
@@ -253,7 +253,7 @@ impl Processor {
     ) -> Tensor<3> {
         let tree = TreeIndex::new(arity, depth).expect("run_tree: invalid tree shape");
         let (n, i) = (tree.num_nodes(), tree.num_internal());
-        let [b, nx, k] = x.dims();
+        let [_, nx, _] = x.dims();
         assert_eq!(
             nx, n,
             "run_tree: x has {nx} nodes, a tree of arity {arity} and depth {depth} has {n}"
@@ -269,16 +269,8 @@ impl Processor {
             eb * i * arity * e,
             "run_tree: edges shape {ed:?}"
         );
-        assert!(eb == b || eb == 1, "run_tree: edge batch {eb} vs {b}");
-        let edges = if i == 0 {
-            None
-        } else {
-            let e4: Tensor<4> = edges.reshape([eb, i, arity, e]);
-            Some(TreeEdgeTensor::Features(
-                e4.expand([b, i, arity, e]).reshape([b * i, arity, e]),
-            ))
-        };
-        self.run_tree_loop(x, [n, i, k], arity, edges, steps, false)
+        let edges: Tensor<3> = edges.reshape([eb, n - 1, e]);
+        self.run_tree_with(x, arity, depth, TreeEdges::Features(edges), steps, false)
     }
 
     /// [`Processor::run_tree`] with a choice of edge input and of re-adding the inputs
@@ -303,11 +295,71 @@ impl Processor {
         readd_inputs: bool,
     ) -> Tensor<3> {
         let tree = TreeIndex::new(arity, depth).expect("run_tree_with: invalid tree shape");
-        let (n, i) = (tree.num_nodes(), tree.num_internal());
+        let n = tree.num_nodes();
         let [b, nx, k] = x.dims();
         assert_eq!(
             nx, n,
             "run_tree_with: x has {nx} nodes, a tree of arity {arity} and depth {depth} has {n}"
+        );
+        let mut levels = Vec::with_capacity(depth + 1);
+        let mut start = 0;
+        for d in 0..=depth {
+            let width = arity.pow(d as u32);
+            levels.push(
+                x.clone()
+                    .slice([0..b, start..start + width, 0..k])
+                    .reshape([b * width, k]),
+            );
+            start += width;
+        }
+        let out = self.run_tree_levels(levels, arity, edges, steps, readd_inputs, depth + 1);
+        let levels: Vec<Tensor<3>> = out
+            .into_iter()
+            .enumerate()
+            .map(|(d, level)| level.reshape([b, arity.pow(d as u32), k]))
+            .collect();
+        Tensor::cat(levels, 1)
+    }
+
+    /// The tree processor on trees stored level by level, computing only what the
+    /// first `outputs` levels need.
+    ///
+    /// - `levels`: `depth + 1` tensors, level `d` `[b * arity^d, k]`, tree-major (row
+    ///   `t * arity^d + j` is node `j` of level `d` of tree `t`), so that the children of
+    ///   row `r` of level `d` are rows `r * arity .. (r + 1) * arity` of level `d + 1`;
+    /// - `edges`: as in [`Processor::run_tree_with`], `[1 or b, N - 1, e or k]` in BFS
+    ///   order; `readd_inputs` as there;
+    /// - `outputs`: how many levels (from the root) are returned, `1..=depth + 1`.
+    ///
+    /// Returns levels `0..outputs` after `steps` steps, equal to those of
+    /// [`Processor::run_tree_with`]. Level `d` after step `s` matters to them only if
+    /// `d <= outputs - 1 + steps - s`, so step `s` updates only those levels: with
+    /// `outputs = 1` and `steps = depth` the leaves are never updated and step `s` touches
+    /// levels `0..=depth - s`, about `1 / (arity - 1)` of the messages of every step after
+    /// the first instead of all of them.
+    pub fn run_tree_levels(
+        &self,
+        levels: Vec<Tensor<2>>,
+        arity: usize,
+        edges: TreeEdges,
+        steps: usize,
+        readd_inputs: bool,
+        outputs: usize,
+    ) -> Vec<Tensor<2>> {
+        let depth = levels.len().saturating_sub(1);
+        let tree = TreeIndex::new(arity, depth).expect("run_tree_levels: invalid tree shape");
+        let n = tree.num_nodes();
+        let [b, k] = levels[0].dims();
+        for (d, level) in levels.iter().enumerate() {
+            assert_eq!(
+                level.dims(),
+                [b * arity.pow(d as u32), k],
+                "run_tree_levels: level {d} of {b} trees of arity {arity}"
+            );
+        }
+        assert!(
+            (1..=depth + 1).contains(&outputs),
+            "run_tree_levels: outputs {outputs} of a tree of depth {depth}"
         );
         let (projected, edges) = match edges {
             TreeEdges::Features(e) => (false, e),
@@ -316,65 +368,94 @@ impl Processor {
         let [eb, ne, e] = edges.dims();
         assert!(
             ne == n - 1 && (eb == b || eb == 1) && (!projected || e == k),
-            "run_tree_with: edges {:?} for {b} trees of {n} nodes, latent {k}",
+            "run_tree_levels: edges {:?} for {b} trees of {n} nodes, latent {k}",
             edges.dims()
         );
-        let edges = (i > 0).then(|| {
-            let e = edges
-                .reshape([eb, i, arity, e])
-                .expand([b, i, arity, e])
-                .reshape([b * i, arity, e]);
-            if projected {
-                TreeEdgeTensor::Projected(e)
-            } else {
-                TreeEdgeTensor::Features(e)
-            }
-        });
-        self.run_tree_loop(x, [n, i, k], arity, edges, steps, readd_inputs)
-    }
-
-    /// The step loop shared by [`Processor::run_tree`] and [`Processor::run_tree_with`]:
-    /// `dims = [N, I, k]`, `edges` `[b * I, arity, e or k]` (`None`: no internal node).
-    fn run_tree_loop(
-        &self,
-        x: Tensor<3>,
-        dims: [usize; 3],
-        arity: usize,
-        edges: Option<TreeEdgeTensor>,
-        steps: usize,
-        readd_inputs: bool,
-    ) -> Tensor<3> {
-        let [n, i, k] = dims;
-        let [b, _, _] = x.dims();
-        let input = readd_inputs.then(|| x.clone());
-        let mut x = x;
-        for s in 0..steps {
-            if s > 0
+        // The edge term W_e e of every edge, once: [eb, N - 1, k].
+        let term = if projected {
+            edges
+        } else {
+            self.edge.forward(edges)
+        };
+        // Per level d < depth: the term of the edges into level d + 1, [eb, A^d, A, k].
+        let mut terms = Vec::with_capacity(depth);
+        let mut start = 0;
+        for d in 0..depth {
+            let width = arity.pow(d as u32);
+            let children = width * arity;
+            terms.push(
+                term.clone()
+                    .slice([0..eb, start..start + children, 0..k])
+                    .reshape([eb, width, arity, k]),
+            );
+            start += children;
+        }
+        let input = readd_inputs.then(|| levels.clone());
+        let mut x = levels;
+        for s in 1..=steps {
+            // Deepest level whose state after this step is still needed.
+            let needed = (outputs - 1 + steps - s).min(depth);
+            if s > 1
                 && let Some(input) = &input
             {
-                x = x + input.clone();
-            }
-            let leaves = x.clone().slice([0..b, i..n, 0..k]);
-            let leaves = self.update(leaves.clone(), leaves.zeros_like());
-            x = match &edges {
-                None => leaves,
-                Some(edges) => {
-                    let receivers = x.clone().slice([0..b, 0..i, 0..k]).reshape([b * i, k]);
-                    let senders = x.slice([0..b, 1..n, 0..k]).reshape([b * i, arity, k]);
-                    let internal = match edges {
-                        TreeEdgeTensor::Features(e) => {
-                            self.step(receivers, senders, e.clone(), None)
-                        }
-                        TreeEdgeTensor::Projected(t) => {
-                            self.step_with_edge_term(receivers, senders, t.clone(), None)
-                        }
-                    }
-                    .reshape([b, i, k]);
-                    Tensor::cat(vec![internal, leaves], 1)
+                // Re-add the inputs wherever this step reads a state.
+                for d in 0..=(needed + 1).min(depth) {
+                    x[d] = x[d].clone() + input[d].clone();
                 }
-            };
+            }
+            let mut next = Vec::with_capacity(needed + 1);
+            for d in 0..=needed {
+                let level = x[d].clone();
+                if d == depth {
+                    next.push(self.update_leaves(level));
+                    continue;
+                }
+                let width = arity.pow(d as u32);
+                let senders = x[d + 1].clone().reshape([b, width, arity, k]);
+                next.push(self.tree_message_step(level, senders, terms[d].clone()));
+            }
+            for (d, level) in next.into_iter().enumerate() {
+                x[d] = level;
+            }
         }
+        x.truncate(outputs);
         x
+    }
+
+    /// The update of nodes without children: `LayerNorm(x)` (the aggregate is 0).
+    fn update_leaves(&self, x: Tensor<2>) -> Tensor<2> {
+        match &self.norm {
+            Some(norm) => norm.forward(x),
+            None => x,
+        }
+    }
+
+    /// One update of `b * w` receivers `[b * w, k]` from their `A` children
+    /// (`senders` `[b, w, A, k]`) with edge terms `[1 or b, w, A, k]`: the messages of
+    /// [`Processor::step`] (sender, edge and receiver terms, in that order), aggregated over
+    /// the children, and the node update.
+    fn tree_message_step(
+        &self,
+        receivers: Tensor<2>,
+        senders: Tensor<4>,
+        edge_term: Tensor<4>,
+    ) -> Tensor<2> {
+        let [b, w, a, k] = senders.dims();
+        let mut m = self.sender.forward(senders)
+            + edge_term
+            + self
+                .receiver
+                .forward(receivers.clone())
+                .reshape([b, w, 1, k]);
+        if self.message_relu {
+            m = relu(m);
+        }
+        let aggregated = match self.aggregation {
+            Aggregation::Max => m.max_dim(2),
+            Aggregation::Sum => m.sum_dim(2),
+        };
+        debug_assert!(a > 0);
+        self.update(receivers, aggregated.reshape([b * w, k]))
     }
 }
 
@@ -394,12 +475,6 @@ pub enum TreeEdges {
 enum EdgeArg {
     Features(Tensor<3>),
     Term(Tensor<3>),
-}
-
-/// Edges laid out per receiver, `[b * I, arity, e or k]`.
-enum TreeEdgeTensor {
-    Features(Tensor<3>),
-    Projected(Tensor<3>),
 }
 
 #[cfg(test)]

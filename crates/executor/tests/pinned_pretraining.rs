@@ -3,7 +3,9 @@
 //! evaluations, held-out graphs, `eval-executor` report and `pretrain-executor` summary.
 //!
 //! The fixtures in `tests/data/pinned-*` were written by the original code on the Flex
-//! backend (x86-64). A deliberate change of the numbers (a new recipe, another seed
+//! backend (x86-64), and re-written when Flex's SIMD kernels and gemm's AVX-512 kernels
+//! were turned on (issue 17: the last bits of the losses moved, ~1e-10); gemm picks its
+//! kernels at run time, so a CPU without AVX-512 computes other bits. A deliberate change of the numbers (a new recipe, another seed
 //! derivation) regenerates them: `XLVIN_WRITE_PINNED=1 cargo test -p xlvin-executor --test
 //! pinned_pretraining`, and the diff shows what moved.
 
@@ -74,8 +76,8 @@ fn tiny_pretraining_reproduces_the_pinned_numbers_bit_for_bit() {
     }
     // The headline: the last epoch's losses, exactly (computed by the original code).
     let last = m.epochs.last().unwrap();
-    assert_eq!(last.train_loss.to_bits(), 0.10526207412282626f64.to_bits());
-    assert_eq!(last.val_loss.to_bits(), 0.1774032580498326f64.to_bits());
+    assert_eq!(last.train_loss.to_bits(), 0.10526207399864991f64.to_bits());
+    assert_eq!(last.val_loss.to_bits(), 0.17740325835914175f64.to_bits());
     check(
         "pinned-metrics.json",
         &(serde_json::to_string_pretty(&m).unwrap() + "\n"),

@@ -2,7 +2,7 @@
 //! `Processor::step` and the `TreeIndex` of xlvin-graph, on Flex and NdArray.
 
 use burn::tensor::{Device, Distribution, Tensor};
-use xlvin_executor::{Aggregation, Processor, ProcessorConfig};
+use xlvin_executor::{Aggregation, Processor, ProcessorConfig, TreeEdges};
 use xlvin_graph::TreeIndex;
 
 fn vals<const D: usize>(t: Tensor<D>) -> Vec<f32> {
@@ -142,4 +142,77 @@ fn root_only_sees_depth_within_step_count() {
     let root = |x: Tensor<3>, s| vals(p.run_tree(x, 2, 2, e.clone(), s).slice([0..1, 0..1, 0..4]));
     assert_eq!(root(x.clone(), 1), root(bumped.clone(), 1));
     assert_ne!(root(x, 2), root(bumped, 2));
+}
+
+/// Splits `[b, N, k]` trees into their levels `[b * arity^d, k]` (tree-major).
+fn levels_of(x: &Tensor<3>, arity: usize, depth: usize) -> Vec<Tensor<2>> {
+    let [b, _, k] = x.dims();
+    let mut start = 0;
+    (0..=depth)
+        .map(|d| {
+            let w = arity.pow(d as u32);
+            let level = x
+                .clone()
+                .slice([0..b, start..start + w, 0..k])
+                .reshape([b * w, k]);
+            start += w;
+            level
+        })
+        .collect()
+}
+
+#[test]
+fn the_levels_the_outputs_need_equal_those_of_the_full_run() {
+    // run_tree_levels updates only the nodes its outputs depend on; the levels it returns
+    // equal the same levels of a full run_tree_with, for fewer, as many and more steps than
+    // the depth, with and without re-added inputs, for both aggregations.
+    let d = Device::flex();
+    d.seed(11);
+    for (arity, depth, steps, aggregation, readd) in [
+        (2, 3, 3, Aggregation::Max, false),
+        (3, 2, 4, Aggregation::Sum, true),
+        (2, 4, 2, Aggregation::Max, true),
+        (4, 1, 1, Aggregation::Sum, false),
+    ] {
+        let tree = TreeIndex::new(arity, depth).unwrap();
+        let (b, k, n) = (2, 5, tree.num_nodes());
+        let p = ProcessorConfig::new()
+            .with_latent(k)
+            .with_aggregation(aggregation)
+            .init(&d);
+        let x = Tensor::<3>::random([b, n, k], Distribution::Normal(0.0, 1.0), &d);
+        let e = Tensor::<3>::random([1, n - 1, 2], Distribution::Uniform(0.0, 1.0), &d);
+        let full = p.run_tree_with(
+            x.clone(),
+            arity,
+            depth,
+            TreeEdges::Features(e.clone()),
+            steps,
+            readd,
+        );
+        let full = levels_of(&full, arity, depth);
+        for outputs in 1..=depth + 1 {
+            let got = p.run_tree_levels(
+                levels_of(&x, arity, depth),
+                arity,
+                TreeEdges::Features(e.clone()),
+                steps,
+                readd,
+                outputs,
+            );
+            assert_eq!(got.len(), outputs);
+            for (level, (g, w)) in got.into_iter().zip(&full).enumerate() {
+                let (g, w) = (vals(g), vals(w.clone()));
+                let diff = g
+                    .iter()
+                    .zip(&w)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f32::max);
+                assert!(
+                    diff < 1e-5,
+                    "arity {arity} depth {depth} steps {steps} outputs {outputs}: level {level} off by {diff}"
+                );
+            }
+        }
+    }
 }

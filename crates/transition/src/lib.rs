@@ -63,4 +63,4 @@ pub use shared::{
     SharedPretrainConfig, SharedPretrainReport, collect_random_transitions_skipping_done,
     default_pretrain_episodes, pretrain_shared,
 };
-pub use transition::{Transition, TransitionConfig};
+pub use transition::{EXPAND_CHUNK_ROWS, Transition, TransitionConfig};

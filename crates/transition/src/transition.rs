@@ -93,7 +93,28 @@ impl Transition {
     /// Every action applied to every latent: `out[i, a] = h[i] + T(h[i], a)`.
     ///
     /// `h`: `[n, k]` -> `[n, |A|, k]`. Tensor ops only (no loop over nodes or actions).
+    /// Large inputs are processed in chunks of [`EXPAND_CHUNK_ROWS`] children, so that the
+    /// `[rows, H]` intermediates of the MLP stay in cache and are reused by the allocator
+    /// instead of being fresh pages (row by row, the result is the same).
     pub fn expand_all(&self, h: Tensor<2>) -> Tensor<3> {
+        let [n, k] = h.dims();
+        let a = self.actions;
+        let parents = (EXPAND_CHUNK_ROWS / a).max(1);
+        if n <= parents {
+            return self.expand_chunk(h);
+        }
+        let chunks: Vec<Tensor<3>> = (0..n)
+            .step_by(parents)
+            .map(|start| {
+                let end = (start + parents).min(n);
+                self.expand_chunk(h.clone().slice([start..end, 0..k]))
+            })
+            .collect();
+        Tensor::cat(chunks, 0)
+    }
+
+    /// [`Transition::expand_all`] of one chunk: `[n, k]` -> `[n, |A|, k]`.
+    fn expand_chunk(&self, h: Tensor<2>) -> Tensor<3> {
         let [n, k] = h.dims();
         let a = self.actions;
         let w = self.l1.weight.val(); // [k + A, H]
@@ -110,6 +131,12 @@ impl Transition {
         delta + h.unsqueeze_dim::<3>(1) // [n, A, k]
     }
 }
+
+/// Children per chunk of [`Transition::expand_all`]: 2048 rows of a hidden width of 128
+/// are 1 MiB per intermediate, a core's L2 cache on the 2-core machine. Chosen with
+/// `cargo xtask bench-planner` (maze K = 4 forward + backward: 512 rows 2.45 s, 1024
+/// 2.16 s, 2048 2.18 s, 4096 2.58 s, 16384 2.75 s; see `docs/agent.md`).
+pub const EXPAND_CHUNK_ROWS: usize = 2048;
 
 #[cfg(test)]
 mod tests {
@@ -143,5 +170,37 @@ mod tests {
         let a1 = out.slice([0..1, 1..2, 0..5]);
         let gap: f32 = (a0 - a1).abs().sum().into_scalar();
         assert!(gap > 1e-4);
+    }
+
+    #[test]
+    fn expand_all_in_chunks_equals_each_action_applied_row_by_row() {
+        // More parents than one chunk holds (and a ragged last chunk): every child equals
+        // `forward` of its parent and action.
+        let device = Device::flex();
+        let (k, a) = (3, 3);
+        let t = TransitionConfig::new(k, a, 8).with_seed(5).init(&device);
+        let n = 2 * (EXPAND_CHUNK_ROWS / a) + 7;
+        let values: Vec<f32> = (0..n * k)
+            .map(|i| ((i * 37 % 101) as f32) / 50.0 - 1.0)
+            .collect();
+        let h = Tensor::<2>::from_data(TensorData::new(values, [n, k]), &device);
+        let all: Vec<f32> = t.expand_all(h.clone()).into_data().try_to_vec().unwrap();
+        for action in 0..a {
+            let actions = ids(&vec![action as i64; n], &device);
+            let one: Vec<f32> = t
+                .forward(h.clone(), actions)
+                .into_data()
+                .try_to_vec()
+                .unwrap();
+            for row in 0..n {
+                for j in 0..k {
+                    let (g, w) = (all[(row * a + action) * k + j], one[row * k + j]);
+                    assert!(
+                        (g - w).abs() < 1e-5,
+                        "row {row} action {action}: {g} vs {w}"
+                    );
+                }
+            }
+        }
     }
 }
