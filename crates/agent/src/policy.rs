@@ -4,7 +4,7 @@ use std::path::Path;
 
 use burn::nn::Linear;
 use burn::prelude::*;
-use xlvin_executor::{Processor, TreeEdges};
+use xlvin_executor::{Processor, TreeEdges, levels_to_tree};
 use xlvin_graph::TreeIndex;
 use xlvin_ppo::{ActorCritic, PolicyOutput, TransitionBatch};
 use xlvin_transition::{LatentModel, Negatives};
@@ -297,19 +297,14 @@ impl XlvinPolicy {
     /// `[b, N, k_exec]` (`None` without a planner; `chi_s` is node 0). See
     /// [`XlvinPolicy::features`] for the layouts.
     pub fn features_from(&self, h: Tensor<2>, executed: Option<Tensor<3>>) -> Tensor<2> {
-        let Some(executed) = executed else {
-            return h;
-        };
-        let [b, _, ke] = executed.dims();
         let a = self.actions();
-        let chi = executed.clone().slice([0..b, 0..1, 0..ke]).reshape([b, ke]); // [b, ke]
-        match self.heads {
-            Heads::Root => Tensor::cat(vec![h, chi], 1),
-            Heads::PerAction => {
-                let children = executed.slice([0..b, 1..1 + a, 0..ke]).reshape([b, a * ke]);
-                Tensor::cat(vec![h, chi, children], 1) // [b, k + ke + A*ke]
-            }
-        }
+        let levels = executed.map(|x| {
+            let [b, _, ke] = x.dims();
+            let root = x.clone().slice([0..b, 0..1, 0..ke]).reshape([b, ke]);
+            let children = x.slice([0..b, 1..1 + a, 0..ke]).reshape([b * a, ke]);
+            vec![root, children]
+        });
+        self.features_from_levels(h, levels)
     }
 
     /// Logits and values from the heads' input features `[b, f]`.
@@ -363,18 +358,6 @@ impl XlvinPolicy {
                 source,
             })
     }
-}
-
-/// Levels `[b * A^l, k]` (tree-major) concatenated into trees `[b, N, k]` in BFS order.
-fn levels_to_tree(levels: Vec<Tensor<2>>, b: usize) -> Tensor<3> {
-    let levels: Vec<Tensor<3>> = levels
-        .into_iter()
-        .map(|level| {
-            let [rows, k] = level.dims();
-            level.reshape([b, rows / b, k])
-        })
-        .collect();
-    Tensor::cat(levels, 1)
 }
 
 impl ActorCritic for XlvinPolicy {

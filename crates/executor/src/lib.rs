@@ -65,7 +65,7 @@ pub use pretrain::{
     PretrainOverrides, PretrainSummary, Progress, SetSummary, ViDataset, evaluate,
     evaluate_graph_file, pretrain,
 };
-pub use processor::{Aggregation, Processor, ProcessorConfig, TreeEdges};
+pub use processor::{Aggregation, Processor, ProcessorConfig, TreeEdges, levels_to_tree};
 pub use run::pretrain_to_dir;
 
 /// Errors of this crate. Variants caused by another error hold it as their

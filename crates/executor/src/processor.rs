@@ -312,13 +312,10 @@ impl Processor {
             );
             start += width;
         }
-        let out = self.run_tree_levels(levels, arity, edges, steps, readd_inputs, depth + 1);
-        let levels: Vec<Tensor<3>> = out
-            .into_iter()
-            .enumerate()
-            .map(|(d, level)| level.reshape([b, arity.pow(d as u32), k]))
-            .collect();
-        Tensor::cat(levels, 1)
+        levels_to_tree(
+            self.run_tree_levels(levels, arity, edges, steps, readd_inputs, depth + 1),
+            b,
+        )
     }
 
     /// The tree processor on trees stored level by level, computing only what the
@@ -440,7 +437,7 @@ impl Processor {
         senders: Tensor<4>,
         edge_term: Tensor<4>,
     ) -> Tensor<2> {
-        let [b, w, a, k] = senders.dims();
+        let [b, w, _, k] = senders.dims();
         let mut m = self.sender.forward(senders)
             + edge_term
             + self
@@ -454,9 +451,21 @@ impl Processor {
             Aggregation::Max => m.max_dim(2),
             Aggregation::Sum => m.sum_dim(2),
         };
-        debug_assert!(a > 0);
         self.update(receivers, aggregated.reshape([b * w, k]))
     }
+}
+
+/// Trees stored level by level (level `d` `[b * arity^d, k]`, tree-major, as
+/// [`Processor::run_tree_levels`] takes them) concatenated into `[b, N, k]` in BFS order.
+pub fn levels_to_tree(levels: Vec<Tensor<2>>, trees: usize) -> Tensor<3> {
+    let levels: Vec<Tensor<3>> = levels
+        .into_iter()
+        .map(|level| {
+            let [rows, k] = level.dims();
+            level.reshape([trees, rows / trees, k])
+        })
+        .collect();
+    Tensor::cat(levels, 1)
 }
 
 /// The edge input of [`Processor::run_tree_with`], one entry per non-root node `i` at
