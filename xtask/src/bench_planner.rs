@@ -63,6 +63,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.threads == 0 {
         bail!("--threads must be at least 1");
     }
+    let known: Vec<String> = PAPER_SHAPES
+        .iter()
+        .flat_map(|s| s.depths.iter().map(move |d| format!("{}_K{d}", s.name)))
+        .collect();
+    if let Some(bad) = args.only.iter().find(|o| !known.contains(o)) {
+        bail!(
+            "--only {bad:?} is not a shape of the bench (known: {})",
+            known.join(", ")
+        );
+    }
     let device = args.backend.device()?;
     let selected = |name: &str, depth: usize| {
         args.only.is_empty() || args.only.iter().any(|o| o == &format!("{name}_K{depth}"))

@@ -42,7 +42,7 @@ pub fn run(args: Args) -> Result<()> {
         bail!("--steps must be at least 1");
     }
     // The graph file's errors name the file.
-    let (gamma, graphs) = GraphFile::read(&args.graphs).context("reading the graph file")?;
+    let (gamma, graphs) = GraphFile::read(&args.graphs)?;
     if graphs.is_empty() {
         bail!("{}: the file holds no graphs", args.graphs.display());
     }

@@ -7,9 +7,11 @@
 //! `metrics.json`, `loss.svg`, and
 //! the weights (`model.bpk` + `model.json`, `processor/processor.bpk` +
 //! `processor/config.json`, which the agent loads with `xlvin_executor::load_processor`).
+//! A directory that already holds `processor/processor.bpk` is left alone unless
+//! `--overwrite` is given.
 
 use crate::util::{print_json_line, workspace_root};
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use serde::Serialize;
 use std::path::PathBuf;
 use xlvin_executor::{PretrainConfig, PretrainOverrides, PretrainSummary};
@@ -74,6 +76,9 @@ pub struct Args {
     /// Output directory (default `runs/executor-<graphs>`).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Replace a finished pretraining in `--out` (without it, one is an error).
+    #[arg(long)]
+    pub overwrite: bool,
     /// Also write the held-out graphs to this JSON graph file (for `eval-executor`).
     #[arg(long)]
     pub dump: Option<PathBuf>,
@@ -98,8 +103,8 @@ fn build_config(args: &Args) -> Result<PretrainConfig> {
             )
         })?,
     };
-    let mut cfg =
-        PretrainConfig::from_toml_file(&file).context("reading the pretraining config")?;
+    // The config's own errors name the file.
+    let mut cfg = PretrainConfig::from_toml_file(&file)?;
     cfg.apply(&PretrainOverrides {
         num_states: args.num_states,
         num_actions: args.num_actions,
@@ -133,7 +138,16 @@ pub fn run(args: Args) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| workspace_root().join(format!("runs/executor-{}", args.graphs)));
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let finished = out
+        .join(xlvin_executor::io::PROCESSOR_DIR)
+        .join(xlvin_executor::io::PROCESSOR_FILE);
+    if finished.exists() && !args.overwrite {
+        bail!(
+            "{} already holds a finished executor pretraining ({}): pass --overwrite to replace it",
+            out.display(),
+            finished.strip_prefix(&out).unwrap_or(&finished).display()
+        );
+    }
     let run_cfg = RunConfig {
         command: "pretrain-executor",
         graphs: args.graphs,

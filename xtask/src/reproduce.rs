@@ -224,7 +224,8 @@ fn protocol(args: Args) -> anyhow::Result<()> {
                 }
             }
         };
-        let setup = study::run_commands(&exe, &plan.setup, 1, show("setup"))?;
+        // The pretrainings are independent processes with their own output directories.
+        let setup = study::run_commands(&exe, &plan.setup, jobs, show("setup"))?;
         if let Some(bad) = setup.iter().find(|o| o.status != Some(0)) {
             anyhow::bail!("setup failed: {}", bad.command);
         }
@@ -239,6 +240,14 @@ fn protocol(args: Args) -> anyhow::Result<()> {
         );
     }
     let report = study::study_report(&opts)?;
+    if report.cells.iter().all(|c| c.seeds.is_empty()) {
+        // An empty table would replace the report's results.
+        anyhow::bail!(
+            "no finished run of the study under {}: nothing to report, {} left as it is",
+            opts.out.display(),
+            report_path.display()
+        );
+    }
     study::write_study_markdown(&report, &report_path, &command_line(&args), &opts.seeds)?;
     eprintln!("reproduce: wrote {}", report_path.display());
     if args.json {

@@ -173,7 +173,14 @@ impl fmt::Display for EnvError {
             EnvError::NonFiniteState(s) => write!(f, "state is not finite: {s}"),
             EnvError::InvalidState(s) => write!(f, "invalid state: {s}"),
             EnvError::Unsupported(s) => write!(f, "unsupported: {s}"),
-            EnvError::UnknownEnv(s) => write!(f, "unknown environment id {s:?}"),
+            EnvError::UnknownEnv(s) => {
+                let known: Vec<&str> = crate::registry::ids().collect();
+                write!(
+                    f,
+                    "unknown environment id {s:?} (known: {})",
+                    known.join(", ")
+                )
+            }
         }
     }
 }

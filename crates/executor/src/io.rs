@@ -9,9 +9,9 @@
 //! DIR/processor/config.json     its ProcessorConfig
 //! ```
 
-use crate::ExecutorError;
 use crate::model::{ExecutorModel, ExecutorModelConfig};
 use crate::processor::{Processor, ProcessorConfig};
+use crate::{ExecutorError, io_err};
 use burn::config::Config;
 use burn::module::Module;
 use burn::tensor::Device;
@@ -28,13 +28,6 @@ pub const PROCESSOR_FILE: &str = "processor.bpk";
 /// Config of the processor (beside its weights).
 pub const PROCESSOR_CONFIG_FILE: &str = "config.json";
 
-fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExecutorError + '_ {
-    move |source| ExecutorError::Io {
-        path: path.display().to_string(),
-        source,
-    }
-}
-
 fn record_err(path: &Path) -> impl FnOnce(burn::store::RecordError) -> ExecutorError + '_ {
     move |source| ExecutorError::Record {
         path: path.display().to_string(),
@@ -43,7 +36,7 @@ fn record_err(path: &Path) -> impl FnOnce(burn::store::RecordError) -> ExecutorE
 }
 
 fn read_config<C: Config>(path: &Path) -> Result<C, ExecutorError> {
-    let text = std::fs::read_to_string(path).map_err(io_err(path))?;
+    let text = std::fs::read_to_string(path).map_err(io_err("read", path))?;
     serde_json::from_str(&text).map_err(|source| ExecutorError::Json {
         path: path.display().to_string(),
         source,
@@ -56,9 +49,9 @@ pub fn save_processor(
     processor: &Processor,
     config: &ProcessorConfig,
 ) -> Result<(), ExecutorError> {
-    std::fs::create_dir_all(dir).map_err(io_err(dir))?;
+    std::fs::create_dir_all(dir).map_err(io_err("create directory", dir))?;
     let cfg_path = dir.join(PROCESSOR_CONFIG_FILE);
-    config.save(&cfg_path).map_err(io_err(&cfg_path))?;
+    config.save(&cfg_path).map_err(io_err("write", &cfg_path))?;
     let w = dir.join(PROCESSOR_FILE);
     processor.clone().save_file(&w).map_err(record_err(&w))
 }
@@ -70,9 +63,9 @@ pub fn save_model(
     model: &ExecutorModel,
     config: &ExecutorModelConfig,
 ) -> Result<(), ExecutorError> {
-    std::fs::create_dir_all(dir).map_err(io_err(dir))?;
+    std::fs::create_dir_all(dir).map_err(io_err("create directory", dir))?;
     let cfg_path = dir.join(MODEL_CONFIG_FILE);
-    config.save(&cfg_path).map_err(io_err(&cfg_path))?;
+    config.save(&cfg_path).map_err(io_err("write", &cfg_path))?;
     let w = dir.join(MODEL_FILE);
     model.clone().save_file(&w).map_err(record_err(&w))?;
     save_processor(

@@ -68,6 +68,18 @@ pub use pretrain::{
 pub use processor::{Aggregation, Processor, ProcessorConfig, TreeEdges, levels_to_tree};
 pub use run::pretrain_to_dir;
 
+/// The [`ExecutorError::Io`] of `action` (`read`, `write`, `create directory`) on `path`.
+pub(crate) fn io_err<'a>(
+    action: &'static str,
+    path: &'a std::path::Path,
+) -> impl FnOnce(std::io::Error) -> ExecutorError + 'a {
+    move |source| ExecutorError::Io {
+        action,
+        path: path.display().to_string(),
+        source,
+    }
+}
+
 /// Errors of this crate. Variants caused by another error hold it as their
 /// [`source`](std::error::Error::source) and do not repeat its message: print the chain
 /// (e.g. anyhow's `{:#}`) to see every cause once.
@@ -76,9 +88,11 @@ pub enum ExecutorError {
     /// A graph is invalid.
     #[error(transparent)]
     Graph(#[from] xlvin_graph::MdpError),
-    /// A file could not be read or written.
-    #[error("cannot read or write {path}")]
+    /// A file could not be read or written, or a directory not created.
+    #[error("cannot {action} {path}")]
     Io {
+        /// What failed: `read`, `write` or `create directory`.
+        action: &'static str,
         /// The file.
         path: String,
         /// Cause.
@@ -160,11 +174,11 @@ mod tests {
 
     #[test]
     fn errors_name_their_cause_once() {
-        let io = ExecutorError::Io {
-            path: "/x.json".into(),
-            source: std::io::Error::new(std::io::ErrorKind::NotFound, "gone"),
-        };
-        assert_eq!(io.to_string(), "cannot read or write /x.json");
+        let io = io_err("read", std::path::Path::new("/x.json"))(std::io::Error::new(
+            std::io::ErrorKind::NotFound,
+            "gone",
+        ));
+        assert_eq!(io.to_string(), "cannot read /x.json");
         assert_eq!(std::error::Error::source(&io).unwrap().to_string(), "gone");
     }
 }

@@ -18,14 +18,7 @@ use burn::tensor::Device;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::pretrain::{PretrainConfig, PretrainMetrics, Progress, pretrain};
-use crate::{ExecutorError, ExecutorModel, save_model};
-
-fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ExecutorError + '_ {
-    move |source| ExecutorError::Io {
-        path: path.display().to_string(),
-        source,
-    }
-}
+use crate::{ExecutorError, ExecutorModel, io_err, save_model};
 
 /// Pretrains per `cfg` on `device` and writes everything into `out` (created if
 /// missing). `description` is stored in `config.json` beside the config under the key
@@ -39,7 +32,7 @@ pub fn pretrain_to_dir(
     progress: bool,
 ) -> Result<(ExecutorModel, PretrainMetrics), ExecutorError> {
     cfg.validate()?;
-    std::fs::create_dir_all(out).map_err(io_err(out))?;
+    std::fs::create_dir_all(out).map_err(io_err("create directory", out))?;
     let mut description = description;
     if let serde_json::Value::Object(map) = &mut description {
         map.insert(
@@ -62,7 +55,8 @@ pub fn pretrain_to_dir(
         bar.set_style(style);
     }
     let epochs_path = out.join("epochs.jsonl");
-    let mut epochs_file = std::fs::File::create(&epochs_path).map_err(io_err(&epochs_path))?;
+    let mut epochs_file =
+        std::fs::File::create(&epochs_path).map_err(io_err("write", &epochs_path))?;
     let mut write_err = None;
     let (model, metrics) = pretrain(cfg, device, |p| match p {
         Progress::Start { total_batches } => bar.set_length(total_batches as u64),
@@ -88,7 +82,7 @@ pub fn pretrain_to_dir(
     })?;
     bar.finish_and_clear();
     if let Some(e) = write_err {
-        return Err(io_err(&epochs_path)(e));
+        return Err(io_err("write", &epochs_path)(e));
     }
     write_json(&out.join("metrics.json"), &metrics)?;
     crate::plot::plot_losses(&out.join("loss.svg"), &metrics.epochs, title)?;
@@ -101,5 +95,5 @@ fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<(), Executor
         path: path.display().to_string(),
         source,
     })?;
-    std::fs::write(path, text + "\n").map_err(io_err(path))
+    std::fs::write(path, text + "\n").map_err(io_err("write", path))
 }

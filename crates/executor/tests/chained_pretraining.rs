@@ -76,7 +76,7 @@ fn chained_steps_are_validated() {
     };
     assert_eq!(
         zero.validate().unwrap_err().to_string(),
-        "invalid pretraining config: chained_steps must be at least 1"
+        "invalid pretraining config: chained_steps = 0 must be at least 1"
     );
     let mut both = chained(2);
     both.model.processor_steps = 2;

@@ -85,8 +85,10 @@ pub enum MdpError {
     #[error("gamma must lie in [0, 1), got {0}")]
     BadGamma(f64),
     /// A graph file could not be read or written.
-    #[error("cannot read or write graph file {path}")]
+    #[error("cannot {action} graph file {path}")]
     Io {
+        /// `read` or `write`.
+        action: &'static str,
         /// The file.
         path: String,
         /// The underlying error.
@@ -546,6 +548,7 @@ impl GraphFile {
     pub fn read(path: &Path) -> Result<(f64, Vec<Mdp>), MdpError> {
         let p = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|source| MdpError::Io {
+            action: "read",
             path: p.clone(),
             source,
         })?;
@@ -561,7 +564,11 @@ impl GraphFile {
             path: p.clone(),
             source,
         })?;
-        std::fs::write(path, text).map_err(|source| MdpError::Io { path: p, source })
+        std::fs::write(path, text).map_err(|source| MdpError::Io {
+            action: "write",
+            path: p,
+            source,
+        })
     }
 }
 

@@ -138,10 +138,19 @@ impl DatasetConfig {
                 "difficulty range must satisfy 1 <= min <= max, got {lo}..={hi}"
             )));
         }
-        if self.attempts_per_maze == 0 {
-            return Err(MazeError::InvalidConfig(
-                "attempts_per_maze must be at least 1".into(),
-            ));
+        let (name, wanted) = match self.sampling {
+            Sampling::PerLevel { per_level, .. } => ("per_level", per_level),
+            Sampling::Natural { count } => ("count", count),
+        };
+        for (name, value) in [
+            (name, wanted),
+            ("attempts_per_maze", self.attempts_per_maze),
+        ] {
+            if value == 0 {
+                return Err(MazeError::InvalidConfig(format!(
+                    "{name} = 0 must be at least 1"
+                )));
+            }
         }
         Ok(())
     }

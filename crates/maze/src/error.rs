@@ -56,7 +56,7 @@ pub enum MazeError {
         source: std::io::Error,
     },
     /// JSON (de)serialisation failed.
-    #[error("JSON of {what}")]
+    #[error("invalid JSON in {what}")]
     Json {
         /// What was being (de)serialised, e.g. a file name.
         what: String,

@@ -269,47 +269,62 @@ fn positive(x: f64) -> bool {
 }
 
 impl PpoConfig {
-    /// Checks ranges; a clear message names the first bad setting.
+    /// Checks ranges; the message names the first bad setting, its value and what it must
+    /// be (`regime.num_envs = 0 must be at least 1`).
     pub fn validate(&self) -> Result<(), PpoError> {
         let bad = |m: String| Err(PpoError::Config(m));
-        match self.regime {
+        // The first count of `counts` that is zero.
+        let zero = |counts: &[(&str, usize)]| {
+            counts
+                .iter()
+                .find(|(_, v)| *v == 0)
+                .map(|(name, _)| PpoError::Config(format!("{name} = 0 must be at least 1")))
+        };
+        let counts: &[(&str, usize)] = match self.regime {
             Regime::Steps {
                 num_envs,
                 num_steps,
-                total_steps,
-            } => {
-                if num_envs == 0 || num_steps == 0 {
-                    return bad("regime.num_envs and regime.num_steps must be positive".into());
-                }
-                if total_steps < (num_envs * num_steps) as u64 {
-                    return bad(format!(
-                        "regime.total_steps = {total_steps} is less than one rollout ({num_envs} x {num_steps})"
-                    ));
-                }
-            }
+                ..
+            } => &[
+                ("regime.num_envs", num_envs),
+                ("regime.num_steps", num_steps),
+            ],
             Regime::Episodes {
                 num_envs,
                 rollouts,
                 episodes_per_rollout,
                 ppo_updates,
-            } => {
-                if num_envs == 0 || rollouts == 0 || episodes_per_rollout == 0 || ppo_updates == 0 {
-                    return bad("regime.num_envs, rollouts, episodes_per_rollout and ppo_updates must be positive".into());
-                }
-            }
+            } => &[
+                ("regime.num_envs", num_envs),
+                ("regime.rollouts", rollouts),
+                ("regime.episodes_per_rollout", episodes_per_rollout),
+                ("regime.ppo_updates", ppo_updates),
+            ],
             Regime::AutoReset {
                 num_envs,
                 rollouts,
                 min_episodes,
                 ppo_updates,
-            } => {
-                if num_envs == 0 || rollouts == 0 || min_episodes == 0 || ppo_updates == 0 {
-                    return bad(
-                        "regime.num_envs, rollouts, min_episodes and ppo_updates must be positive"
-                            .into(),
-                    );
-                }
-            }
+            } => &[
+                ("regime.num_envs", num_envs),
+                ("regime.rollouts", rollouts),
+                ("regime.min_episodes", min_episodes),
+                ("regime.ppo_updates", ppo_updates),
+            ],
+        };
+        if let Some(e) = zero(counts) {
+            return Err(e);
+        }
+        if let Regime::Steps {
+            num_envs,
+            num_steps,
+            total_steps,
+        } = self.regime
+            && total_steps < (num_envs * num_steps) as u64
+        {
+            return bad(format!(
+                "regime.total_steps = {total_steps} is less than one rollout ({num_envs} x {num_steps})"
+            ));
         }
         if !positive(self.learning_rate) {
             return bad(format!(
@@ -329,11 +344,14 @@ impl PpoConfig {
                 self.gae_lambda
             ));
         }
-        if self.update_epochs == 0 || self.num_minibatches == 0 {
-            return bad("update_epochs and num_minibatches must be positive".into());
+        if let Some(e) = zero(&[
+            ("update_epochs", self.update_epochs),
+            ("num_minibatches", self.num_minibatches),
+        ]) {
+            return Err(e);
         }
         if self.minibatch_size == Some(0) {
-            return bad("minibatch_size = 0 must be positive (or unset)".into());
+            return bad("minibatch_size = 0 must be at least 1 (or unset)".into());
         }
         if !positive(self.clip_coef as f64) {
             return bad(format!("clip_coef = {} must be positive", self.clip_coef));
@@ -344,8 +362,14 @@ impl PpoConfig {
                 self.max_grad_norm
             ));
         }
-        if !(self.entropy_coef.is_finite() && self.value_coef.is_finite()) {
-            return bad("entropy_coef and value_coef must be finite".into());
+        if !self.entropy_coef.is_finite() {
+            return bad(format!(
+                "entropy_coef = {} must be finite",
+                self.entropy_coef
+            ));
+        }
+        if !self.value_coef.is_finite() {
+            return bad(format!("value_coef = {} must be finite", self.value_coef));
         }
         Ok(())
     }

@@ -109,7 +109,7 @@ pub fn evaluate<M: ActorCritic>(
             }
         }
         let x = Tensor::<2>::from_data(TensorData::new(obs.clone(), [rows.len(), d]), &device);
-        let lp = log_softmax(policy.forward(x).logits, 1) // [rows, actions]
+        let lp = log_softmax(policy.logits(x), 1) // [rows, actions]
             .try_into_vec_as::<f32>()
             .map_err(PpoError::readback("the evaluation log-probabilities"))?;
         for (r, &lane) in rows.iter().enumerate() {

@@ -113,6 +113,11 @@ impl ActorCritic for MlpActorCritic {
         let value = self.run(&self.critic, obs).reshape([b]); // [b]
         PolicyOutput { logits, value }
     }
+
+    /// The actor alone (the critic is a separate network).
+    fn logits(&self, obs: Tensor<2>) -> Tensor<2> {
+        self.run(&self.actor, obs) // [b, actions]
+    }
 }
 
 #[cfg(test)]
@@ -134,6 +139,18 @@ mod tests {
         let logits = out.logits.into_data().try_to_vec::<f32>().unwrap();
         // Output gain 0.01 keeps logits tiny, so the policy starts close to uniform.
         assert!(logits.iter().all(|l| l.abs() < 0.05), "{logits:?}");
+    }
+
+    #[test]
+    fn the_actor_alone_gives_the_logits_of_the_whole_forward_bit_for_bit() {
+        let device = Device::flex();
+        let net = MlpActorCriticConfig::new(3, 2).with_seed(2).init(&device);
+        let obs = Tensor::<2>::from_data(
+            TensorData::new(vec![0.3f32, -1.2, 0.7, 2.0, 0.0, -0.4], [2, 3]),
+            &device,
+        );
+        let whole = net.forward(obs.clone()).logits.into_data();
+        assert_eq!(net.logits(obs).into_data(), whole);
     }
 
     #[test]

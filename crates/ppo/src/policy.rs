@@ -42,6 +42,12 @@ pub trait ActorCritic: Module + 'static {
     /// Action logits `[b, actions]` and state values `[b]` for observations `[b, obs_dim]`.
     fn forward(&self, obs: Tensor<2>) -> PolicyOutput;
 
+    /// Action logits `[b, actions]` alone, equal to `forward(obs).logits` (evaluation reads
+    /// only these: a policy with a separate critic skips it).
+    fn logits(&self, obs: Tensor<2>) -> Tensor<2> {
+        self.forward(obs).logits
+    }
+
     /// An extra loss added to the PPO loss (XLVIN: `c_T * TransE`); `None` by default.
     ///
     /// The returned tensor has shape `[1]` and must already carry its coefficient.

@@ -273,6 +273,23 @@ pub fn env_dims(env_id: &str) -> anyhow::Result<(usize, usize)> {
     Ok((env.observation_space().flat_dim(), n))
 }
 
+/// Checks the `[model]` table of `cfg.agent` against the environment, as
+/// [`train_agent`] reads it, before any run directory is written.
+pub fn check_model_table(cfg: &ExperimentConfig) -> anyhow::Result<()> {
+    let (obs_dim, num_actions) = env_dims(&cfg.env)?;
+    match cfg.agent.variant() {
+        None => MlpModelConfig::from_table(&cfg.model).map(|_| ()),
+        Some(variant) => {
+            let m = XlvinModelConfig::from_table(&cfg.model, cfg.agent)?;
+            let seed = cfg.seeds.first().copied().unwrap_or(0);
+            m.spec
+                .config(variant, &cfg.env, obs_dim, num_actions, seed)
+                .with_context(|| format!("[model] of agent {}", cfg.agent))
+                .map(|_| ())
+        }
+    }
+}
+
 /// Builds the policy of `cfg.agent` for `seed` on the autodiff `device` and runs it in
 /// `dir`.
 pub fn train_agent(

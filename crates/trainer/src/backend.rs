@@ -83,7 +83,7 @@ impl FromStr for BackendChoice {
             "flex" => Ok(BackendChoice::Flex),
             "ndarray" => Ok(BackendChoice::Ndarray),
             "wgpu" | "gpu" => Ok(BackendChoice::Wgpu),
-            _ => Err(TrainerError::Config(format!(
+            _ => Err(TrainerError::Value(format!(
                 "unknown backend {s:?} (expected cpu, flex, ndarray or wgpu)"
             ))),
         }

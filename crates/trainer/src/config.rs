@@ -95,7 +95,7 @@ impl FromStr for AgentKind {
             .find(|a| a.as_str().eq_ignore_ascii_case(s))
             .ok_or_else(|| {
                 let known: Vec<&str> = AgentKind::all().iter().map(|a| a.as_str()).collect();
-                TrainerError::Config(format!("unknown agent {s:?} (known: {})", known.join(", ")))
+                TrainerError::Value(format!("unknown agent {s:?} (known: {})", known.join(", ")))
             })
     }
 }
@@ -240,9 +240,13 @@ impl ExperimentConfig {
 
     /// Checks the settings that serde cannot.
     pub fn validate(&self) -> Result<(), TrainerError> {
-        self.ppo
-            .validate()
-            .map_err(|e| TrainerError::Config(e.to_string()))?;
+        self.ppo.validate().map_err(|e| match e {
+            // PPO's messages name the field inside `[ppo]`.
+            xlvin_ppo::PpoError::Config(m) => TrainerError::Config(format!("ppo.{m}")),
+            other => TrainerError::Config(other.to_string()),
+        })?;
+        // Before any run directory exists (the error names the id and the known ones).
+        xlvin_envs::spec(&self.env).map_err(|e| TrainerError::Config(e.to_string()))?;
         if self.seeds.is_empty() {
             return Err(TrainerError::Config("seeds is empty".into()));
         }
@@ -261,15 +265,16 @@ impl ExperimentConfig {
                 xlvin_seeds::MAX_RUN_SEED
             )));
         }
-        if self.eval.episodes == 0 || self.eval.lanes == 0 {
-            return Err(TrainerError::Config(
-                "eval.episodes and eval.lanes must be positive".into(),
-            ));
-        }
-        if self.run.checkpoint_every == 0 {
-            return Err(TrainerError::Config(
-                "run.checkpoint_every must be positive".into(),
-            ));
+        for (name, value) in [
+            ("eval.episodes", self.eval.episodes),
+            ("eval.lanes", self.eval.lanes),
+            ("run.checkpoint_every", self.run.checkpoint_every),
+        ] {
+            if value == 0 {
+                return Err(TrainerError::Config(format!(
+                    "{name} = 0 must be at least 1"
+                )));
+            }
         }
         if let Some(name) = &self.name
             && (name.is_empty() || name.contains(['/', '\\']) || name == "." || name == "..")
@@ -379,11 +384,11 @@ impl FromStr for Override {
 
     fn from_str(o: &str) -> Result<Self, Self::Err> {
         let (key, raw) = o.split_once('=').ok_or_else(|| {
-            TrainerError::Config(format!("override {o:?} is not of the form key.path=value"))
+            TrainerError::Value(format!("override {o:?} is not of the form key.path=value"))
         })?;
         let (key, raw) = (key.trim(), raw.trim());
         if key.is_empty() || key.split('.').any(str::is_empty) {
-            return Err(TrainerError::Config(format!(
+            return Err(TrainerError::Value(format!(
                 "override {o:?} has an empty key"
             )));
         }
@@ -503,7 +508,7 @@ impl FromStr for SeedList {
 
 /// Parses `--seeds` syntax: `0..5` (end exclusive), `0..=4`, or `0,1,2`.
 pub fn parse_seeds(s: &str) -> Result<Vec<u64>, TrainerError> {
-    let bad = || TrainerError::Config(format!("seeds {s:?}: expected a..b, a..=b or a,b,c"));
+    let bad = || TrainerError::Value(format!("seeds {s:?}: expected a..b, a..=b or a,b,c"));
     let num = |x: &str| x.trim().parse::<u64>().map_err(|_| bad());
     let seeds: Vec<u64> = if let Some((a, b)) = s.split_once("..=") {
         (num(a)?..=num(b)?).collect()
@@ -568,7 +573,7 @@ mod tests {
         assert!(e.to_string().contains("gamma"), "{e}");
         assert_eq!(
             "noequals".parse::<Override>().unwrap_err().to_string(),
-            "invalid configuration: override \"noequals\" is not of the form key.path=value"
+            "override \"noequals\" is not of the form key.path=value"
         );
         assert!(ExperimentConfig::from_toml_str("", &[ov("seeds=[]")]).is_err());
         assert!(ExperimentConfig::from_toml_str("agent = \"dqn\"", &[]).is_err());

@@ -7,6 +7,10 @@ pub enum TrainerError {
     /// A config value or command-line override is invalid.
     #[error("invalid configuration: {0}")]
     Config(String),
+    /// A value that does not parse (a flag's or a `--set` override's); the message names
+    /// the value and what was expected, and a command line's parser adds which flag.
+    #[error("{0}")]
+    Value(String),
     /// A config file could not be read.
     #[error("cannot read config file {}", path.display())]
     ReadConfig {

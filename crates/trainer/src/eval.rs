@@ -25,7 +25,8 @@ pub struct EvalOutcome {
 
 /// The environment registered under `id` (Gymnasium ids), with its time limit.
 pub fn make_env(id: &str) -> anyhow::Result<Box<dyn Env + Send>> {
-    xlvin_envs::make(id).map_err(|e| anyhow::anyhow!("environment {id}: {e}"))
+    // The environment's error names the id.
+    Ok(xlvin_envs::make(id)?)
 }
 
 /// The evaluation seeds of run `seed`.

@@ -277,6 +277,7 @@ pub fn run_experiment(
     opts: &RunOptions,
 ) -> anyhow::Result<ExperimentSummary> {
     cfg.validate()?;
+    crate::agent::check_model_table(cfg)?;
     let device = cfg.backend.train_device()?;
     let mut runs = Vec::with_capacity(cfg.seeds.len());
     let mut greedy = Vec::new();

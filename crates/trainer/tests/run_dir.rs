@@ -195,12 +195,21 @@ fn the_step_regime_runs_and_overwrite_starts_over() {
 #[test]
 fn a_bad_environment_or_model_table_is_a_clear_error() {
     let out = tmp("bad");
-    let cfg = ExperimentConfig::from_toml_str("env = \"CartPole-v9\"", &[]).unwrap();
-    let err = format!("{:#}", run_experiment(&cfg, &opts(&out)).unwrap_err());
-    assert!(err.contains("CartPole-v9"), "{err}");
+    // An unknown environment is caught with the config, before any run starts.
+    let err = ExperimentConfig::from_toml_str("env = \"CartPole-v9\"", &[])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.starts_with(
+            "invalid configuration: unknown environment id \"CartPole-v9\" (known: CartPole-v0,"
+        ),
+        "{err}"
+    );
+    // A bad model table, before any run directory is written.
     let cfg = ExperimentConfig::from_toml_str("[model]\nwidth = 3", &[]).unwrap();
     let err = format!("{:#}", run_experiment(&cfg, &opts(&out)).unwrap_err());
     assert!(err.contains("width"), "{err}");
+    assert!(!out.exists(), "nothing written for a bad config");
     let _ = std::fs::remove_dir_all(&out);
 }
 

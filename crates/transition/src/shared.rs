@@ -113,12 +113,12 @@ pub fn pretrain_shared(
 ) -> Result<(LatentModel, SharedPretrainReport), TransitionError> {
     if config.episodes == 0 {
         return Err(TransitionError::Config(
-            "episodes must be positive, got 0".into(),
+            "episodes = 0 must be at least 1".into(),
         ));
     }
     if config.epochs == 0 {
         return Err(TransitionError::Config(
-            "epochs must be positive, got 0".into(),
+            "epochs = 0 must be at least 1".into(),
         ));
     }
     let start = Instant::now();
@@ -280,7 +280,7 @@ mod tests {
         )
         .unwrap_err();
         assert!(
-            err.to_string().contains("episodes must be positive"),
+            err.to_string().contains("episodes = 0 must be at least 1"),
             "{err}"
         );
         let err = pretrain_shared(
@@ -290,7 +290,10 @@ mod tests {
             &device,
         )
         .unwrap_err();
-        assert!(err.to_string().contains("epochs must be positive"), "{err}");
+        assert!(
+            err.to_string().contains("epochs = 0 must be at least 1"),
+            "{err}"
+        );
     }
 
     #[test]

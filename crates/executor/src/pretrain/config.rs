@@ -163,10 +163,7 @@ impl PretrainConfig {
     /// Reads a TOML config file (missing keys take the defaults of
     /// [`PretrainConfig::default`]; unknown keys are an error).
     pub fn from_toml_file(path: &std::path::Path) -> Result<Self, ExecutorError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ExecutorError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text = std::fs::read_to_string(path).map_err(crate::io_err("read", path))?;
         let cfg: Self = toml::from_str(&text).map_err(|source| ExecutorError::Toml {
             path: path.display().to_string(),
             source: Box::new(source),
@@ -179,23 +176,37 @@ impl PretrainConfig {
     pub fn validate(&self) -> Result<(), ExecutorError> {
         let bad = |m: &str| Err(ExecutorError::Config(m.to_string()));
         if !(0.0..1.0).contains(&self.gamma) {
-            return bad("gamma must lie in [0, 1)");
+            return bad(&format!("gamma = {} must lie in [0, 1)", self.gamma));
         }
-        if self.train_graphs == 0 || self.batch_size == 0 || self.max_vi_steps == 0 {
-            return bad("train_graphs, batch_size and max_vi_steps must be positive");
+        for (name, value) in [
+            ("train_graphs", self.train_graphs),
+            ("batch_size", self.batch_size),
+            ("max_vi_steps", self.max_vi_steps),
+            ("chained_steps", self.chained_steps),
+            ("model.processor.latent", self.model.processor.latent),
+            ("model.processor_steps", self.model.processor_steps),
+        ] {
+            if value == 0 {
+                return bad(&format!("{name} = 0 must be at least 1"));
+            }
         }
         let positive = |x: f64| x > 0.0 && x.is_finite();
-        if !positive(self.lr) || !positive(self.vi_tol) {
-            return bad("lr and vi_tol must be positive");
-        }
-        if self.lr_final.is_some_and(|f| !positive(f)) {
-            return bad("lr_final must be positive");
+        for (name, value) in [
+            ("lr", Some(self.lr)),
+            ("vi_tol", Some(self.vi_tol)),
+            ("lr_final", self.lr_final),
+        ] {
+            if let Some(v) = value
+                && !positive(v)
+            {
+                return bad(&format!("{name} = {v} must be positive"));
+            }
         }
         if self.horizon_factor.is_nan() || self.horizon_factor < 1.0 {
-            return bad("horizon_factor must be >= 1");
-        }
-        if self.chained_steps == 0 {
-            return bad("chained_steps must be at least 1");
+            return bad(&format!(
+                "horizon_factor = {} must be >= 1",
+                self.horizon_factor
+            ));
         }
         if self.chained_steps > 1 && self.model.processor_steps != 1 {
             return bad(
