@@ -7,8 +7,8 @@
 //! `metrics.json`, `loss.svg`, and
 //! the weights (`model.bpk` + `model.json`, `processor/processor.bpk` +
 //! `processor/config.json`, which the agent loads with `xlvin_executor::load_processor`).
-//! A directory that already holds `processor/processor.bpk` is left alone unless
-//! `--overwrite` is given.
+//! A directory that already holds a processor (`xlvin_executor::io::has_processor`) is
+//! left alone unless `--overwrite` is given.
 
 use crate::util::{print_json_line, workspace_root};
 use anyhow::{Context, Result, bail};
@@ -138,14 +138,10 @@ pub fn run(args: Args) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| workspace_root().join(format!("runs/executor-{}", args.graphs)));
-    let finished = out
-        .join(xlvin_executor::io::PROCESSOR_DIR)
-        .join(xlvin_executor::io::PROCESSOR_FILE);
-    if finished.exists() && !args.overwrite {
+    if xlvin_executor::io::has_processor(&out) && !args.overwrite {
         bail!(
-            "{} already holds a finished executor pretraining ({}): pass --overwrite to replace it",
-            out.display(),
-            finished.strip_prefix(&out).unwrap_or(&finished).display()
+            "{} already holds a pretrained processor (processor.bpk): pass --overwrite to replace it",
+            out.display()
         );
     }
     let run_cfg = RunConfig {

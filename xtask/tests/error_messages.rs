@@ -104,7 +104,7 @@ fn pretrain_executor_rejects_a_zero_latent_and_keeps_a_finished_directory() {
     assert_eq!(
         last_line(&err),
         format!(
-            "error: {} already holds a finished executor pretraining (processor/processor.bpk): \
+            "error: {} already holds a pretrained processor (processor.bpk): \
              pass --overwrite to replace it",
             out.display()
         )

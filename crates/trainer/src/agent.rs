@@ -11,7 +11,7 @@ use anyhow::Context;
 use burn::tensor::Device;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
-use xlvin_agent::AgentSpec;
+use xlvin_agent::{AgentSpec, Variant, XlvinConfig};
 use xlvin_executor::PretrainConfig;
 use xlvin_graph::GraphFamily;
 use xlvin_ppo::{Activation, MlpActorCriticConfig};
@@ -280,14 +280,26 @@ pub fn check_model_table(cfg: &ExperimentConfig) -> anyhow::Result<()> {
     match cfg.agent.variant() {
         None => MlpModelConfig::from_table(&cfg.model).map(|_| ()),
         Some(variant) => {
-            let m = XlvinModelConfig::from_table(&cfg.model, cfg.agent)?;
             let seed = cfg.seeds.first().copied().unwrap_or(0);
-            m.spec
-                .config(variant, &cfg.env, obs_dim, num_actions, seed)
-                .with_context(|| format!("[model] of agent {}", cfg.agent))
-                .map(|_| ())
+            xlvin_model(cfg, variant, obs_dim, num_actions, seed).map(|_| ())
         }
     }
+}
+
+/// The `[model]` table of an XLVIN agent and the agent config it gives for `seed`.
+fn xlvin_model(
+    cfg: &ExperimentConfig,
+    variant: Variant,
+    obs_dim: usize,
+    num_actions: usize,
+    seed: u64,
+) -> anyhow::Result<(XlvinModelConfig, XlvinConfig)> {
+    let m = XlvinModelConfig::from_table(&cfg.model, cfg.agent)?;
+    let xc = m
+        .spec
+        .config(variant, &cfg.env, obs_dim, num_actions, seed)
+        .with_context(|| format!("[model] of agent {}", cfg.agent))?;
+    Ok((m, xc))
 }
 
 /// Builds the policy of `cfg.agent` for `seed` on the autodiff `device` and runs it in
@@ -316,11 +328,7 @@ pub fn train_agent(
         });
         return run_seed(model, info, cfg, seed, dir, device, opts);
     };
-    let m = XlvinModelConfig::from_table(&cfg.model, cfg.agent)?;
-    let xc = m
-        .spec
-        .config(variant, &cfg.env, obs_dim, num_actions, seed)
-        .with_context(|| format!("[model] of agent {}", cfg.agent))?;
+    let (m, xc) = xlvin_model(cfg, variant, obs_dim, num_actions, seed)?;
     let (mut policy, executor) = match variant.executor_graphs() {
         Some(graphs) => {
             let exec_dir = ensure_executor(&m.parts, graphs, opts)?;

@@ -288,7 +288,10 @@ pub fn study_plan(opts: &StudyOptions) -> StudyPlan {
                 "--out".into(),
                 dir.display().to_string(),
             ],
-            done_when: Some(dir.join("processor").join("processor.bpk")),
+            done_when: Some(
+                dir.join(xlvin_executor::io::PROCESSOR_DIR)
+                    .join(xlvin_executor::io::PROCESSOR_FILE),
+            ),
             run_dir: None,
         });
     }
