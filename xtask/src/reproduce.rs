@@ -106,6 +106,11 @@ fn command_line(args: &Args) -> String {
     for s in &args.set {
         let _ = write!(cmd, " --set {s}");
     }
+    // A report written elsewhere than the default names its file, so that the command
+    // rewrites that report and not the default one.
+    if let Some(r) = &args.report {
+        let _ = write!(cmd, " --report {}", r.display());
+    }
     cmd
 }
 

@@ -53,8 +53,8 @@ fn train_names_an_unknown_environment_and_the_known_ones_before_any_run_starts()
     assert_eq!(
         last_line(&err),
         "error: invalid configuration: unknown environment id \"Nope-v0\" (known: CartPole-v0, \
-         CartPole-v1, Acrobot-v1, MountainCar-v0, LunarLander-v3, LunarLander-v2, and the mazes \
-         Maze{N}x{N}-v0: Maze8x8-v0, Maze16x16-v0)"
+         CartPole-v1, Acrobot-v1, MountainCar-v0, LunarLander-v3, LunarLander-v2, the mazes \
+         Maze{N}x{N}-v0: Maze8x8-v0, Maze16x16-v0, and the Atari games <Game>NoFrameskip-v4)"
     );
     // Nothing was written.
     assert_eq!(std::fs::read_dir(&out).unwrap().count(), 0);

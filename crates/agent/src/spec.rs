@@ -54,6 +54,16 @@ pub mod defaults {
     pub const HEAD_INIT: HeadInit = HeadInit::Orthogonal;
 }
 
+/// Whether `env_id` names one of `xlvin-atari`'s games (`<Game>NoFrameskip-v4`): the
+/// agents read its stacked frames with the Nature-DQN encoder
+/// ([`CnnEncoderConfig::atari`]).
+pub fn is_atari(env_id: &str) -> bool {
+    env_id.ends_with("NoFrameskip-v4")
+}
+
+/// Length of an Atari observation: 4 stacked 84x84 grey frames (`xlvin_atari::OBS_LEN`).
+pub const ATARI_OBS_LEN: usize = 4 * 84 * 84;
+
 /// The hidden width `H` of the encoder (`in -> 2H -> H -> k`) and the transition MLP on
 /// `env_id`: 64 CartPole, 32 Acrobot, 16 MountainCar (authors' code), 128 on mazes
 /// (`Maze{N}x{N}-v0`; the paper), else 64.
@@ -142,7 +152,9 @@ impl AgentSpec {
 
     /// The configuration of `variant` on an environment `env_id` with flat observations of
     /// length `obs_dim` and `actions` discrete actions, all weights seeded by `seed`: the
-    /// MLP encoder `obs_dim -> 2H -> H -> k`.
+    /// MLP encoder `obs_dim -> 2H -> H -> k`, or on an Atari game ([`is_atari`]) the
+    /// Nature-DQN encoder ([`CnnEncoderConfig::atari`]: three convolutions, 512 features,
+    /// latent `k`) with a transition of hidden width `H`.
     pub fn config(
         &self,
         variant: Variant,
@@ -153,7 +165,17 @@ impl AgentSpec {
     ) -> Result<XlvinConfig, AgentError> {
         self.validate()?;
         let hidden = self.hidden_for(env_id);
-        let model = LatentModelConfig::mlp(obs_dim, actions, hidden, self.latent);
+        let model = if is_atari(env_id) {
+            if obs_dim != ATARI_OBS_LEN {
+                return Err(AgentError::Config(format!(
+                    "{env_id}: an Atari observation is 4 x 84 x 84 = {ATARI_OBS_LEN} values, got {obs_dim}"
+                )));
+            }
+            let encoder = EncoderConfig::Cnn(CnnEncoderConfig::atari(self.latent));
+            LatentModelConfig::new(encoder, actions, hidden)
+        } else {
+            LatentModelConfig::mlp(obs_dim, actions, hidden, self.latent)
+        };
         self.finish(XlvinConfig::new(model), variant, seed)
     }
 
@@ -320,6 +342,35 @@ mod tests {
             ..AgentSpec::default()
         };
         assert_eq!(spec.hidden_for("Acrobot-v1"), 8);
+    }
+
+    #[test]
+    fn an_atari_game_gets_the_nature_cnn_encoder_and_a_wrong_observation_is_refused() {
+        let spec = AgentSpec::default();
+        let cfg = spec
+            .config(
+                Variant::XlvinR,
+                "FreewayNoFrameskip-v4",
+                ATARI_OBS_LEN,
+                3,
+                0,
+            )
+            .unwrap();
+        match &cfg.model.encoder {
+            EncoderConfig::Cnn(c) => {
+                assert_eq!((c.in_channels, c.height, c.width), (4, 84, 84));
+                assert_eq!(c.output_shape(), Some([64, 7, 7]));
+                assert_eq!(c.latent, defaults::LATENT);
+            }
+            other => panic!("not the pixel encoder: {other:?}"),
+        }
+        assert!(!is_atari("CartPole-v1") && is_atari("PongNoFrameskip-v4"));
+        assert_eq!(
+            spec.config(Variant::XlvinR, "PongNoFrameskip-v4", 100, 6, 0)
+                .unwrap_err()
+                .to_string(),
+            "invalid agent configuration: PongNoFrameskip-v4: an Atari observation is 4 x 84 x 84 = 28224 values, got 100"
+        );
     }
 
     #[test]

@@ -151,10 +151,18 @@ impl AtreecConfig {
         Self::new(EncoderConfig::Cnn(encoder), actions)
     }
 
+    /// An Atari model (observation 4 stacked 84x84 frames) with XLVIN's Nature-DQN encoder
+    /// ([`CnnEncoderConfig::atari`], latent [`xlvin_agent::spec::defaults::LATENT`]).
+    pub fn atari(actions: usize) -> Self {
+        let encoder = CnnEncoderConfig::atari(xlvin_agent::spec::defaults::LATENT);
+        Self::new(EncoderConfig::Cnn(encoder), actions)
+    }
+
     /// The model for environment `env_id` with flat observations of length `obs_dim` and
     /// `actions` actions, seeded `seed`, with the encoder [`xlvin_agent::AgentSpec`] gives
-    /// XLVIN there by default: the maze CNN on `Maze{n}x{n}-v0` (`obs_dim = 3 n^2`), else
-    /// the MLP of width [`xlvin_agent::hidden_for`]`(env_id)`.
+    /// XLVIN there by default: the maze CNN on `Maze{n}x{n}-v0` (`obs_dim = 3 n^2`), the
+    /// Nature-DQN encoder on an Atari game ([`xlvin_agent::is_atari`]), else the MLP of
+    /// width [`xlvin_agent::hidden_for`]`(env_id)`.
     pub fn for_env(
         env_id: &str,
         obs_dim: usize,
@@ -171,6 +179,14 @@ impl AtreecConfig {
                     ))
                 })?;
             Self::maze(n, actions)
+        } else if xlvin_agent::is_atari(env_id) {
+            if obs_dim != xlvin_agent::ATARI_OBS_LEN {
+                return Err(AtreecError::Config(format!(
+                    "{env_id}: an Atari observation is 4 x 84 x 84 = {} values, got {obs_dim}",
+                    xlvin_agent::ATARI_OBS_LEN
+                )));
+            }
+            Self::atari(actions)
         } else {
             Self::classic_control(obs_dim, actions, xlvin_agent::hidden_for(env_id))
         };

@@ -76,6 +76,18 @@ fn for_env_builds_the_encoder_that_xlvins_agent_spec_builds_on_each_environment(
         .maze_config(Variant::XlvinR, "Maze16x16-v0", 16, 8, 0)
         .unwrap();
     assert_eq!(json(&ours.encoder), json(&xlvin.model.encoder));
+    let atari = xlvin_agent::ATARI_OBS_LEN;
+    let ours = AtreecConfig::for_env("FreewayNoFrameskip-v4", atari, 3, 0).unwrap();
+    let xlvin = spec
+        .config(Variant::XlvinR, "FreewayNoFrameskip-v4", atari, 3, 0)
+        .unwrap();
+    assert_eq!(json(&ours.encoder), json(&xlvin.model.encoder));
+    assert_eq!(
+        AtreecConfig::for_env("PongNoFrameskip-v4", 100, 6, 0)
+            .unwrap_err()
+            .to_string(),
+        "invalid ATreeC configuration: PongNoFrameskip-v4: an Atari observation is 4 x 84 x 84 = 28224 values, got 100"
+    );
 }
 
 #[test]

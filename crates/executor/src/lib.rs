@@ -66,7 +66,7 @@ pub use pretrain::{
     evaluate_graph_file, pretrain,
 };
 pub use processor::{Aggregation, Processor, ProcessorConfig, TreeEdges, levels_to_tree};
-pub use run::pretrain_to_dir;
+pub use run::{ProgressDisplay, pretrain_to_dir};
 
 /// The [`ExecutorError::Io`] of `action` (`read`, `write`, `create directory`) on `path`.
 pub(crate) fn io_err<'a>(

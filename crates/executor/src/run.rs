@@ -11,7 +11,7 @@
 //! | `loss.svg` | the loss curves |
 //! | `model.bpk`, `model.json`, `processor/` | the weights ([`crate::io`]) |
 
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 use std::path::Path;
 
 use burn::tensor::Device;
@@ -20,9 +20,38 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use crate::pretrain::{PretrainConfig, PretrainMetrics, Progress, pretrain};
 use crate::{ExecutorError, ExecutorModel, io_err, save_model};
 
+/// How a long step shows its progress on stderr: a bar redrawn in place on a terminal
+/// that can redraw a line, plain lines (one per epoch, per block of iterations, per phase)
+/// anywhere else (a log file, a pipe, CI, `TERM=dumb`), or nothing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ProgressDisplay {
+    /// A redrawn progress bar (indicatif).
+    Bar,
+    /// Plain lines, one per step worth telling.
+    Lines,
+    /// No progress output.
+    Off,
+}
+
+impl ProgressDisplay {
+    /// `Off` unless `progress`; else `Bar` when stderr is a terminal whose `TERM` is not
+    /// `dumb`, else `Lines`.
+    pub fn detect(progress: bool) -> Self {
+        let dumb = std::env::var_os("TERM").is_some_and(|t| t == "dumb");
+        if !progress {
+            Self::Off
+        } else if std::io::stderr().is_terminal() && !dumb {
+            Self::Bar
+        } else {
+            Self::Lines
+        }
+    }
+}
+
 /// Pretrains per `cfg` on `device` and writes everything into `out` (created if
 /// missing). `description` is stored in `config.json` beside the config under the key
-/// `"pretrain"`; `title` labels the plot. A progress bar goes to stderr when `progress`.
+/// `"pretrain"`; `title` labels the plot and the progress lines. With `progress`, stderr
+/// shows a bar, or plain lines where a bar cannot be drawn ([`ProgressDisplay`]).
 pub fn pretrain_to_dir(
     cfg: &PretrainConfig,
     description: serde_json::Value,
@@ -45,10 +74,12 @@ pub fn pretrain_to_dir(
     }
     let config_path = out.join("config.json");
     write_json(&config_path, &description)?;
+    let display = ProgressDisplay::detect(progress);
     let bar = ProgressBar::new(0);
-    if !progress {
+    if display != ProgressDisplay::Bar {
         bar.set_draw_target(ProgressDrawTarget::hidden());
     }
+    let lines = display == ProgressDisplay::Lines;
     if let Ok(style) = ProgressStyle::with_template(
         "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} batches {msg}",
     ) {
@@ -59,7 +90,15 @@ pub fn pretrain_to_dir(
         std::fs::File::create(&epochs_path).map_err(io_err("write", &epochs_path))?;
     let mut write_err = None;
     let (model, metrics) = pretrain(cfg, device, |p| match p {
-        Progress::Start { total_batches } => bar.set_length(total_batches as u64),
+        Progress::Start { total_batches } => {
+            bar.set_length(total_batches as u64);
+            if lines {
+                eprintln!(
+                    "{title}: {} epochs, {total_batches} batches in all",
+                    cfg.epochs
+                );
+            }
+        }
         Progress::Batch { loss } => {
             bar.inc(1);
             if bar.position().is_multiple_of(20) {
@@ -67,10 +106,15 @@ pub fn pretrain_to_dir(
             }
         }
         Progress::Epoch(m) => {
-            bar.println(format!(
+            let line = format!(
                 "epoch {:>3}: train {:.3e}  held-out {:.3e}  ({:.0} s)",
                 m.epoch, m.train_loss, m.val_loss, m.elapsed_s
-            ));
+            );
+            if lines {
+                eprintln!("{title}: {line}");
+            } else {
+                bar.println(line);
+            }
             let line = serde_json::to_string(&m)
                 .map_err(std::io::Error::other)
                 .and_then(|s| writeln!(epochs_file, "{s}"));
@@ -78,7 +122,12 @@ pub fn pretrain_to_dir(
                 write_err.get_or_insert(e);
             }
         }
-        Progress::Evaluating(name) => bar.set_message(format!("evaluating {name}")),
+        Progress::Evaluating(name) => {
+            if lines {
+                eprintln!("{title}: evaluating {name}");
+            }
+            bar.set_message(format!("evaluating {name}"));
+        }
     })?;
     bar.finish_and_clear();
     if let Some(e) = write_err {

@@ -4,10 +4,14 @@
 //!
 //! The fixtures in `tests/data/pinned-*` were written by the original code on the Flex
 //! backend (x86-64), and re-written when Flex's SIMD kernels and gemm's AVX-512 kernels
-//! were turned on (issue 17: the last bits of the losses moved, ~1e-10); gemm picks its
-//! kernels at run time, so a CPU without AVX-512 computes other bits. A deliberate change of the numbers (a new recipe, another seed
-//! derivation) regenerates them: `XLVIN_WRITE_PINNED=1 cargo test -p xlvin-executor --test
-//! pinned_pretraining`, and the diff shows what moved.
+//! were turned on (issue 17: the last bits of the losses moved, ~1e-10). gemm picks its
+//! kernels at run time, so a CPU without AVX-512 computes other last bits: those machines
+//! (AVX2 + FMA) have their own fixtures, `pinned-*.avx2.*`, written by this code on such a
+//! machine (an AMD EPYC) and pinning it from then on; the AVX-512 set is the one that
+//! links back to the original code. The held-out graphs do not depend on the kernels and
+//! have one fixture. A deliberate change of the numbers (a new recipe, another seed
+//! derivation) regenerates them: `XLVIN_WRITE_PINNED=1 cargo test --workspace --test
+//! pinned_pretraining` on each kind of machine, and the diff shows what moved.
 
 use burn::tensor::Device;
 use std::path::{Path, PathBuf};
@@ -55,6 +59,31 @@ fn fixture(name: &str) -> PathBuf {
         .join(name)
 }
 
+/// The fixture set of this CPU's matrix kernels: `""` with AVX-512 (gemm's `x86-v4`
+/// kernels), `".avx2"` on other x86-64 CPUs, `".other"` elsewhere (no fixtures yet).
+fn kernels() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            ""
+        } else {
+            ".avx2"
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        ".other"
+    }
+}
+
+/// `name` with this CPU's kernel set before its extension (`pinned-metrics.avx2.json`).
+fn for_kernels(name: &str) -> String {
+    match name.rsplit_once('.') {
+        Some((stem, ext)) => format!("{stem}{}.{ext}", kernels()),
+        None => format!("{name}{}", kernels()),
+    }
+}
+
 /// Compares `got` with the fixture `name` (or rewrites it under `XLVIN_WRITE_PINNED`).
 fn check(name: &str, got: &str) {
     let path = fixture(name);
@@ -74,23 +103,26 @@ fn tiny_pretraining_reproduces_the_pinned_numbers_bit_for_bit() {
     for e in &mut m.epochs {
         e.elapsed_s = 0.0;
     }
-    // The headline: the last epoch's losses, exactly (computed by the original code).
+    // The headline: the last epoch's losses, exactly (computed by the original code, on
+    // AVX-512; the AVX2 fixture below holds its own).
     let last = m.epochs.last().unwrap();
-    assert_eq!(last.train_loss.to_bits(), 0.10526207399864991f64.to_bits());
-    assert_eq!(last.val_loss.to_bits(), 0.17740325835914175f64.to_bits());
+    if kernels().is_empty() {
+        assert_eq!(last.train_loss.to_bits(), 0.10526207399864991f64.to_bits());
+        assert_eq!(last.val_loss.to_bits(), 0.17740325835914175f64.to_bits());
+    }
     check(
-        "pinned-metrics.json",
+        &for_kernels("pinned-metrics.json"),
         &(serde_json::to_string_pretty(&m).unwrap() + "\n"),
     );
 
     // `pretrain-executor --json` and its per-set lines.
     let summary = PretrainSummary::new(Path::new("runs/tiny"), "cpu", GraphFamily::Random, &m);
     check(
-        "pinned-summary.json",
+        &for_kernels("pinned-summary.json"),
         &(serde_json::to_string(&summary).unwrap() + "\n"),
     );
     let lines: String = m.eval.iter().map(|r| format!("{r}\n")).collect();
-    check("pinned-report-lines.txt", &lines);
+    check(&for_kernels("pinned-report-lines.txt"), &lines);
 
     // `--dump`: the held-out graphs are those pretraining validated on: evaluating the
     // final model on them reproduces the held-out report exactly.
@@ -113,7 +145,7 @@ fn tiny_pretraining_reproduces_the_pinned_numbers_bit_for_bit() {
     let (gamma, graphs) = GraphFile::read(&fixture("pinned-held-out.json")).unwrap();
     let report = evaluate_graph_file(&model, gamma, &graphs, 7).unwrap();
     check(
-        "pinned-eval-executor.json",
+        &for_kernels("pinned-eval-executor.json"),
         &(serde_json::to_string(&report).unwrap() + "\n"),
     );
 }

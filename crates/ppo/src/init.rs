@@ -6,7 +6,7 @@
 //! globally). [`orthogonal`] follows `torch.nn.init.orthogonal_`, which CleanRL's PPO uses:
 //! QR-decompose a Gaussian matrix and fix the signs so that `R` has a positive diagonal.
 
-use burn::module::Param;
+use burn::module::{Module, ModuleMapper, Param};
 use burn::nn::Linear;
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::Rng;
@@ -86,6 +86,65 @@ pub fn orthogonal_linear<R: Rng + ?Sized>(
     }
 }
 
+/// `module` with every `weight` parameter re-drawn orthogonally with `gain` from `rng`, in
+/// the module's field order, and every `bias` set to zero: PytorchRL's
+/// `init(m, nn.init.orthogonal_, lambda x: nn.init.constant_(x, 0), gain)` applied to each
+/// layer. A weight is orthogonal in torch's shape: `[out, in]` for a [`Linear`] (burn stores
+/// it transposed, `[in, out]`), `[out, in * kh * kw]` for a convolution
+/// `[out, in, kh, kw]`. Other parameters (LayerNorm's) are left as they are.
+pub fn orthogonal_module<M: Module, R: Rng + ?Sized>(module: M, gain: f64, rng: &mut R) -> M {
+    let mut mapper = OrthogonalInit {
+        rng,
+        gain,
+        path: Vec::new(),
+    };
+    module.map(&mut mapper)
+}
+
+struct OrthogonalInit<'a, R: Rng + ?Sized> {
+    rng: &'a mut R,
+    gain: f64,
+    path: Vec<String>,
+}
+
+impl<R: Rng + ?Sized> ModuleMapper for OrthogonalInit<'_, R> {
+    fn enter_module(&mut self, name: &str, _container_type: &str) {
+        self.path.push(name.to_string());
+    }
+
+    fn exit_module(&mut self, _name: &str, _container_type: &str) {
+        self.path.pop();
+    }
+
+    fn map_float<const D: usize>(&mut self, param: Param<Tensor<D>>) -> Param<Tensor<D>> {
+        let name = self.path.last().map(String::as_str).unwrap_or("");
+        let shape = param.lazy_shape();
+        let values = match (name, D) {
+            ("weight", 2) => {
+                // burn's [in, out] from torch's [out, in].
+                let (d_in, d_out) = (shape[0], shape[1]);
+                let torch_w = orthogonal(d_out, d_in, self.gain, self.rng);
+                let mut w = vec![0.0f32; d_in * d_out];
+                for o in 0..d_out {
+                    for i in 0..d_in {
+                        w[i * d_out + o] = torch_w[o * d_in + i];
+                    }
+                }
+                w
+            }
+            ("weight", d) if d > 2 => {
+                orthogonal(shape[0], shape[1..].iter().product(), self.gain, self.rng)
+            }
+            ("bias", 1) => vec![0.0; shape.num_elements()],
+            _ => return param,
+        };
+        let device = param.lazy_device();
+        let id = param.id;
+        let tensor = Tensor::<D>::from_data(TensorData::new(values, shape), &device);
+        param.transform_for_load(tensor, id)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,6 +197,48 @@ mod tests {
         let g = gram(&m, 64, 2, false);
         assert!((g[0] - 1e-4).abs() < 1e-9 && (g[3] - 1e-4).abs() < 1e-9);
         assert!(g[1].abs() < 1e-9);
+    }
+
+    #[test]
+    fn orthogonal_module_draws_a_convolution_and_a_linear_layer_as_torch_orients_them() {
+        use burn::nn::LinearConfig;
+        use burn::nn::conv::Conv2dConfig;
+        #[derive(Module, Debug)]
+        struct Two {
+            conv: burn::nn::conv::Conv2d,
+            fc: Linear,
+        }
+        let device = Device::flex();
+        let two = Two {
+            conv: Conv2dConfig::new([2, 3], [2, 2]).init(&device),
+            fc: LinearConfig::new(5, 4).init(&device),
+        };
+        let gain = 2f64.sqrt();
+        let two = orthogonal_module(two, gain, &mut StdRng::seed_from_u64(1));
+        // The same generator, by hand: the conv's [3, 2*2*2] first, then the fc's [4, 5].
+        let mut rng = StdRng::seed_from_u64(1);
+        let conv = orthogonal(3, 8, gain, &mut rng);
+        let fc = orthogonal(4, 5, gain, &mut rng);
+        let got: Vec<f32> = two.conv.weight.val().into_data().try_to_vec().unwrap();
+        assert_eq!(got, conv);
+        let got: Vec<f32> = two.fc.weight.val().into_data().try_to_vec().unwrap(); // [5, 4]
+        for o in 0..4 {
+            for i in 0..5 {
+                assert_eq!(got[i * 4 + o], fc[o * 5 + i]);
+            }
+        }
+        let biases: Vec<f32> = two
+            .conv
+            .bias
+            .unwrap()
+            .val()
+            .into_data()
+            .try_to_vec()
+            .unwrap();
+        assert!(biases.iter().all(|b| *b == 0.0));
+        // Rows of the conv weight are orthonormal times the gain.
+        let g = gram(&conv, 3, 8, true);
+        assert!((g[0] - 2.0).abs() < 1e-5 && g[1].abs() < 1e-5);
     }
 
     #[test]

@@ -19,7 +19,10 @@
 //!
 //! Design choices:
 //! - The policy is a trait, not a type: PPO only calls [`ActorCritic::forward`] and
-//!   [`ActorCritic::auxiliary_loss`] (the XLVIN agent adds its TransE loss there).
+//!   [`ActorCritic::auxiliary_loss`] (the XLVIN agent adds its TransE loss there). The
+//!   baseline policies live here: [`MlpActorCritic`] (CleanRL's separate MLPs, vector
+//!   observations) and [`NatureCnnActorCritic`] (the Nature-DQN network of PytorchRL's
+//!   `CNNBase`, stacked Atari frames).
 //! - Acting and advantage estimation happen on the host: a rollout step needs one batched
 //!   forward pass and one read-back of `[envs, actions]` log-probabilities, and GAE is a
 //!   short sequential recursion. The update is pure tensor work: the batch is uploaded once
@@ -45,6 +48,7 @@
 // Rollout storage is parallel arrays indexed by slot; index loops say what they mean.
 #![allow(clippy::needless_range_loop)]
 
+pub mod cnn;
 pub mod config;
 pub mod error;
 pub mod eval;
@@ -58,6 +62,7 @@ pub mod policy;
 pub mod rollout;
 pub mod update;
 
+pub use cnn::{NatureCnnActorCritic, NatureCnnConfig};
 pub use config::{PpoConfig, Regime};
 pub use error::PpoError;
 pub use eval::{EvalMode, EvalReport, evaluate};

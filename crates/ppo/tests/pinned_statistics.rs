@@ -5,7 +5,11 @@
 //! kernels and gemm's AVX-512 kernels were turned on, issue 17) before the update's
 //! statistics became a named struct; they guard refactors of `update.rs` and `learner.rs` against any change
 //! in the numbers training produces. A deliberate change of the algorithm re-records them:
-//! the failing assertion prints the new values in the form of the pins.
+//! the failing assertion prints the new values in the form of the pins. x86-64 CPUs without
+//! AVX-512 (AVX2 + FMA kernels) compare against their own pins instead,
+//! `tests/data/pinned-<run>.avx2.json`, recorded by this code on such a machine (an AMD
+//! EPYC) and rewritten by `XLVIN_WRITE_PINNED=1 cargo test --workspace --test
+//! pinned_statistics` there.
 
 mod common;
 
@@ -91,6 +95,42 @@ fn digest(bits: &[u32]) -> u64 {
     })
 }
 
+/// Whether gemm runs its AVX-512 kernels here (the CPU the constant pins were recorded on).
+fn avx512() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx512f")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// The pins of `what` for CPUs without AVX-512: `tests/data/pinned-<what>.avx2.json`
+/// (written instead of read under `XLVIN_WRITE_PINNED`).
+fn avx2_pins(what: &str, got: &[Fingerprint], got_digest: u64) -> (Vec<Fingerprint>, u64) {
+    let slug: String = what
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+        .collect();
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(format!("pinned-{slug}.avx2.json"));
+    if std::env::var_os("XLVIN_WRITE_PINNED").is_some() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        let text = serde_json::to_string(&(got, got_digest)).unwrap();
+        std::fs::write(&path, text + "\n").unwrap();
+    }
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "{what}: no pins for this CPU's kernels ({}: {e})",
+            path.display()
+        )
+    });
+    serde_json::from_str(&text).unwrap()
+}
+
 fn assert_pinned(
     what: &str,
     got: &[Fingerprint],
@@ -98,6 +138,13 @@ fn assert_pinned(
     want: &[Fingerprint],
     want_digest: u64,
 ) {
+    let avx2;
+    let (want, want_digest) = if avx512() {
+        (want, want_digest)
+    } else {
+        avx2 = avx2_pins(what, got, got_digest);
+        (avx2.0.as_slice(), avx2.1)
+    };
     assert!(
         got == want && got_digest == want_digest,
         "{what}: the statistics changed; recorded now:\n{got:?}\ndigest {got_digest:#x}"

@@ -94,3 +94,46 @@ fn one_ppo_update_on_wgpu_matches_flex() {
     assert_eq!(s_cpu.minibatch_steps, 16);
     eprintln!("wgpu vs flex: largest parameter difference {worst:e}");
 }
+
+/// The Nature-DQN policy on small frames (36x36: the same three convolutions): logits,
+/// values and the first convolution's gradient on `obs -> sum(value)`.
+fn nature_cnn_on(device: &Device) -> (Vec<f32>, Vec<f32>, Vec<f32>) {
+    let device = device.clone().autodiff();
+    let cfg = xlvin_ppo::NatureCnnConfig::new(3)
+        .with_size(36)
+        .with_hidden(32)
+        .with_seed(7);
+    let net = cfg.init(&device);
+    let mut rng = StdRng::seed_from_u64(8);
+    let pixels: Vec<f32> = (0..4 * cfg.obs_dim())
+        .map(|_| rng.random_range(0..256) as f32)
+        .collect();
+    let obs = Tensor::<2>::from_data(TensorData::new(pixels, [4, cfg.obs_dim()]), &device);
+    let out = net.forward(obs);
+    let read = |t: Tensor<2>| t.into_data().try_to_vec::<f32>().unwrap();
+    let logits = read(out.logits);
+    let grads = out.value.clone().sum().backward();
+    let values = out.value.into_data().try_to_vec::<f32>().unwrap();
+    let g = net.convs[0].weight.grad(&grads).unwrap();
+    (logits, values, g.into_data().try_to_vec::<f32>().unwrap())
+}
+
+#[test]
+fn the_nature_cnn_policy_on_wgpu_matches_flex_in_values_and_gradients() {
+    let Some(wgpu) = xlvin_testkit::wgpu_device("the Nature CNN wgpu agreement test") else {
+        return;
+    };
+    let (l_cpu, v_cpu, g_cpu) = nature_cnn_on(&Device::flex());
+    let (l_gpu, v_gpu, g_gpu) = nature_cnn_on(&wgpu);
+    for (what, a, b) in [
+        ("logits", &l_cpu, &l_gpu),
+        ("values", &v_cpu, &v_gpu),
+        ("conv1 gradient", &g_cpu, &g_gpu),
+    ] {
+        assert_eq!(a.len(), b.len(), "{what}");
+        let scale = a.iter().fold(0.0f32, |m, x| m.max(x.abs())).max(1e-3);
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() < 1e-4 * scale + 1e-6, "{what}: {x} vs {y}");
+        }
+    }
+}

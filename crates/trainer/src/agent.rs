@@ -14,7 +14,7 @@ use serde_json::{Value, json};
 use xlvin_agent::{AgentSpec, Variant, XlvinConfig};
 use xlvin_executor::PretrainConfig;
 use xlvin_graph::GraphFamily;
-use xlvin_ppo::{Activation, ActorCritic, MlpActorCriticConfig};
+use xlvin_ppo::{Activation, ActorCritic, MlpActorCriticConfig, NatureCnnConfig};
 
 use crate::config::{AgentKind, ExperimentConfig};
 use crate::envs::EnvSource;
@@ -84,6 +84,25 @@ impl MlpModelConfig {
         }
         Ok(cfg)
     }
+}
+
+/// The `ppo` agent on an Atari game: the Nature-DQN network
+/// ([`xlvin_ppo::NatureCnnActorCritic`], PytorchRL's `CNNBase`), whose `[model]` table
+/// takes no keys (the MLP's `hidden` and `activation` do not apply to it).
+fn nature_cnn(
+    cfg: &ExperimentConfig,
+    num_actions: usize,
+    seed: u64,
+) -> anyhow::Result<NatureCnnConfig> {
+    if !cfg.model.is_empty() {
+        let keys: Vec<&str> = cfg.model.keys().map(String::as_str).collect();
+        anyhow::bail!(
+            "[model] of agent ppo on {}: the Nature-DQN network takes no settings, got {}",
+            cfg.env,
+            keys.join(", ")
+        );
+    }
+    Ok(NatureCnnConfig::new(num_actions).with_seed(seed))
 }
 
 /// The keys of an XLVIN agent's `[model]` table that say where its pretrained parts come
@@ -294,6 +313,9 @@ pub fn check_model_table(cfg: &ExperimentConfig, env: &EnvSource) -> anyhow::Res
             crate::planners::check(cfg, env, seed, obs_dim, num_actions)
         }
         (AgentKind::Atreec, _) => crate::atreec::check(cfg, env, seed, obs_dim, num_actions),
+        (_, None) if matches!(env, EnvSource::Atari(_)) => {
+            nature_cnn(cfg, num_actions, seed).map(|_| ())
+        }
         (_, None) => MlpModelConfig::from_table(&cfg.model).map(|_| ()),
         (_, Some(variant)) => {
             xlvin_model(cfg, env, variant, obs_dim, num_actions, seed).map(|_| ())
@@ -323,9 +345,18 @@ fn xlvin_model(
             m.spec
                 .maze_config(variant, &cfg.env, maze.size, num_actions, seed)
         }
-        None => m
-            .spec
-            .config(variant, &cfg.env, obs_dim, num_actions, seed),
+        None => {
+            if matches!(env, EnvSource::Atari(_))
+                && (m.parts.transe_pretrain_episodes > 0 || m.parts.transition_weights.is_some())
+            {
+                anyhow::bail!(
+                    "[model] of agent {}: random-policy transition pretraining is not available on Atari games",
+                    cfg.agent
+                );
+            }
+            m.spec
+                .config(variant, &cfg.env, obs_dim, num_actions, seed)
+        }
     }
     .with_context(|| format!("[model] of agent {}", cfg.agent))?;
     Ok((m, xc))
@@ -360,6 +391,18 @@ pub fn build_policy<U: PolicyUse>(
 ) -> anyhow::Result<U::Output> {
     let (obs_dim, num_actions) = env.dims()?;
     match cfg.agent {
+        AgentKind::Ppo if matches!(env, EnvSource::Atari(_)) => {
+            let c = nature_cnn(cfg, num_actions, seed)?;
+            let model = c.init(device);
+            let info = json!({
+                "agent": cfg.agent.as_str(),
+                "module": "xlvin_ppo::NatureCnnActorCritic",
+                "obs_dim": obs_dim,
+                "num_actions": num_actions,
+                "model": c,
+            });
+            return use_.apply(model, info);
+        }
         AgentKind::Ppo => {
             let m = MlpModelConfig::from_table(&cfg.model)?;
             let model = MlpActorCriticConfig::new(obs_dim, num_actions)

@@ -25,6 +25,7 @@ use xlvin_agent::Variant;
 use xlvin_graph::GraphFamily;
 use xlvin_ppo::PpoConfig;
 
+use crate::atari::AtariSection;
 use crate::backend::BackendChoice;
 use crate::envs::MazeSection;
 use crate::error::TrainerError;
@@ -189,6 +190,9 @@ pub struct ExperimentConfig {
     /// A maze experiment's dataset, environment and continual protocol (only with a maze
     /// `env`; a maze without it takes [`MazeSection::default`]).
     pub maze: Option<MazeSection>,
+    /// An Atari experiment's environment settings (only with an Atari `env`; missing keys
+    /// take xlvin-atari's defaults, [`crate::atari::AtariSection`]).
+    pub atari: Option<AtariSection>,
 }
 
 impl Default for ExperimentConfig {
@@ -204,6 +208,7 @@ impl Default for ExperimentConfig {
             eval: EvalConfig::default(),
             run: RunConfig::default(),
             maze: None,
+            atari: None,
         }
     }
 }
@@ -280,6 +285,12 @@ impl ExperimentConfig {
         if self.maze.is_some() && crate::envs::maze_size(&self.env).is_none() {
             return Err(TrainerError::Config(format!(
                 "[maze] configures maze environments, and env = {:?} is not one",
+                self.env
+            )));
+        }
+        if self.atari.is_some() && !xlvin_agent::is_atari(&self.env) {
+            return Err(TrainerError::Config(format!(
+                "[atari] configures Atari games, and env = {:?} is not one",
                 self.env
             )));
         }

@@ -17,6 +17,7 @@ use xlvin_maze::{
     Sampling, Split,
 };
 
+use crate::atari::AtariSource;
 use crate::config::{ConfigDir, ExperimentConfig};
 use crate::error::TrainerError;
 
@@ -28,17 +29,20 @@ pub fn maze_size(id: &str) -> Option<usize> {
     (b.parse::<usize>().ok()? == n && n >= 2).then_some(n)
 }
 
-/// Checks that `id` names an environment: a registered one or a maze id (the error lists
-/// both).
+/// Checks that `id` names an environment: a registered one, a maze id or an Atari game
+/// (the error lists them).
 pub fn check_env_id(id: &str) -> Result<(), TrainerError> {
     if maze_size(id).is_some() {
         return Ok(());
+    }
+    if xlvin_agent::is_atari(id) {
+        return crate::atari::check_id(id);
     }
     xlvin_envs::spec(id).map(|_| ()).map_err(|e| match e {
         xlvin_envs::EnvError::UnknownEnv(id) => {
             let known: Vec<&str> = xlvin_envs::registry::ids().collect();
             TrainerError::Config(format!(
-                "unknown environment id {id:?} (known: {}, and the mazes Maze{{N}}x{{N}}-v0: Maze8x8-v0, Maze16x16-v0)",
+                "unknown environment id {id:?} (known: {}, the mazes Maze{{N}}x{{N}}-v0: Maze8x8-v0, Maze16x16-v0, and the Atari games <Game>NoFrameskip-v4)",
                 known.join(", ")
             ))
         }
@@ -198,6 +202,8 @@ impl MazeSource {
 pub enum EnvSource {
     /// A registered environment (`xlvin_envs::make`), with its time limit.
     Registry(String),
+    /// An Atari game (`xlvin-atari`, feature `atari`; [`crate::atari`]).
+    Atari(AtariSource),
     /// A grid maze with its dataset.
     Maze(Arc<MazeSource>),
 }
@@ -208,6 +214,12 @@ impl EnvSource {
     pub fn new(cfg: &ExperimentConfig, configs: &ConfigDir) -> anyhow::Result<Self> {
         // The env id, `[maze]` only on a maze, grid planners only on a maze.
         cfg.validate()?;
+        if xlvin_agent::is_atari(&cfg.env) {
+            return Ok(Self::Atari(AtariSource {
+                id: cfg.env.clone(),
+                section: cfg.atari.clone().unwrap_or_default(),
+            }));
+        }
         let Some(n) = maze_size(&cfg.env) else {
             return Ok(Self::Registry(cfg.env.clone()));
         };
@@ -247,6 +259,7 @@ impl EnvSource {
     pub fn id(&self) -> &str {
         match self {
             Self::Registry(id) => id,
+            Self::Atari(a) => &a.id,
             Self::Maze(m) => &m.id,
         }
     }
@@ -255,16 +268,18 @@ impl EnvSource {
     pub fn maze(&self) -> Option<&Arc<MazeSource>> {
         match self {
             Self::Maze(m) => Some(m),
-            Self::Registry(_) => None,
+            Self::Registry(_) | Self::Atari(_) => None,
         }
     }
 
-    /// An environment for evaluation: the registered one, or a maze env that draws a
-    /// held-out test maze of any level on every reset.
+    /// An environment for evaluation: the registered one, a maze env that draws a
+    /// held-out test maze of any level on every reset, or an Atari game played whole
+    /// (unclipped, all lives).
     pub fn make(&self) -> anyhow::Result<Box<dyn Env + Send>> {
         match self {
             // The environment's error names the id.
             Self::Registry(id) => Ok(xlvin_envs::make(id)?),
+            Self::Atari(a) => crate::atari::make_eval(a),
             Self::Maze(m) => Ok(Box::new(m.env(Split::Test, None)?)),
         }
     }

@@ -339,6 +339,7 @@ mod tests {
             best: None,
             run_dir: String::new(),
             curriculum: None,
+            games: None,
         }
     }
 

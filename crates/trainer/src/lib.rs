@@ -12,7 +12,10 @@
 //! - [`envs`]: where an experiment's environments come from: a registered Gymnasium id,
 //!   or a grid maze (`Maze8x8-v0`, `Maze16x16-v0`) with its dataset (the `[maze]` table);
 //!   [`continual`]: the continual-maze protocol inside the training loop (curriculum
-//!   lanes, held-out evaluation after each passed level, `curriculum.jsonl`).
+//!   lanes, held-out evaluation after each passed level, `curriculum.jsonl`);
+//!   [`atari`]: the Atari games of `xlvin-atari` (feature `atari`): training lanes with
+//!   the training wrappers, whole-game evaluation, the unclipped game scores
+//!   (`games.jsonl`).
 //! - [`eval`]: greedy and sampled evaluation on seeds disjoint from training;
 //!   [`update_eval`]: evaluation after every N-th update, the best update's weights and
 //!   their re-evaluation on fresh seeds (final / best / best re-evaluated).
@@ -34,6 +37,7 @@
 #![deny(missing_docs)]
 
 pub mod agent;
+pub mod atari;
 pub mod atreec;
 pub mod backend;
 pub mod config;

@@ -133,7 +133,8 @@ pub struct ReproduceOptions {
     pub seeds: Option<Vec<u64>>,
     /// Overrides applied to every experiment.
     pub overrides: Vec<Override>,
-    /// The markdown report to write (its plots go to `results/` beside it).
+    /// The markdown report to write (its plots go to the directory beside it named after
+    /// its stem: `docs/results.md` -> `docs/results/`).
     pub report: PathBuf,
     /// The command line that regenerates the report, quoted in it.
     pub command: String,
@@ -171,6 +172,16 @@ pub fn lowdata_layers(
     Ok(std::iter::once(env_layer)
         .chain(configs.agent(agent))
         .collect())
+}
+
+/// Where the plots of `report` go: the directory beside it named after its stem
+/// (`docs/results.md` -> `docs/results/`), so that a report of a subset
+/// (`--report docs/x.md`) never overwrites the plots of another.
+fn plot_dir(report: &Path) -> PathBuf {
+    let stem = report
+        .file_stem()
+        .map_or_else(|| "results".into(), |s| s.to_os_string());
+    report.with_file_name(stem)
 }
 
 /// Runs the table's experiments and writes the report (see the module docs).
@@ -211,7 +222,7 @@ pub fn reproduce_classic_control(opts: &ReproduceOptions) -> anyhow::Result<Clas
             opts.report.display()
         );
     }
-    let plot_dir = opts.report.with_file_name("results");
+    let plot_dir = plot_dir(&opts.report);
     std::fs::create_dir_all(&plot_dir)
         .with_context(|| format!("creating {}", plot_dir.display()))?;
     let mut plots = Vec::new();
@@ -384,6 +395,18 @@ pub fn markdown(rows: &[Row], plots: &[(String, PathBuf)], report: &Path, comman
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_report_keeps_its_plots_in_its_own_directory() {
+        assert_eq!(
+            plot_dir(Path::new("docs/results.md")),
+            PathBuf::from("docs/results")
+        );
+        assert_eq!(
+            plot_dir(Path::new("docs/atreec-lunarlander.md")),
+            PathBuf::from("docs/atreec-lunarlander")
+        );
+    }
 
     #[test]
     fn a_row_with_pretraining_shows_its_share_of_the_transitions() {

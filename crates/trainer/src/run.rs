@@ -29,8 +29,10 @@ use burn::tensor::Device;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use xlvin_executor::ProgressDisplay;
 use xlvin_ppo::{ActorCritic, EvalReport, IterationReport, Learner, LearnerProgress, UpdateStats};
 
+use crate::atari::GamesSummary;
 use crate::config::{ConfigDir, ExperimentConfig};
 use crate::continual::{Continual, ContinualSummary};
 use crate::envs::EnvSource;
@@ -146,12 +148,15 @@ pub struct SeedSummary {
     /// The continual-maze protocol's levels (maze runs).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub curriculum: Option<ContinualSummary>,
+    /// Atari runs: the unclipped scores of the training games.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub games: Option<GamesSummary>,
 }
 
 /// The `config.json` keys a run is resumed under: a checkpoint continues only a run whose
 /// keys are unchanged (evaluation settings may change; a finished run is reused only when
 /// `eval` is unchanged too, [`crate::experiment`]).
-pub const RUN_KEYS: [&str; 5] = ["agent", "ppo", "model", "env", "maze"];
+pub const RUN_KEYS: [&str; 6] = ["agent", "ppo", "model", "env", "maze", "atari"];
 
 /// What an experiment's protocol adds to the generic training loop: the continual-maze
 /// curriculum ([`crate::continual::Continual`]); `()` adds nothing.
@@ -187,6 +192,11 @@ pub trait Protocol<M: ActorCritic> {
 
     /// What the protocol adds to `summary.json`.
     fn summary(&self) -> Option<ContinualSummary> {
+        None
+    }
+
+    /// The unclipped scores of the training games (Atari, [`crate::atari::GameScores`]).
+    fn games(&self) -> Option<GamesSummary> {
         None
     }
 }
@@ -411,8 +421,16 @@ impl RunFiles {
     }
 }
 
-fn progress_bar(cfg: &ExperimentConfig, seed: u64, total: usize, opts: &RunOptions) -> ProgressBar {
-    let bar = if opts.progress {
+/// The training progress: a bar on a terminal that can redraw it, else (with `progress`)
+/// plain lines ([`xlvin_executor::ProgressDisplay`]).
+fn progress_bar(
+    cfg: &ExperimentConfig,
+    seed: u64,
+    total: usize,
+    opts: &RunOptions,
+) -> (ProgressBar, ProgressDisplay) {
+    let display = ProgressDisplay::detect(opts.progress);
+    let bar = if display == ProgressDisplay::Bar {
         ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr())
     } else {
         ProgressBar::hidden()
@@ -425,7 +443,7 @@ fn progress_bar(cfg: &ExperimentConfig, seed: u64, total: usize, opts: &RunOptio
         .progress_chars("=> "),
     );
     bar.set_prefix(format!("{} {} seed {seed}", cfg.agent, cfg.env));
-    bar
+    (bar, display)
 }
 
 /// Iterates `learner` to its end (or `opts.stop_after` iterations), logging every
@@ -450,7 +468,10 @@ fn train_loop<M: ActorCritic>(
         learner.progress().updates,
     )?;
     let device = learner.device().clone();
-    let bar = progress_bar(cfg, seed, learner.total_iterations(), opts);
+    let total = learner.total_iterations();
+    let (bar, display) = progress_bar(cfg, seed, total, opts);
+    // Plain lines: about 20 per run, and the last iteration.
+    let every = total.div_ceil(20).max(1);
     bar.set_position(learner.progress().iteration as u64);
     let mut recent: Vec<f64> = Vec::with_capacity(20);
     let mut done_here = 0usize;
@@ -483,10 +504,19 @@ fn train_loop<M: ActorCritic>(
         } else {
             recent.iter().sum::<f64>() / recent.len() as f64
         };
-        bar.set_message(format!(
+        let status = format!(
             "steps {} ret20 {ret:.1} {:.0} steps/s",
             report.env_steps, report.steps_per_s
-        ));
+        );
+        if display == ProgressDisplay::Lines
+            && (it.is_multiple_of(every) || run_over(learner, protocol))
+        {
+            eprintln!(
+                "{} {} seed {seed}: iteration {it}/{total}, {status}, {:.0} s",
+                cfg.agent, cfg.env, report.elapsed_s
+            );
+        }
+        bar.set_message(status);
         bar.set_position(it as u64);
     }
     if run_over(learner, protocol) {
@@ -592,6 +622,12 @@ pub fn run_seed<M: ActorCritic>(
                 .collect::<anyhow::Result<Vec<_>>>()?;
             run_with(model, model_info, cfg, env, envs, (), files, device, opts)
         }
+        EnvSource::Atari(source) => {
+            let (envs, protocol) = crate::atari::training_lanes(source, lanes, dir)?;
+            run_with(
+                model, model_info, cfg, env, envs, protocol, files, device, opts,
+            )
+        }
         EnvSource::Maze(source) => {
             let protocol = Continual::new(source.clone(), dir, cfg.eval.lanes)?;
             let envs = protocol.lane_envs(lanes)?;
@@ -644,6 +680,7 @@ fn run_with<M: ActorCritic, P: Protocol<M>>(
         best: None,
         run_dir: dir.display().to_string(),
         curriculum: protocol.summary(),
+        games: protocol.games(),
     };
     if !finished {
         return Ok(summary);

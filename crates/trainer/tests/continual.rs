@@ -8,14 +8,10 @@ use xlvin_envs::{Action, Env};
 use xlvin_maze::{Cell, Grid};
 use xlvin_trainer::continual::Continual;
 use xlvin_trainer::envs::EnvSource;
-use xlvin_trainer::{ConfigDir, ExperimentConfig, RunOptions, run_experiment};
+mod common;
 
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("xlvin-continual-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::tmp;
+use xlvin_trainer::{ConfigDir, ExperimentConfig};
 
 fn maze_config(extra: &str) -> ExperimentConfig {
     ExperimentConfig::from_toml_str(
@@ -103,26 +99,7 @@ fn a_maze_run_records_its_levels_and_resumes_the_protocol_where_it_stopped() {
     let cfg = maze_config(
         "last_level = 2\nwindow = 20\nthreshold = 0.5\n[ppo.regime]\nkind = \"steps\"\nnum_envs = 8\nnum_steps = 32\ntotal_steps = 2048\n[eval]\nepisodes = 10\nlanes = 10\nsampled = false\n[run]\ncheckpoint_every = 1",
     );
-    let out = tmp("run");
-    let opts = RunOptions {
-        out_dir: out.clone(),
-        progress: false,
-        stop_after: Some(3),
-        ..RunOptions::default()
-    };
-    let interrupted = run_experiment(&cfg, &opts).unwrap();
-    assert!(!interrupted.runs[0].finished);
-    let resumed = run_experiment(
-        &cfg,
-        &RunOptions {
-            resume: true,
-            stop_after: None,
-            ..opts.clone()
-        },
-    )
-    .unwrap();
-    let run = &resumed.runs[0];
-    assert!(run.finished);
+    let run = &common::interrupted_then_resumed(&cfg, &tmp("run"), 3);
     let curriculum = run
         .curriculum
         .as_ref()

@@ -4,9 +4,10 @@
 //!   a linear output (the latent is not squashed).
 //! - [`CnnEncoder`]: image-like observations (mazes, pixels). It takes the observation
 //!   *flat*, `[b, C*H*W]` in channel-major order (how every [`Env`](xlvin_envs::Env) hands
-//!   out observations), reshapes it to `[b, C, H, W]`, applies the configured convolutions
-//!   with ReLU, flattens, optionally applies a hidden fully connected layer with ReLU, and
-//!   projects linearly to `k`.
+//!   out observations), multiplies it by a constant `scale` (1/255 for Atari's 0..=255
+//!   pixels, 1 elsewhere), reshapes it to `[b, C, H, W]`, applies the configured
+//!   convolutions with ReLU, flattens, optionally applies a hidden fully connected layer
+//!   with ReLU, and projects linearly to `k`.
 //! - [`Encoder`] / [`EncoderConfig`]: either of the two, chosen at run time.
 
 use burn::nn::conv::{Conv2d, Conv2dConfig};
@@ -78,6 +79,10 @@ impl MlpEncoder {
 /// features").
 pub const MAZE_FEATURES: usize = 128;
 
+/// Features of the Atari encoder's fully connected layer (the Nature DQN's and PytorchRL
+/// `CNNBase`'s `hidden_size = 512`).
+pub const ATARI_FEATURES: usize = 512;
+
 /// One convolution of a [`CnnEncoder`] (square kernel, symmetric zero padding).
 #[derive(Config, Debug)]
 pub struct ConvLayerConfig {
@@ -110,6 +115,10 @@ pub struct CnnEncoderConfig {
     /// the latent; `None`: the feature map is projected to `k` directly.
     #[config(default = "None")]
     pub hidden: Option<usize>,
+    /// Every observation entry is multiplied by this before the first convolution (1/255
+    /// on Atari, whose frames hold 0..=255 as PytorchRL's `CNNBase` divides them).
+    #[config(default = 1.0)]
+    pub scale: f64,
     /// Seed of the initial weights.
     #[config(default = 0)]
     pub seed: u64,
@@ -127,8 +136,12 @@ impl CnnEncoderConfig {
         Self::new(3, n, n, vec![conv(), conv(), conv()], latent).with_hidden(Some(MAZE_FEATURES))
     }
 
-    /// The DQN (Nature) pixel encoder for Atari: `4 x 84 x 84` stacked grey frames,
-    /// convolutions 32@8x8/4, 64@4x4/2, 64@3x3/1, then a linear map of the 3136 features.
+    /// The DQN (Nature) pixel encoder for Atari as PytorchRL's `CNNBase` builds it: `4 x
+    /// 84 x 84` stacked grey frames in 0..=255 scaled by 1/255, convolutions 32@8x8/4,
+    /// 64@4x4/2, 64@3x3/1 (each with ReLU; feature map 64 x 7 x 7 = 3136), a fully
+    /// connected layer of [`ATARI_FEATURES`] = 512 with ReLU, then a linear map to
+    /// `latent` (XLVIN's latent `z`; `CNNBase` stops at the 512 features, which its heads
+    /// read).
     pub fn atari(latent: usize) -> Self {
         Self::new(
             4,
@@ -141,6 +154,8 @@ impl CnnEncoderConfig {
             ],
             latent,
         )
+        .with_hidden(Some(ATARI_FEATURES))
+        .with_scale(1.0 / 255.0)
     }
 
     /// Spatial size and channels after the convolutions, or `None` when a layer does not
@@ -200,6 +215,7 @@ impl CnnEncoderConfig {
             in_channels: self.in_channels,
             height: self.height,
             width: self.width,
+            scale: self.scale as f32,
         };
         seeded(encoder, derive(self.seed, component::ENCODER_LAYERS))
     }
@@ -214,6 +230,7 @@ pub struct CnnEncoder {
     in_channels: usize,
     height: usize,
     width: usize,
+    scale: f32,
 }
 
 impl CnnEncoder {
@@ -227,6 +244,11 @@ impl CnnEncoder {
     /// Strided convolutions (the Atari encoder) use burn's `Conv2d::forward`.
     pub fn forward(&self, obs: Tensor<2>) -> Tensor<2> {
         let [b, _] = obs.dims();
+        let obs = if self.scale == 1.0 {
+            obs
+        } else {
+            obs * self.scale
+        };
         let mut x: Tensor<4> = obs.reshape([b, self.in_channels, self.height, self.width]);
         if self.convs.iter().all(im2col_applies) {
             let mut y = x.permute([0, 2, 3, 1]); // [b, h, w, c]
@@ -467,6 +489,31 @@ mod tests {
     #[test]
     fn atari_cnn_has_dqn_feature_map() {
         assert_eq!(CnnEncoderConfig::atari(50).output_shape(), Some([64, 7, 7]));
+    }
+
+    #[test]
+    fn scale_multiplies_the_observation_before_the_first_convolution() {
+        // The same weights with scale 1/255 on pixels p and scale 1 on p / 255 agree.
+        let device = Device::flex();
+        let layers = || vec![ConvLayerConfig::new(2, 2).with_stride(2)];
+        let scaled = CnnEncoderConfig::new(1, 4, 4, layers(), 3)
+            .with_scale(1.0 / 255.0)
+            .init(&device);
+        let plain = CnnEncoderConfig::new(1, 4, 4, layers(), 3).init(&device);
+        let pixels: Vec<f32> = (0..16).map(|i| (i * 17 % 256) as f32).collect();
+        let unit: Vec<f32> = pixels.iter().map(|p| p / 255.0).collect();
+        let run = |enc: &CnnEncoder, v: Vec<f32>| -> Vec<f32> {
+            enc.forward(Tensor::from_data(TensorData::new(v, [1, 16]), &device))
+                .into_data()
+                .try_to_vec()
+                .unwrap()
+        };
+        let (a, b) = (run(&scaled, pixels), run(&plain, unit));
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x - y).abs() < 1e-6, "{x} vs {y}");
+        }
+        assert_eq!(CnnEncoderConfig::atari(50).scale, 1.0 / 255.0);
+        assert_eq!(CnnEncoderConfig::atari(50).hidden, Some(ATARI_FEATURES));
     }
 
     #[test]

@@ -1,0 +1,162 @@
+//! Atari games through the trainer: a short seeded PPO run with the Nature-DQN network on
+//! Freeway, end to end on the CPU (interrupted and resumed, with the unclipped game
+//! scores in `games.jsonl`), the same-encoder baseline on the pixel encoder, and the
+//! errors of Atari configs.
+#![cfg(feature = "atari")]
+
+use std::path::PathBuf;
+
+use serde_json::Value;
+use xlvin_trainer::envs::EnvSource;
+mod common;
+
+use common::tmp;
+use xlvin_trainer::{ConfigDir, ExperimentConfig, RunOptions, run_experiment};
+
+/// Freeway with games cut at 200 frames (~45 agent steps), 2 lanes of 32 steps, 4
+/// iterations, one epoch of 2 minibatches: seconds on one core.
+fn freeway(agent: &str, model: &str) -> ExperimentConfig {
+    ExperimentConfig::from_toml_str(
+        &format!(
+            "env = \"FreewayNoFrameskip-v4\"\nagent = \"{agent}\"\nseeds = [3]\n\
+             [model]\n{model}\n\
+             [atari]\nmax_episode_frames = 200\n\
+             [ppo]\nupdate_epochs = 1\nnum_minibatches = 2\nlearning_rate = 2.5e-4\n\
+             [ppo.regime]\nkind = \"steps\"\nnum_envs = 2\nnum_steps = 32\ntotal_steps = 256\n\
+             [eval]\nepisodes = 2\nlanes = 2\nsampled = false\n\
+             [run]\ncheckpoint_every = 1"
+        ),
+        &[],
+    )
+    .unwrap()
+}
+
+fn lines(path: &std::path::Path) -> Vec<Value> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn a_seeded_ppo_run_on_freeway_trains_resumes_and_records_every_game_unclipped() {
+    let cfg = freeway("ppo", "");
+    let run = &common::interrupted_then_resumed(&cfg, &tmp("atari-ppo"), 2);
+    assert_eq!(run.env_steps, 256);
+    let dir = PathBuf::from(&run.run_dir);
+    let model: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("model.json")).unwrap()).unwrap();
+    assert_eq!(model["module"], "xlvin_ppo::NatureCnnActorCritic");
+    assert_eq!(model["obs_dim"], 4 * 84 * 84);
+    assert_eq!(model["num_actions"], 3);
+
+    // 128 steps per lane and games of ~45 steps: every lane finished at least two games,
+    // each cut at the frame limit (Freeway has no lives), in iteration order.
+    let games = lines(&dir.join("games.jsonl"));
+    assert!(games.len() >= 4, "{} games", games.len());
+    let mut last_iteration = 0;
+    for g in &games {
+        assert_eq!(g["truncated"], true, "{g}");
+        assert!(g["frames"].as_u64().unwrap() >= 200, "{g}");
+        let score = g["score"].as_f64().unwrap();
+        assert!(score >= 0.0 && score.fract() == 0.0, "{g}");
+        let it = g["iteration"].as_u64().unwrap();
+        assert!(it >= last_iteration, "{g}");
+        last_iteration = it;
+    }
+    let summary = run.games.as_ref().expect("an Atari run reports its games");
+    assert_eq!(summary.games, games.len() as u64);
+    assert_eq!(summary.last_games, games.len());
+    let mean = games
+        .iter()
+        .map(|g| g["score"].as_f64().unwrap())
+        .sum::<f64>()
+        / games.len() as f64;
+    assert!((summary.last_mean_score.unwrap() - mean).abs() < 1e-9);
+
+    // Evaluation plays whole (here: cut) games, unclipped, greedily.
+    let greedy = run.greedy.as_ref().unwrap();
+    assert_eq!(greedy.episodes, 2);
+    assert!(greedy.mean >= 0.0);
+}
+
+#[test]
+fn the_same_encoder_baseline_runs_on_the_nature_cnn_encoder() {
+    let cfg = freeway("ppo-latent", "latent = 16");
+    let out = tmp("atari-latent");
+    let summary = run_experiment(
+        &cfg,
+        &RunOptions {
+            out_dir: out,
+            progress: false,
+            ..RunOptions::default()
+        },
+    )
+    .unwrap();
+    let run = &summary.runs[0];
+    assert!(run.finished);
+    let model: Value = serde_json::from_str(
+        &std::fs::read_to_string(PathBuf::from(&run.run_dir).join("model.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(model["module"], "xlvin_agent::XlvinPolicy");
+    assert!(run.games.as_ref().unwrap().games > 0);
+}
+
+#[test]
+fn atari_configs_name_what_is_wrong() {
+    let configs = ConfigDir::workspace();
+    let err = |text: &str| -> String {
+        let cfg = match ExperimentConfig::from_toml_str(text, &[]) {
+            Ok(cfg) => cfg,
+            Err(e) => return e.to_string(),
+        };
+        match EnvSource::new(&cfg, &configs) {
+            Err(e) => format!("{e:#}"),
+            Ok(env) => format!(
+                "{:#}",
+                xlvin_trainer::agent::check_model_table(&cfg, &env).unwrap_err()
+            ),
+        }
+    };
+    assert_eq!(
+        err("env = \"CartPole-v1\"\n[atari]\nnoop_max = 0"),
+        "invalid configuration: [atari] configures Atari games, and env = \"CartPole-v1\" is not one"
+    );
+    let unknown = err("env = \"TetrisNoFrameskip-v4\"");
+    assert!(
+        unknown.starts_with(
+            "invalid configuration: unknown Atari environment id \"TetrisNoFrameskip-v4\" (known: "
+        ) && unknown.contains("FreewayNoFrameskip-v4"),
+        "{unknown}"
+    );
+    assert_eq!(
+        err("env = \"PongNoFrameskip-v4\"\nagent = \"ppo\"\n[model]\nhidden = [64]"),
+        "[model] of agent ppo on PongNoFrameskip-v4: the Nature-DQN network takes no settings, got hidden"
+    );
+    assert_eq!(
+        err("env = \"PongNoFrameskip-v4\"\n[atari]\nframe_skip = 0"),
+        "PongNoFrameskip-v4: invalid Atari options: frame_skip must be at least 1"
+    );
+}
+
+#[test]
+fn every_shipped_atari_config_loads_and_its_model_table_checks() {
+    let configs = ConfigDir::workspace();
+    let dir = configs.path().join("atari");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_str().unwrap().to_string();
+        if name == "atari.toml" {
+            continue;
+        }
+        let cfg = ExperimentConfig::load(&path, &[]).unwrap_or_else(|e| panic!("{name}: {e:#}"));
+        let env = EnvSource::new(&cfg, &configs).unwrap_or_else(|e| panic!("{name}: {e:#}"));
+        xlvin_trainer::agent::check_model_table(&cfg, &env)
+            .unwrap_or_else(|e| panic!("{name}: {e:#}"));
+        seen += 1;
+    }
+    assert!(seen >= 8, "{seen} configs");
+}
