@@ -62,16 +62,11 @@ fn fixture(name: &str) -> PathBuf {
 /// The fixture set of this CPU's matrix kernels: `""` with AVX-512 (gemm's `x86-v4`
 /// kernels), `".avx2"` on other x86-64 CPUs, `".other"` elsewhere (no fixtures yet).
 fn kernels() -> &'static str {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            ""
-        } else {
-            ".avx2"
-        }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
+    if xlvin_testkit::has_avx512() {
+        ""
+    } else if cfg!(target_arch = "x86_64") {
+        ".avx2"
+    } else {
         ".other"
     }
 }

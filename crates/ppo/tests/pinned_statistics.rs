@@ -95,18 +95,6 @@ fn digest(bits: &[u32]) -> u64 {
     })
 }
 
-/// Whether gemm runs its AVX-512 kernels here (the CPU the constant pins were recorded on).
-fn avx512() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx512f")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
 /// The pins of `what` for CPUs without AVX-512: `tests/data/pinned-<what>.avx2.json`
 /// (written instead of read under `XLVIN_WRITE_PINNED`).
 fn avx2_pins(what: &str, got: &[Fingerprint], got_digest: u64) -> (Vec<Fingerprint>, u64) {
@@ -139,7 +127,7 @@ fn assert_pinned(
     want_digest: u64,
 ) {
     let avx2;
-    let (want, want_digest) = if avx512() {
+    let (want, want_digest) = if xlvin_testkit::has_avx512() {
         (want, want_digest)
     } else {
         avx2 = avx2_pins(what, got, got_digest);

@@ -118,6 +118,20 @@ pub fn grad_paths<M: Module>(module: &M, grads: &Gradients) -> (Vec<String>, Vec
 /// failure instead of a skip.
 pub const REQUIRE_WGPU_VAR: &str = "XLVIN_REQUIRE_WGPU";
 
+/// Whether gemm runs its AVX-512 (`x86-v4`) matrix kernels on this CPU. The bit-exact pins
+/// of the executor's pretraining and of PPO's statistics were recorded with them; a CPU
+/// without AVX-512 computes other last bits and has its own pins.
+pub fn has_avx512() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx512f")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 /// Whether the environment asks for a wgpu adapter ([`REQUIRE_WGPU_VAR`]).
 pub fn wgpu_required() -> bool {
     requires(std::env::var(REQUIRE_WGPU_VAR).ok().as_deref())

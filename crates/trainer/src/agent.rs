@@ -362,6 +362,25 @@ fn xlvin_model(
     Ok((m, xc))
 }
 
+/// What `model.json` records of an agent whose `[model]` is one config (`model`): the
+/// agent, the module built, the environment's sizes. (XLVIN's record adds its pretrained
+/// parts, `build_policy`.)
+pub(crate) fn model_info(
+    cfg: &ExperimentConfig,
+    module: &str,
+    obs_dim: usize,
+    num_actions: usize,
+    model: &impl Serialize,
+) -> Value {
+    json!({
+        "agent": cfg.agent.as_str(),
+        "module": module,
+        "obs_dim": obs_dim,
+        "num_actions": num_actions,
+        "model": model,
+    })
+}
+
 /// What to do with an agent's policy once it is built: train it ([`train_agent`]) or load
 /// trained weights into it and evaluate it (`cargo xtask eval-maze`). The trainer builds
 /// every agent in one place ([`build_policy`]) and hands the concrete module here.
@@ -394,13 +413,13 @@ pub fn build_policy<U: PolicyUse>(
         AgentKind::Ppo if matches!(env, EnvSource::Atari(_)) => {
             let c = nature_cnn(cfg, num_actions, seed)?;
             let model = c.init(device);
-            let info = json!({
-                "agent": cfg.agent.as_str(),
-                "module": "xlvin_ppo::NatureCnnActorCritic",
-                "obs_dim": obs_dim,
-                "num_actions": num_actions,
-                "model": c,
-            });
+            let info = model_info(
+                cfg,
+                "xlvin_ppo::NatureCnnActorCritic",
+                obs_dim,
+                num_actions,
+                &c,
+            );
             return use_.apply(model, info);
         }
         AgentKind::Ppo => {
@@ -410,13 +429,7 @@ pub fn build_policy<U: PolicyUse>(
                 .with_activation(m.activation.into())
                 .with_seed(seed)
                 .init(device);
-            let info = json!({
-                "agent": cfg.agent.as_str(),
-                "module": "xlvin_ppo::MlpActorCritic",
-                "obs_dim": obs_dim,
-                "num_actions": num_actions,
-                "model": m,
-            });
+            let info = model_info(cfg, "xlvin_ppo::MlpActorCritic", obs_dim, num_actions, &m);
             return use_.apply(model, info);
         }
         AgentKind::Vin | AgentKind::Gppn => {

@@ -93,13 +93,11 @@ mod enabled {
         truncated: bool,
     }
 
-    /// What a checkpoint keeps of [`GameScores`].
+    /// What a checkpoint keeps of [`GameScores`] (one line per game, so also the games).
     #[derive(Debug, Serialize, Deserialize)]
     struct GamesState {
         /// Lines of [`GAMES_FILE`] written when the checkpoint was saved.
         lines: usize,
-        /// Games finished by then.
-        games: u64,
     }
 
     const STATE_FILE: &str = "games.json";
@@ -241,7 +239,6 @@ mod enabled {
             fs::write(&self.path, text)
                 .with_context(|| format!("rewriting {}", self.path.display()))?;
             self.lines = state.lines;
-            self.games = state.games;
             Ok(())
         }
 
@@ -257,8 +254,9 @@ mod enabled {
                 .open(&self.path)
                 .with_context(|| format!("opening {}", self.path.display()))?;
             let mut out = BufWriter::new(file);
+            // The buffer is taken out for the loop, which records into `self`.
+            let mut drained = std::mem::take(&mut self.drained);
             for lane in 0..self.monitors.len() {
-                let mut drained = std::mem::take(&mut self.drained);
                 drained.clear();
                 self.monitors[lane].drain_into(&mut drained);
                 for r in &drained {
@@ -275,17 +273,14 @@ mod enabled {
                     self.lines += 1;
                     self.note(r.score);
                 }
-                self.drained = drained;
             }
+            self.drained = drained;
             out.flush()?;
             Ok(())
         }
 
         fn save(&self, checkpoint: &Path) -> anyhow::Result<()> {
-            let state = GamesState {
-                lines: self.lines,
-                games: self.games,
-            };
+            let state = GamesState { lines: self.lines };
             let path = checkpoint.join(STATE_FILE);
             fs::write(&path, serde_json::to_string(&state)?)
                 .with_context(|| format!("writing {}", path.display()))

@@ -9,7 +9,6 @@
 
 use anyhow::Context;
 use burn::tensor::Device;
-use serde_json::json;
 use xlvin_atreec::AtreecConfig;
 
 use crate::agent::PolicyUse;
@@ -85,13 +84,7 @@ pub fn build<U: PolicyUse>(
     let model = config
         .init(device)
         .with_context(|| format!("building {}", cfg.agent))?;
-    let info = json!({
-        "agent": cfg.agent.as_str(),
-        "module": "xlvin_atreec::Atreec",
-        "obs_dim": obs_dim,
-        "num_actions": num_actions,
-        "model": config,
-    });
+    let info = crate::agent::model_info(cfg, "xlvin_atreec::Atreec", obs_dim, num_actions, &config);
     use_.apply(model, info)
 }
 

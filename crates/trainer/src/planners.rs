@@ -6,7 +6,6 @@
 
 use anyhow::Context;
 use burn::tensor::Device;
-use serde_json::json;
 use xlvin_planners::{GppnConfig, VinConfig};
 
 use crate::agent::PolicyUse;
@@ -88,12 +87,12 @@ pub fn build<U: PolicyUse>(
 ) -> anyhow::Result<U::Output> {
     let planner = config(cfg, env, seed, obs_dim, num_actions)?;
     let model = planner.init(device);
-    let info = json!({
-        "agent": cfg.agent.as_str(),
-        "module": "xlvin_planners::Planner",
-        "obs_dim": obs_dim,
-        "num_actions": num_actions,
-        "model": planner,
-    });
+    let info = crate::agent::model_info(
+        cfg,
+        "xlvin_planners::Planner",
+        obs_dim,
+        num_actions,
+        &planner,
+    );
     use_.apply(model, info)
 }
