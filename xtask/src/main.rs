@@ -14,6 +14,7 @@ mod lunar;
 mod mazes;
 mod pretrain;
 mod pretrain_transition;
+mod probe_maze;
 mod replay;
 mod reproduce;
 mod train;
@@ -41,6 +42,8 @@ enum Command {
     EvalExecutor(eval_executor::Args),
     /// Evaluate a trained maze agent on the mazes of a dataset file (success per difficulty).
     EvalMaze(eval_maze::Args),
+    /// Linear probes of V* on held-out mazes: a maze agent's latent and executor vs a random network.
+    ProbeMaze(probe_maze::Args),
     /// Replay Gymnasium reference trajectories and report the largest deviations.
     ReplayReference(replay::Args),
     /// Time the planner alone at the paper's shapes (optionally beside PyTorch).
@@ -62,6 +65,7 @@ fn main() {
         Command::Reproduce(args) => reproduce::run(args),
         Command::EvalExecutor(args) => eval_executor::run(args),
         Command::EvalMaze(args) => eval_maze::run(args),
+        Command::ProbeMaze(args) => probe_maze::run(args),
         Command::ReplayReference(args) => replay::run(args),
         Command::BenchPlanner(args) => bench_planner::run(args),
         Command::EnvThroughput(args) => env_throughput::run(args),

@@ -21,8 +21,9 @@ use xlvin_trainer::{BackendChoice, ConfigDir};
 /// Arguments of `pretrain-executor`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Graph family (`random`, `cartpole` or `erdos-renyi`); selects
-    /// `configs/executor/<graphs>.toml` unless `--config` is given.
+    /// Graph family (`random`, `cartpole`, `erdos-renyi` or `maze`); selects
+    /// `configs/executor/<graphs>.toml` unless `--config` is given (whose `[graphs]`
+    /// then name the family the run reports).
     #[arg(long, default_value = "random")]
     pub graphs: GraphFamily,
     /// Config file (TOML) to start from.
@@ -134,6 +135,8 @@ struct RunConfig {
 /// Runs `pretrain-executor`.
 pub fn run(args: Args) -> Result<()> {
     let cfg = build_config(&args)?;
+    // What the run trains on is the config's family (`--config` may name another one).
+    let graphs = cfg.graphs.family();
     let out = args
         .out
         .clone()
@@ -146,7 +149,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     let run_cfg = RunConfig {
         command: "pretrain-executor",
-        graphs: args.graphs,
+        graphs,
         backend: args.backend,
     };
     if let Some(dump) = &args.dump {
@@ -164,7 +167,7 @@ pub fn run(args: Args) -> Result<()> {
         serde_json::to_value(&run_cfg)?,
         &device,
         &out,
-        &format!("executor pretraining on {} graphs", args.graphs),
+        &format!("executor pretraining on {graphs} graphs"),
         !args.quiet,
     )?;
     for r in &metrics.eval {
@@ -179,7 +182,7 @@ pub fn run(args: Args) -> Result<()> {
         print_json_line(&PretrainSummary::new(
             &out,
             args.backend.as_str(),
-            args.graphs,
+            graphs,
             &metrics,
         ))?;
     }

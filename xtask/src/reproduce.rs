@@ -1,5 +1,6 @@
 //! `cargo xtask reproduce classic-control`: the paper's classic-control table;
-//! `cargo xtask reproduce cartpole-protocol`: the protocol study (`xlvin_trainer::study`).
+//! `cargo xtask reproduce cartpole-protocol`: the protocol study (`xlvin_trainer::study`);
+//! `cargo xtask reproduce mazes`: the continual-maze experiment (`xlvin_trainer::maze_study`).
 //!
 //! For every environment (CartPole-v0, Acrobot-v1, MountainCar-v0, LunarLander-v3) and
 //! agent (PPO, PPO with XLVIN's encoder, XLVIN-R, XLVIN-CP, ATreeC) it runs the low-data layers
@@ -11,20 +12,23 @@
 //! (runs resume from their checkpoints; `--fresh` starts over), so an interrupted
 //! reproduction continues.
 //!
-//! The protocol study runs every (cell, seed) as its own `cargo xtask train` process:
+//! The protocol study and the maze experiment run every (cell, seed) as its own `cargo
+//! xtask train` process:
 //! `--jobs N` at a time (default: the number of cores), or `--plan FILE` writes the
 //! commands (`FILE`, one independent run per line) and their setup (`FILE.setup.sh`, the
 //! shared pretrainings, run first) for GNU parallel or a Slurm job array;
-//! `--report-only` rebuilds `docs/protocol-study.md` from the run directories alone (for
-//! classic-control, `docs/results.md` from the finished experiments).
+//! `--report-only` rebuilds `docs/protocol-study.md` (`docs/maze-results.md`) from the run
+//! directories alone (for classic-control, `docs/results.md` from the finished
+//! experiments).
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use xlvin_trainer::maze_study::{self, MAZE_SIZES, MazeEntrant, MazeStudyOptions};
 use xlvin_trainer::report::{
     CLASSIC_CONTROL_AGENTS, CLASSIC_CONTROL_ENVS, ReproduceOptions, reproduce_classic_control,
 };
-use xlvin_trainer::study::{self, STUDY_AGENTS, StudyOptions};
+use xlvin_trainer::study::{self, STUDY_AGENTS, StudyOptions, StudyPlan};
 use xlvin_trainer::{AgentKind, ConfigDir, Override, RunOptions, SeedList};
 
 use crate::util::{print_json_line, workspace_root};
@@ -37,6 +41,8 @@ pub enum Table {
     ClassicControl,
     /// The CartPole-v0 protocol study: pretraining x PPO phase x planner wiring.
     CartpoleProtocol,
+    /// The continual-maze experiment: maze agents x maze sizes (appendix F, Figure 9).
+    Mazes,
 }
 
 /// Arguments of `cargo xtask reproduce`.
@@ -48,9 +54,14 @@ pub struct Args {
     /// Environments (comma-separated Gymnasium ids); default all four.
     #[arg(long, value_delimiter = ',')]
     pub envs: Option<Vec<String>>,
-    /// Agents (comma-separated); default ppo, ppo-latent, xlvin-r, xlvin-cp, atreec.
+    /// Agents (comma-separated); default ppo, ppo-latent, xlvin-r, xlvin-cp, atreec
+    /// (classic-control), ppo, ppo-latent, xlvin-r, xlvin-cp (cartpole-protocol),
+    /// ppo-latent, xlvin-r, xlvin-mdp, vin, gppn (mazes).
     #[arg(long, value_delimiter = ',')]
-    pub agents: Option<Vec<AgentKind>>,
+    pub agents: Option<Vec<String>>,
+    /// mazes: maze sizes (comma-separated); default 8,16.
+    #[arg(long, value_delimiter = ',')]
+    pub sizes: Option<Vec<usize>>,
     /// Seeds (`0..5`, `0,1,2`); default the configs' (0..5).
     #[arg(long)]
     pub seeds: Option<SeedList>,
@@ -58,13 +69,14 @@ pub struct Args {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// The report to write (relative paths from the workspace root); default
-    /// `docs/results.md` (classic-control) or `docs/protocol-study.md` (cartpole-protocol).
+    /// `docs/results.md` (classic-control), `docs/protocol-study.md` (cartpole-protocol) or
+    /// `docs/maze-results.md` (mazes).
     #[arg(long)]
     pub report: Option<PathBuf>,
-    /// cartpole-protocol: runs at once (default: the number of cores).
+    /// cartpole-protocol, mazes: runs at once (default: the number of cores).
     #[arg(long)]
     pub jobs: Option<usize>,
-    /// cartpole-protocol: write the plan (FILE: one run command per line; FILE.setup.sh:
+    /// cartpole-protocol, mazes: write the plan (FILE: one run command per line; FILE.setup.sh:
     /// the setup to run first) instead of running it.
     #[arg(long, value_name = "FILE")]
     pub plan: Option<PathBuf>,
@@ -91,13 +103,17 @@ fn command_line(args: &Args) -> String {
     let mut cmd = String::from(match args.table {
         Table::ClassicControl => "cargo xtask reproduce classic-control",
         Table::CartpoleProtocol => "cargo xtask reproduce cartpole-protocol",
+        Table::Mazes => "cargo xtask reproduce mazes",
     });
     if let Some(e) = &args.envs {
         let _ = write!(cmd, " --envs {}", e.join(","));
     }
     if let Some(a) = &args.agents {
-        let names: Vec<&str> = a.iter().map(|a| a.as_str()).collect();
-        let _ = write!(cmd, " --agents {}", names.join(","));
+        let _ = write!(cmd, " --agents {}", a.join(","));
+    }
+    if let Some(sizes) = &args.sizes {
+        let sizes: Vec<String> = sizes.iter().map(usize::to_string).collect();
+        let _ = write!(cmd, " --sizes {}", sizes.join(","));
     }
     if let Some(s) = &args.seeds {
         let seeds: Vec<String> = s.0.iter().map(u64::to_string).collect();
@@ -116,11 +132,15 @@ fn command_line(args: &Args) -> String {
 
 /// Runs `cargo xtask reproduce`.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    if args.table == Table::CartpoleProtocol {
-        return protocol(args);
+    match args.table {
+        Table::CartpoleProtocol => return protocol(args),
+        Table::Mazes => return mazes(args),
+        Table::ClassicControl => {}
     }
-    if args.plan.is_some() || args.jobs.is_some() {
-        anyhow::bail!("--plan and --jobs belong to `reproduce cartpole-protocol`");
+    if args.plan.is_some() || args.jobs.is_some() || args.sizes.is_some() {
+        anyhow::bail!(
+            "--plan and --jobs belong to `reproduce cartpole-protocol` and `reproduce mazes`, --sizes to `reproduce mazes`"
+        );
     }
     let root = workspace_root();
     let opts = ReproduceOptions {
@@ -128,10 +148,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .envs
             .clone()
             .unwrap_or_else(|| CLASSIC_CONTROL_ENVS.iter().map(|s| s.to_string()).collect()),
-        agents: args
-            .agents
-            .clone()
-            .unwrap_or_else(|| CLASSIC_CONTROL_AGENTS.to_vec()),
+        agents: match &args.agents {
+            Some(a) => agent_kinds(a)?,
+            None => CLASSIC_CONTROL_AGENTS.to_vec(),
+        },
         seeds: args.seeds.as_ref().map(|s| s.0.clone()),
         overrides: args.set.clone(),
         report: root.join(
@@ -160,23 +180,18 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 
 /// `cargo xtask reproduce cartpole-protocol`.
 fn protocol(args: Args) -> anyhow::Result<()> {
-    if args.envs.is_some() || args.fresh {
+    if args.envs.is_some() || args.fresh || args.sizes.is_some() {
         anyhow::bail!(
-            "--envs and --fresh do not apply to the protocol study (CartPole-v0; delete a run directory to redo it)"
+            "--envs, --sizes and --fresh do not apply to the protocol study (CartPole-v0; delete a run directory to redo it)"
         );
     }
     let root = workspace_root();
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| root.join("runs").join("cartpole-protocol"));
-    let out = if out.is_absolute() {
-        out
-    } else {
-        std::env::current_dir()?.join(out)
-    };
+    let out = plan_out(&args, "cartpole-protocol")?;
     let opts = StudyOptions {
-        agents: args.agents.clone().unwrap_or_else(|| STUDY_AGENTS.to_vec()),
+        agents: match &args.agents {
+            Some(a) => agent_kinds(a)?,
+            None => STUDY_AGENTS.to_vec(),
+        },
         seeds: args
             .seeds
             .as_ref()
@@ -192,6 +207,51 @@ fn protocol(args: Args) -> anyhow::Result<()> {
             .unwrap_or_else(|| PathBuf::from("docs/protocol-study.md")),
     );
     let plan = study::study_plan(&opts);
+    if execute(&plan, &args)? {
+        return Ok(());
+    }
+    let report = study::study_report(&opts)?;
+    if report.cells.iter().all(|c| c.seeds.is_empty()) {
+        // An empty table would replace the report's results.
+        anyhow::bail!(
+            "no finished run of the study under {}: nothing to report, {} left as it is",
+            opts.out.display(),
+            report_path.display()
+        );
+    }
+    study::write_study_markdown(&report, &report_path, &command_line(&args), &opts.seeds)?;
+    eprintln!("reproduce: wrote {}", report_path.display());
+    if args.json {
+        print_json_line(&report)?;
+    }
+    Ok(())
+}
+
+/// Parses `--agents` as trainer agents.
+fn agent_kinds(names: &[String]) -> anyhow::Result<Vec<AgentKind>> {
+    names
+        .iter()
+        .map(|a| a.parse::<AgentKind>().map_err(anyhow::Error::from))
+        .collect()
+}
+
+/// The root of a many-run experiment's run directories, absolute (the commands run from
+/// anywhere): `--out`, else `runs/<default>` in the workspace root.
+fn plan_out(args: &Args, default: &str) -> anyhow::Result<PathBuf> {
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| workspace_root().join("runs").join(default));
+    Ok(if out.is_absolute() {
+        out
+    } else {
+        std::env::current_dir()?.join(out)
+    })
+}
+
+/// Writes the plan (`--plan FILE`: then returns `true`) or runs its setup and its runs
+/// `--jobs` at a time (unless `--report-only`); the caller then rebuilds the report.
+fn execute<C>(plan: &StudyPlan<C>, args: &Args) -> anyhow::Result<bool> {
     if let Some(file) = &args.plan {
         let setup = PathBuf::from(format!("{}.setup.sh", file.display()));
         std::fs::write(&setup, plan.setup_script())?;
@@ -206,7 +266,7 @@ fn protocol(args: Args) -> anyhow::Result<()> {
                 "sh {} && parallel -j 8 < {} && {} --report-only",
                 setup.display(),
                 file.display(),
-                command_line(&args)
+                command_line(args)
             ),
         );
         if args.json {
@@ -214,52 +274,90 @@ fn protocol(args: Args) -> anyhow::Result<()> {
                 "setup": setup, "plan": file, "setup_commands": plan.setup.len(), "runs": plan.runs.len()
             }))?;
         }
-        return Ok(());
+        return Ok(true);
     }
-    if !args.report_only {
-        let exe = std::env::current_exe()?;
-        let jobs = args
-            .jobs
-            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-        let t0 = std::time::Instant::now();
-        let show = |what: &'static str| {
-            move |done: usize, total: usize, o: &study::JobOutcome| {
-                let state = match (o.skipped, o.status) {
-                    (true, _) => "done before".to_string(),
-                    (false, Some(0)) => format!("ok in {:.0} s", o.seconds),
-                    (false, s) => format!("FAILED (status {s:?})"),
-                };
-                eprintln!("[{what} {done}/{total}] {state}: {}", o.command);
-                if let Some(tail) = &o.error_tail {
-                    eprintln!("{tail}");
-                }
+    if args.report_only {
+        return Ok(false);
+    }
+    let exe = std::env::current_exe()?;
+    let jobs = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let t0 = std::time::Instant::now();
+    let show = |what: &'static str| {
+        move |done: usize, total: usize, o: &study::JobOutcome| {
+            let state = match (o.skipped, o.status) {
+                (true, _) => "done before".to_string(),
+                (false, Some(0)) => format!("ok in {:.0} s", o.seconds),
+                (false, s) => format!("FAILED (status {s:?})"),
+            };
+            eprintln!("[{what} {done}/{total}] {state}: {}", o.command);
+            if let Some(tail) = &o.error_tail {
+                eprintln!("{tail}");
             }
-        };
-        // The pretrainings are independent processes with their own output directories.
-        let setup = study::run_commands(&exe, &plan.setup, jobs, show("setup"))?;
-        if let Some(bad) = setup.iter().find(|o| o.status != Some(0)) {
-            anyhow::bail!("setup failed: {}", bad.command);
         }
-        let cmds: Vec<_> = plan.runs.iter().map(|(_, _, c)| c.clone()).collect();
-        let outcomes = study::run_commands(&exe, &cmds, jobs, show("run"))?;
-        let failed = outcomes.iter().filter(|o| o.status != Some(0)).count();
-        eprintln!(
-            "reproduce: {} runs ({} done before, {failed} failed) in {:.0} s with {jobs} jobs",
-            outcomes.len(),
-            outcomes.iter().filter(|o| o.skipped).count(),
-            t0.elapsed().as_secs_f64()
+    };
+    // The pretrainings are independent processes with their own output directories.
+    let setup = study::run_commands(&exe, &plan.setup, jobs, show("setup"))?;
+    if let Some(bad) = setup.iter().find(|o| o.status != Some(0)) {
+        anyhow::bail!("setup failed: {}", bad.command);
+    }
+    let cmds: Vec<_> = plan.runs.iter().map(|(_, _, c)| c.clone()).collect();
+    let outcomes = study::run_commands(&exe, &cmds, jobs, show("run"))?;
+    let failed = outcomes.iter().filter(|o| o.status != Some(0)).count();
+    eprintln!(
+        "reproduce: {} runs ({} done before, {failed} failed) in {:.0} s with {jobs} jobs",
+        outcomes.len(),
+        outcomes.iter().filter(|o| o.skipped).count(),
+        t0.elapsed().as_secs_f64()
+    );
+    Ok(false)
+}
+
+/// `cargo xtask reproduce mazes`.
+fn mazes(args: Args) -> anyhow::Result<()> {
+    if args.envs.is_some() || args.fresh {
+        anyhow::bail!(
+            "--envs and --fresh do not apply to the maze experiment (--sizes picks the mazes; delete a run directory to redo it)"
         );
     }
-    let report = study::study_report(&opts)?;
+    let root = workspace_root();
+    let opts = MazeStudyOptions {
+        entrants: match &args.agents {
+            Some(a) => a
+                .iter()
+                .map(|a| a.parse::<MazeEntrant>())
+                .collect::<anyhow::Result<_>>()?,
+            None => MazeEntrant::ALL.to_vec(),
+        },
+        sizes: args.sizes.clone().unwrap_or_else(|| MAZE_SIZES.to_vec()),
+        seeds: args
+            .seeds
+            .as_ref()
+            .map_or_else(|| (0..3).collect(), |s| s.0.clone()),
+        out: plan_out(&args, "mazes")?,
+        overrides: args.set.clone(),
+        configs: ConfigDir::workspace(),
+    };
+    maze_study::validate(&opts)?;
+    let report_path = root.join(
+        args.report
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("docs/maze-results.md")),
+    );
+    let plan = maze_study::maze_plan(&opts)?;
+    if execute(&plan, &args)? {
+        return Ok(());
+    }
+    let report = maze_study::maze_report(&opts)?;
     if report.cells.iter().all(|c| c.seeds.is_empty()) {
-        // An empty table would replace the report's results.
         anyhow::bail!(
-            "no finished run of the study under {}: nothing to report, {} left as it is",
+            "no finished maze run under {}: nothing to report, {} left as it is",
             opts.out.display(),
             report_path.display()
         );
     }
-    study::write_study_markdown(&report, &report_path, &command_line(&args), &opts.seeds)?;
+    maze_study::write_maze_markdown(&report, &report_path, &command_line(&args), &opts.seeds)?;
     eprintln!("reproduce: wrote {}", report_path.display());
     if args.json {
         print_json_line(&report)?;

@@ -93,12 +93,43 @@ fn cartpole_and_stochastic_graphs_train_without_error() {
 }
 
 #[test]
+fn a_tiny_pretraining_on_maze_mdps_runs_and_reports_finite_metrics() {
+    use xlvin_graph::MazeGraphs;
+    let maze = |size, max_difficulty| {
+        GraphKind::Maze(MazeGraphs {
+            size,
+            max_difficulty,
+            ..Default::default()
+        })
+    };
+    let mut cfg = small(maze(5, 4));
+    (cfg.train_graphs, cfg.val_graphs, cfg.epochs) = (6, 2, 1);
+    cfg.eval = vec![EvalSet {
+        name: "maze-6x6".into(),
+        graphs: maze(6, 6),
+        count: 2,
+    }];
+    let (_, m) = pretrain(&cfg, &Device::flex(), |_| {}).unwrap();
+    assert!(m.epochs[0].train_loss.is_finite() && m.epochs[0].val_loss.is_finite());
+    assert_eq!(m.eval.len(), 2);
+    for r in &m.eval {
+        assert!(r.one_step_mse.is_finite() && r.trivial_mse > 0.0, "{r:?}");
+        assert!(
+            (0.0..=1.0).contains(&r.at_exact_steps.greedy_agreement),
+            "{r:?}"
+        );
+    }
+}
+
+#[test]
 fn config_files_in_the_repository_parse() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs");
     for name in [
         "executor/random.toml",
         "executor/cartpole.toml",
         "executor/erdos-renyi.toml",
+        "executor/maze-random.toml",
+        "executor/maze-mdp.toml",
     ] {
         let cfg = PretrainConfig::from_toml_file(&root.join(name))
             .unwrap_or_else(|e| panic!("{name}: {e}"));

@@ -1,5 +1,6 @@
 //! Seeded generators of synthetic MDPs for executor pretraining (seed appendix E).
 
+use crate::maze::{InvalidSetting, MazeGraphs};
 use crate::mdp::{Mdp, MdpError};
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -186,7 +187,8 @@ impl CartPoleTree {
 }
 
 /// The graph families executors are pretrained on, by name: the one spelling used by
-/// configs, the command line and run directories (`random`, `cartpole`, `erdos-renyi`).
+/// configs, the command line and run directories (`random`, `cartpole`, `erdos-renyi`,
+/// `maze`).
 /// [`GraphKind`] is a family with its generator's settings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -197,18 +199,21 @@ pub enum GraphFamily {
     Cartpole,
     /// Erdős–Rényi stochastic graphs ([`ErdosRenyi`]).
     ErdosRenyi,
+    /// The MDPs of generated grid mazes ([`MazeGraphs`]; the maze XLVIN's own graphs).
+    Maze,
 }
 
 impl GraphFamily {
     /// Every family, in a fixed order.
-    pub const ALL: [GraphFamily; 3] = [Self::Random, Self::Cartpole, Self::ErdosRenyi];
+    pub const ALL: [GraphFamily; 4] = [Self::Random, Self::Cartpole, Self::ErdosRenyi, Self::Maze];
 
-    /// The family's name (`random`, `cartpole`, `erdos-renyi`).
+    /// The family's name (`random`, `cartpole`, `erdos-renyi`, `maze`).
     pub fn name(self) -> &'static str {
         match self {
             Self::Random => "random",
             Self::Cartpole => "cartpole",
             Self::ErdosRenyi => "erdos-renyi",
+            Self::Maze => "maze",
         }
     }
 
@@ -218,6 +223,7 @@ impl GraphFamily {
             Self::Random => GraphKind::Random(RandomDeterministic::default()),
             Self::Cartpole => GraphKind::Cartpole(CartPoleTree::default()),
             Self::ErdosRenyi => GraphKind::ErdosRenyi(ErdosRenyi::default()),
+            Self::Maze => GraphKind::Maze(MazeGraphs::default()),
         }
     }
 }
@@ -230,7 +236,7 @@ impl std::fmt::Display for GraphFamily {
 
 /// A graph family name that is none of [`GraphFamily::ALL`].
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown graph family {0:?} (expected random, cartpole or erdos-renyi)")]
+#[error("unknown graph family {0:?} (expected random, cartpole, erdos-renyi or maze)")]
 pub struct UnknownGraphFamily(pub String);
 
 impl std::str::FromStr for GraphFamily {
@@ -254,6 +260,8 @@ pub enum GraphKind {
     ErdosRenyi(ErdosRenyi),
     /// [`CartPoleTree`].
     Cartpole(CartPoleTree),
+    /// [`MazeGraphs`].
+    Maze(MazeGraphs),
 }
 
 impl GraphKind {
@@ -263,6 +271,28 @@ impl GraphKind {
             Self::Random(_) => GraphFamily::Random,
             Self::ErdosRenyi(_) => GraphFamily::ErdosRenyi,
             Self::Cartpole(_) => GraphFamily::Cartpole,
+            Self::Maze(_) => GraphFamily::Maze,
+        }
+    }
+
+    /// Checks the generator's settings before anything is drawn, naming a bad field
+    /// relative to the generator (`size`, `num_states`; [`InvalidSetting::within`] adds
+    /// where it sits in a config): state and action counts of random and Erdős–Rényi
+    /// graphs at least 1, the maze settings of [`MazeGraphs::validate`].
+    pub fn validate(&self) -> Result<(), InvalidSetting> {
+        let counts = |s: usize, a: usize| {
+            for (field, value) in [("num_states", s), ("num_actions", a)] {
+                if value == 0 {
+                    return Err(InvalidSetting::new(field, value, "must be at least 1"));
+                }
+            }
+            Ok(())
+        };
+        match self {
+            Self::Random(g) => counts(g.num_states, g.num_actions),
+            Self::ErdosRenyi(g) => counts(g.num_states, g.num_actions),
+            Self::Cartpole(_) => Ok(()),
+            Self::Maze(g) => g.validate(),
         }
     }
 
@@ -272,6 +302,7 @@ impl GraphKind {
             Self::Random(g) => g.generate(rng),
             Self::ErdosRenyi(g) => g.generate(rng),
             Self::Cartpole(g) => g.generate(rng),
+            Self::Maze(g) => g.generate(rng),
         }
     }
 
@@ -285,7 +316,8 @@ impl GraphKind {
     }
 
     /// The same kind of graph with `num_states` states (the depth grows for trees so
-    /// that the full tree has at least that many nodes).
+    /// that the full tree has at least that many nodes; for mazes the side grows to the
+    /// smallest `N` with `N^2 >= num_states` cells, walls included).
     pub fn with_size(&self, num_states: usize) -> Self {
         match *self {
             Self::Random(g) => Self::Random(RandomDeterministic { num_states, ..g }),
@@ -296,6 +328,13 @@ impl GraphKind {
                     depth += 1;
                 }
                 Self::Cartpole(CartPoleTree { depth, ..g })
+            }
+            Self::Maze(g) => {
+                let mut size = 1;
+                while size * size < num_states {
+                    size += 1;
+                }
+                Self::Maze(MazeGraphs { size, ..g })
             }
         }
     }
@@ -349,7 +388,7 @@ mod tests {
         let e = "grid".parse::<GraphFamily>().unwrap_err().to_string();
         assert_eq!(
             e,
-            "unknown graph family \"grid\" (expected random, cartpole or erdos-renyi)"
+            "unknown graph family \"grid\" (expected random, cartpole, erdos-renyi or maze)"
         );
     }
 

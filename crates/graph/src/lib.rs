@@ -10,7 +10,9 @@
 //!   [`MdpBatch`] with state offsets, which is how the executor batches graphs.
 //! - Seeded generators ([`generate`]): random deterministic graphs (seed appendix E,
 //!   eqs. 8-10: |S| = 20, |A| = 8, uniform successor, `R ~ N(0, 1)`), Erdős–Rényi
-//!   stochastic graphs, and CartPole-style binary trees (seed Figure 8, right).
+//!   stochastic graphs, CartPole-style binary trees (seed Figure 8, right), and the MDPs
+//!   of generated grid mazes ([`maze`]: the maze crate's own MDP, renumbered; why this
+//!   crate depends on `xlvin-maze` is explained there).
 //! - [`value_iteration`]: exact VI from `v_0 = 0` keeping every iterate (each one is a
 //!   supervised step of executor pretraining), with the greedy policy.
 //! - [`TreeIndex`]: the BFS-numbered complete `A`-ary tree the XLVIN agent expands, laid
@@ -21,6 +23,7 @@
 #![deny(missing_docs)]
 
 pub mod generate;
+pub mod maze;
 pub mod mdp;
 pub mod tree;
 pub mod vi;
@@ -28,6 +31,7 @@ pub mod vi;
 pub use generate::{
     CartPoleTree, ErdosRenyi, GraphFamily, GraphKind, RandomDeterministic, UnknownGraphFamily,
 };
+pub use maze::{InvalidSetting, MazeGraphs, maze_graph};
 pub use mdp::{GraphFile, GraphRecord, Mdp, MdpBatch, MdpError, argmax};
 pub use tree::{TreeError, TreeIndex};
 pub use vi::{ViConfig, ViTrace, bellman_update, value_iteration};

@@ -110,6 +110,27 @@ pub enum MdpError {
         /// What is wrong with it.
         source: Box<MdpError>,
     },
+    /// A generator setting is out of range.
+    #[error(transparent)]
+    Setting(#[from] crate::maze::InvalidSetting),
+    /// The maze crate refused to build a maze or its MDP.
+    #[error("cannot build a maze graph")]
+    Maze(#[from] xlvin_maze::MazeError),
+    /// No maze of the wanted difficulty came out of the generator.
+    #[error(
+        "no {size}x{size} maze of difficulty {min_difficulty}..={max_difficulty} in {attempts} \
+         attempts; lower max_difficulty or raise the size"
+    )]
+    NoMaze {
+        /// Side length.
+        size: usize,
+        /// Lowest wanted difficulty.
+        min_difficulty: u32,
+        /// Highest wanted difficulty.
+        max_difficulty: u32,
+        /// Mazes drawn.
+        attempts: usize,
+    },
 }
 
 /// A finite MDP with `S` states and `A` actions.

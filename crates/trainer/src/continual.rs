@@ -38,7 +38,7 @@ use xlvin_maze::{Curriculum, EvalLevels, EvalRecord, Event, LevelOutcome, MazeEn
 use xlvin_ppo::{ActorCritic, EvalMode, LearnerProgress, evaluate};
 
 use crate::agent::{PolicyUse, build_policy};
-use crate::config::ConfigDir;
+use crate::config::{ConfigDir, ExperimentConfig};
 use crate::envs::{EnvSource, MazeSource, load_dataset};
 use crate::run::{Protocol, RunOptions};
 use crate::run_dir;
@@ -487,22 +487,35 @@ pub struct MazeEval {
     pub mean_steps: f64,
 }
 
-/// Loads the trained agent of the run directory `run` (a `seed-N` directory of a finished
-/// maze run: `config.json`, `model.bpk`) and evaluates it greedily on every maze of the
-/// dataset file `mazes` (`cargo xtask mazes` format), on `lanes` lanes on `device`.
-/// Config files and pretrained executors are found as for training (`configs`; executors
-/// under the run's output directory).
-pub fn eval_maze(
-    run: &Path,
-    mazes: &Path,
-    configs: &ConfigDir,
-    lanes: usize,
-    device: &Device,
-) -> anyhow::Result<MazeEval> {
+/// A finished maze run opened for use on the mazes of another dataset file (what
+/// [`eval_maze`] and the value probe, [`crate::probe`], share).
+#[derive(Debug)]
+pub struct MazeRun {
+    /// The run's resolved config.
+    pub cfg: ExperimentConfig,
+    /// The run's seed.
+    pub seed: u64,
+    /// Its environment source as trained.
+    pub env: EnvSource,
+    /// The maze source it trained on.
+    pub trained: Arc<MazeSource>,
+    /// The trained weights (`model.bpk`).
+    pub weights: PathBuf,
+    /// The dataset file's mazes (checked non-empty, of the run's size and moves).
+    pub dataset: xlvin_maze::Dataset,
+    /// Options that find the run's pretrained parts (its output directory) and configs.
+    pub opts: RunOptions,
+}
+
+/// Opens the finished maze run `run` (a `seed-N` directory: `config.json`, `model.bpk`)
+/// and the dataset file `mazes` (`cargo xtask mazes` format), checking that the run trained
+/// on a maze of the file's size and moves. Config files and pretrained executors are found
+/// as for training (`configs`; executors under the run's output directory).
+pub fn open_maze_run(run: &Path, mazes: &Path, configs: &ConfigDir) -> anyhow::Result<MazeRun> {
     let (cfg, seed) = run_dir::read_config(run)
         .with_context(|| format!("{} is not a run directory (seed-N)", run.display()))?;
     let env = EnvSource::new(&cfg, configs)?;
-    let Some(trained) = env.maze() else {
+    let Some(trained) = env.maze().cloned() else {
         anyhow::bail!(
             "{} trained {} on {}, not on a maze",
             run.display(),
@@ -533,11 +546,6 @@ pub fn eval_maze(
             n = trained.size
         );
     }
-    let source = MazeSource {
-        dataset: Arc::new(dataset),
-        origin: mazes.display().to_string(),
-        ..(**trained).clone()
-    };
     let out_dir = run
         .parent()
         .and_then(Path::parent)
@@ -547,6 +555,42 @@ pub fn eval_maze(
         progress: false,
         configs: configs.clone(),
         ..RunOptions::default()
+    };
+    Ok(MazeRun {
+        cfg,
+        seed,
+        env,
+        trained,
+        weights,
+        dataset,
+        opts,
+    })
+}
+
+/// Loads the trained agent of the run directory `run` (a `seed-N` directory of a finished
+/// maze run: `config.json`, `model.bpk`) and evaluates it greedily on every maze of the
+/// dataset file `mazes` (`cargo xtask mazes` format), on `lanes` lanes on `device`
+/// ([`open_maze_run`]).
+pub fn eval_maze(
+    run: &Path,
+    mazes: &Path,
+    configs: &ConfigDir,
+    lanes: usize,
+    device: &Device,
+) -> anyhow::Result<MazeEval> {
+    let MazeRun {
+        cfg,
+        seed,
+        env,
+        trained,
+        weights,
+        dataset,
+        opts,
+    } = open_maze_run(run, mazes, configs)?;
+    let source = MazeSource {
+        dataset: Arc::new(dataset),
+        origin: mazes.display().to_string(),
+        ..(*trained).clone()
     };
     struct Eval<'a> {
         weights: &'a Path,

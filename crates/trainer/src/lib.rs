@@ -22,7 +22,8 @@
 //! - [`experiment`]: all seeds of a config and the aggregate (JSON and a markdown table).
 //! - [`report`]: the paper's classic-control table, rebuilt from run directories;
 //!   [`study`]: the CartPole-v0 protocol study (a factorial of independent, resumable run
-//!   processes, run N at a time or exported as a plan, reported from run directories).
+//!   processes, run N at a time or exported as a plan, reported from run directories);
+//!   [`maze_study`]: the continual-maze experiment on the same machinery.
 //! - [`agent`]: the only place that knows concrete agents ([`planners`]: VIN and GPPN's
 //!   `[model]` tables; [`atreec`]: ATreeC's).
 //! - [`transition`]: the shared transition-model pretraining (one directory per
@@ -46,8 +47,10 @@ pub mod envs;
 pub mod error;
 pub mod eval;
 pub mod experiment;
+pub mod maze_study;
 pub mod planners;
 pub mod plot;
+pub mod probe;
 pub mod report;
 pub mod run;
 pub mod run_dir;

@@ -229,6 +229,59 @@ fn quote(arg: &str) -> String {
 }
 
 impl PlanCommand {
+    /// `pretrain-executor --config CONFIG --out DIR`, done once `DIR` holds a processor.
+    pub fn pretrain_executor(dir: &Path, config: &Path) -> Self {
+        Self {
+            args: vec![
+                "pretrain-executor".into(),
+                "--config".into(),
+                config.display().to_string(),
+                "--out".into(),
+                dir.display().to_string(),
+            ],
+            done_when: Some(
+                dir.join(xlvin_executor::io::PROCESSOR_DIR)
+                    .join(xlvin_executor::io::PROCESSOR_FILE),
+            ),
+            run_dir: None,
+        }
+    }
+
+    /// One resumable run: `train --config L... --set S... --seed SEED --out OUT --resume
+    /// --quiet --json`, whose run directory is `<out>/<name>/seed-<seed>` (skipped once its
+    /// summary says finished).
+    pub fn train(
+        layers: &[PathBuf],
+        sets: impl IntoIterator<Item = String>,
+        seed: u64,
+        out: &Path,
+        name: &str,
+    ) -> Self {
+        let mut args = vec!["train".to_string()];
+        for layer in layers {
+            args.push("--config".into());
+            args.push(layer.display().to_string());
+        }
+        for s in sets {
+            args.push("--set".into());
+            args.push(s);
+        }
+        args.extend([
+            "--seed".to_string(),
+            seed.to_string(),
+            "--out".to_string(),
+            out.display().to_string(),
+            "--resume".to_string(),
+            "--quiet".to_string(),
+            "--json".to_string(),
+        ]);
+        Self {
+            args,
+            done_when: None,
+            run_dir: Some(run_dir::seed_dir(&out.join(name), seed)),
+        }
+    }
+
     /// The shell line: `cargo xtask ARGS`, guarded by `test -e DONE ||` when it has one.
     pub fn shell(&self) -> String {
         let cmd: Vec<String> = std::iter::once("cargo xtask".to_string())
@@ -245,13 +298,15 @@ impl PlanCommand {
     }
 }
 
-/// Everything the study runs: setup commands (run once, in order) and the runs.
+/// Everything a many-run experiment runs: setup commands (run once, in order) and the
+/// runs, one per (cell, seed); the cells are the protocol study's [`Cell`]s here, the maze
+/// experiment's in [`crate::maze_study`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StudyPlan {
+pub struct StudyPlan<C = Cell> {
     /// Pretrainings the runs share.
     pub setup: Vec<PlanCommand>,
     /// One command per (cell, seed), seed-major (every cell's first seed first).
-    pub runs: Vec<(Cell, u64, PlanCommand)>,
+    pub runs: Vec<(C, u64, PlanCommand)>,
 }
 
 /// What the study covers and where it writes.
@@ -280,20 +335,10 @@ pub fn study_plan(opts: &StudyOptions) -> StudyPlan {
         }
     }
     for (dir, config) in &executors {
-        setup.push(PlanCommand {
-            args: vec![
-                "pretrain-executor".into(),
-                "--config".into(),
-                opts.configs.resolve(config).display().to_string(),
-                "--out".into(),
-                dir.display().to_string(),
-            ],
-            done_when: Some(
-                dir.join(xlvin_executor::io::PROCESSOR_DIR)
-                    .join(xlvin_executor::io::PROCESSOR_FILE),
-            ),
-            run_dir: None,
-        });
+        setup.push(PlanCommand::pretrain_executor(
+            dir,
+            &opts.configs.resolve(config),
+        ));
     }
     if cells.iter().any(|c| c.pretraining == Pretraining::Shared) {
         let dir = transition_dir(&opts.out);
@@ -314,11 +359,6 @@ pub fn study_plan(opts: &StudyOptions) -> StudyPlan {
     let mut runs = Vec::new();
     for &seed in &opts.seeds {
         for c in &cells {
-            let mut args = vec!["train".to_string()];
-            for layer in c.layers() {
-                args.push("--config".into());
-                args.push(opts.configs.resolve(&layer).display().to_string());
-            }
             let mut sets: Vec<String> = vec![format!("name=\"{}\"", c.name())];
             sets.extend(STUDY_SETTINGS.iter().map(|s| s.to_string()));
             if let Some((dir, config)) = c.executor(&opts.out) {
@@ -335,40 +375,19 @@ pub fn study_plan(opts: &StudyOptions) -> StudyPlan {
                 ));
             }
             sets.extend(opts.overrides.iter().cloned());
-            for s in sets {
-                args.push("--set".into());
-                args.push(s);
-            }
-            args.extend([
-                "--seed".to_string(),
-                seed.to_string(),
-                "--out".to_string(),
-                opts.out.display().to_string(),
-                "--resume".to_string(),
-                "--quiet".to_string(),
-                "--json".to_string(),
-            ]);
-            let dir = run_dir::seed_dir(&opts.out.join(c.name()), seed);
-            runs.push((
-                *c,
-                seed,
-                PlanCommand {
-                    args,
-                    done_when: None,
-                    run_dir: Some(dir),
-                },
-            ));
+            let layers: Vec<PathBuf> = c.layers().iter().map(|l| opts.configs.resolve(l)).collect();
+            let cmd = PlanCommand::train(&layers, sets, seed, &opts.out, &c.name());
+            runs.push((*c, seed, cmd));
         }
     }
     StudyPlan { setup, runs }
 }
 
-impl StudyPlan {
+impl<C> StudyPlan<C> {
     /// The setup script: one guarded command per line, to run in order before the runs.
     pub fn setup_script(&self) -> String {
-        let mut out = String::from(
-            "#!/bin/sh\n# Setup of the protocol study: run once, before the runs.\nset -e\n",
-        );
+        let mut out =
+            String::from("#!/bin/sh\n# Setup of the plan: run once, before the runs.\nset -e\n");
         for c in &self.setup {
             out.push_str(&c.shell());
             out.push('\n');

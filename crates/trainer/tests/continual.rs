@@ -136,26 +136,38 @@ fn a_maze_run_records_its_levels_and_resumes_the_protocol_where_it_stopped() {
 
 #[test]
 fn every_shipped_maze_config_loads_and_its_model_table_checks() {
+    use xlvin_trainer::maze_study::{MAZE_SIZES, MazeCell, MazeEntrant};
     let configs = ConfigDir::workspace();
-    let dir = configs.path().join("maze");
-    let mut seen = 0;
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let path = entry.unwrap().path();
-        let name = path.file_name().unwrap().to_str().unwrap().to_string();
-        let Some(agent) = name.strip_suffix("-8x8-quick.toml") else {
-            continue;
-        };
+    let cells = MazeCell::all(&MazeEntrant::ALL, &MAZE_SIZES);
+    for cell in &cells {
+        let path = configs.path().join(cell.config());
+        let name = path.display();
         let cfg = ExperimentConfig::load(&path, &[]).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(
-            (cfg.agent.as_str(), cfg.env.as_str()),
-            (agent, "Maze8x8-v0")
+            (cfg.agent, cfg.env.as_str()),
+            (
+                cell.entrant.agent(),
+                format!("Maze{n}x{n}-v0", n = cell.size).as_str()
+            )
         );
         let env = EnvSource::new(&cfg, &configs).unwrap_or_else(|e| panic!("{name}: {e:#}"));
         xlvin_trainer::agent::check_model_table(&cfg, &env)
             .unwrap_or_else(|e| panic!("{name}: {e:#}"));
-        seen += 1;
     }
-    assert_eq!(seen, 4, "ppo-latent, xlvin-r, vin, gppn");
+    // Every agent file in configs/maze is one of the experiment's cells (the others are the
+    // protocol layers they extend).
+    let mut agent_files = 0;
+    for entry in std::fs::read_dir(configs.path().join("maze")).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        if !["8x8-quick.toml", "16x16-quick.toml"].contains(&name.as_str()) {
+            agent_files += 1;
+            assert!(
+                cells.iter().any(|c| c.config().ends_with(&name)),
+                "configs/maze/{name} is no cell of the maze experiment"
+            );
+        }
+    }
+    assert_eq!(agent_files, cells.len());
 }
 
 #[test]

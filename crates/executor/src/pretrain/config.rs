@@ -116,7 +116,10 @@ impl PretrainConfig {
     ///   extra evaluation sets;
     /// - `erdos-renyi`: the default with [`GraphFamily::default_kind`], sum aggregation
     ///   (an expectation over successors is a sum of `P`-weighted messages) and no extra
-    ///   evaluation sets.
+    ///   evaluation sets;
+    /// - `maze`: the default with [`GraphFamily::default_kind`] (8x8 maze MDPs of
+    ///   difficulty 1..=8) and no extra evaluation sets (the maze agent's recipe is
+    ///   `configs/executor/maze-mdp.toml`).
     pub fn for_family(family: GraphFamily) -> Self {
         let default = Self::default();
         match family {
@@ -124,6 +127,11 @@ impl PretrainConfig {
             GraphFamily::Cartpole => Self {
                 graphs: family.default_kind(),
                 batch_size: 16,
+                eval: Vec::new(),
+                ..default
+            },
+            GraphFamily::Maze => Self {
+                graphs: family.default_kind(),
                 eval: Vec::new(),
                 ..default
             },
@@ -218,6 +226,17 @@ impl PretrainConfig {
                 "the pretraining model uses edge features (P, gamma): processor.edge_dim must be 2",
             );
         }
+        let generators = std::iter::once(("graphs".to_string(), &self.graphs)).chain(
+            self.eval
+                .iter()
+                .enumerate()
+                .map(|(i, set)| (format!("eval[{i}].graphs"), &set.graphs)),
+        );
+        for (path, kind) in generators {
+            if let Err(e) = kind.validate() {
+                return bad(&e.within(&path).to_string());
+            }
+        }
         Ok(())
     }
 
@@ -295,6 +314,11 @@ impl PretrainConfig {
                 "cartpole trees have 2 actions and a size set by their depth".into(),
             ));
         }
+        if family == GraphFamily::Maze && (o.num_states.is_some() || o.num_actions.is_some()) {
+            return Err(ExecutorError::Config(
+                "maze graphs have their free cells as states and one action per move: set graphs.size and graphs.moves in the config".into(),
+            ));
+        }
         if o.edge_prob.is_some() && family != GraphFamily::ErdosRenyi {
             return Err(ExecutorError::Config(format!(
                 "an edge probability applies to erdos-renyi graphs only, these are {family} graphs"
@@ -311,6 +335,7 @@ impl PretrainConfig {
                 g.edge_prob = o.edge_prob.unwrap_or(g.edge_prob);
             }
             GraphKind::Cartpole(g) => g.depth = o.depth.unwrap_or(g.depth),
+            GraphKind::Maze(_) => {}
         }
         self.train_graphs = o.train_graphs.unwrap_or(self.train_graphs);
         self.val_graphs = o.val_graphs.unwrap_or(self.val_graphs);
@@ -335,6 +360,8 @@ impl PretrainConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use xlvin_graph::MazeGraphs;
+    use xlvin_graph::maze::{Generator, Moves};
 
     #[test]
     fn cosine_schedule_runs_from_lr_to_lr_final() {
@@ -381,6 +408,76 @@ mod tests {
         assert_eq!(random.batch_size, default.batch_size);
         let er = PretrainConfig::for_family(GraphFamily::ErdosRenyi);
         assert_eq!(er.model.processor.aggregation, Aggregation::Sum);
+    }
+
+    #[test]
+    fn maze_graphs_parse_from_toml_and_bad_settings_name_their_field() {
+        let cfg: PretrainConfig = toml::from_str(
+            r#"
+            graphs = { kind = "maze", size = 8, min_difficulty = 2, max_difficulty = 6 }
+            [[eval]]
+            name = "maze-16x16"
+            count = 3
+            graphs = { kind = "maze", size = 16, moves = 4, generator = { kind = "vin", max_obstacles = 5, max_obstacle_size = 2 } }
+            "#,
+        )
+        .unwrap();
+        cfg.validate().unwrap();
+        assert_eq!(
+            cfg.graphs,
+            GraphKind::Maze(MazeGraphs {
+                min_difficulty: 2,
+                max_difficulty: 6,
+                ..Default::default()
+            })
+        );
+        let GraphKind::Maze(big) = cfg.eval[0].graphs else {
+            panic!("{:?}", cfg.eval[0].graphs)
+        };
+        assert_eq!((big.size, big.moves), (16, Moves::Four));
+        assert_eq!(big.generator, Generator::vin(16, Some(5), Some(2)));
+        let error = |text: &str| {
+            toml::from_str::<PretrainConfig>(text)
+                .unwrap()
+                .validate()
+                .unwrap_err()
+                .to_string()
+        };
+        assert_eq!(
+            error(r#"graphs = { kind = "maze", size = 0 }"#),
+            "invalid pretraining config: graphs.size = 0 must be at least 2"
+        );
+        assert_eq!(
+            error(
+                r#"
+                [[eval]]
+                name = "long"
+                count = 1
+                graphs = { kind = "maze", size = 4, max_difficulty = 20 }
+                "#
+            ),
+            "invalid pretraining config: eval[0].graphs.max_difficulty = 20 must lie in 1..=15 \
+             (min_difficulty..=size * size - 1)"
+        );
+        assert_eq!(
+            error(r#"graphs = { kind = "maze", min_difficulty = 5, max_difficulty = 3 }"#),
+            "invalid pretraining config: graphs.max_difficulty = 3 must lie in 5..=63 \
+             (min_difficulty..=size * size - 1)"
+        );
+        // A misspelt key is refused by the parser, naming it.
+        let typo = toml::from_str::<PretrainConfig>(r#"graphs = { kind = "maze", sise = 8 }"#)
+            .unwrap_err()
+            .to_string();
+        assert!(typo.contains("sise"), "{typo}");
+        // Size overrides of the command line do not apply to mazes.
+        let mut maze = PretrainConfig::for_family(GraphFamily::Maze);
+        let e = maze
+            .apply(&PretrainOverrides {
+                num_states: Some(30),
+                ..Default::default()
+            })
+            .unwrap_err();
+        assert!(e.to_string().contains("graphs.size"), "{e}");
     }
 
     #[test]

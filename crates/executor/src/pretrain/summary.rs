@@ -58,7 +58,8 @@ pub struct PretrainSummary {
     pub out: String,
     /// Backend name (e.g. `cpu`).
     pub backend: String,
-    /// Graph family trained on (serialised by name: `random`, `cartpole`, `erdos-renyi`).
+    /// Graph family trained on (serialised by name: `random`, `cartpole`, `erdos-renyi`,
+    /// `maze`).
     pub graphs: GraphFamily,
     /// Epochs trained.
     pub epochs: usize,

@@ -1,0 +1,323 @@
+//! The value probe (`xlvin_trainer::probe`, `cargo xtask probe-maze`): least squares with
+//! an intercept against hand values, held-out `R^2` of an unrelated feature, the error
+//! cases, the probe's states and exact values on hand-written mazes, and a whole probe of
+//! a tiny XLVIN-R maze run (a random executor saved by hand, a few PPO steps).
+
+use std::path::Path;
+use std::sync::Arc;
+
+use burn::tensor::Device;
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use xlvin_maze::solve::value_from_distance;
+use xlvin_maze::{Cell, Dataset, Entry, Grid, Maze, MazeEnvConfig, Moves, Split, bfs_distance};
+use xlvin_trainer::probe::{
+    LinearFit, ProbeError, held_out_r_squared, probe_maze, r_squared, value_states,
+};
+use xlvin_trainer::{ConfigDir, ExperimentConfig, RunOptions, run_experiment};
+mod common;
+
+use common::tmp;
+
+/// `n` rows of `dim` features uniform in `[-2, 2)` (flat).
+fn uniform(rng: &mut StdRng, n: usize, dim: usize) -> Vec<f64> {
+    (0..n * dim).map(|_| rng.random_range(-2.0..2.0)).collect()
+}
+
+/// `2 + 3 x0 - 0.5 x1 + 0 x2 + 1.25 x3` per row of 4 features.
+const INTERCEPT: f64 = 2.0;
+const WEIGHTS: [f64; 4] = [3.0, -0.5, 0.0, 1.25];
+
+fn linear(x: &[f64]) -> Vec<f64> {
+    x.chunks_exact(4)
+        .map(|r| INTERCEPT + r.iter().zip(WEIGHTS).map(|(x, w)| x * w).sum::<f64>())
+        .collect()
+}
+
+#[test]
+fn the_probe_recovers_an_exactly_linear_feature() {
+    let mut rng = StdRng::seed_from_u64(1);
+    let (train_x, test_x) = (uniform(&mut rng, 40, 4), uniform(&mut rng, 25, 4));
+    let (train_y, test_y) = (linear(&train_x), linear(&test_x));
+    // Plain least squares: the hand coefficients to rounding.
+    let exact = LinearFit::fit_with_ridge(&train_x, 4, &train_y, 0.0).unwrap();
+    assert!((exact.intercept - INTERCEPT).abs() < 1e-9, "{exact:?}");
+    for (w, h) in exact.weights.iter().zip(WEIGHTS) {
+        assert!((w - h).abs() < 1e-9, "{exact:?}");
+    }
+    let r2 = exact.r_squared(&test_x, &test_y).unwrap();
+    assert!((r2 - 1.0).abs() < 1e-9, "{r2}");
+    // The default tiny ridge changes nothing that matters.
+    let fit = LinearFit::fit(&train_x, 4, &train_y).unwrap();
+    assert!((fit.intercept - INTERCEPT).abs() < 1e-6, "{fit:?}");
+    for (w, h) in fit.weights.iter().zip(WEIGHTS) {
+        assert!((w - h).abs() < 1e-6, "{fit:?}");
+    }
+    let r2 = held_out_r_squared(&train_x, &train_y, &test_x, &test_y, 4).unwrap();
+    assert!((r2 - 1.0).abs() < 1e-9, "{r2}");
+    // Predictions are the map itself.
+    let p = fit.predict(&[1.0, 1.0, 1.0, 1.0], 1).unwrap();
+    assert!((p[0] - 5.75).abs() < 1e-6, "{p:?}");
+}
+
+#[test]
+fn collinear_and_constant_features_still_fit_with_the_ridge() {
+    let mut rng = StdRng::seed_from_u64(2);
+    let base = uniform(&mut rng, 30, 4);
+    let y = linear(&base);
+    // Each row: the 4 features, a copy of x0, and a constant 7.
+    let widen = |x: &[f64]| -> Vec<f64> {
+        x.chunks_exact(4)
+            .flat_map(|r| [r[0], r[1], r[2], r[3], r[0], 7.0])
+            .collect()
+    };
+    let wide = widen(&base);
+    let fit = LinearFit::fit(&wide, 6, &y).unwrap();
+    // The copies share x0's weight; the constant gets none.
+    assert!(
+        (fit.weights[0] + fit.weights[4] - 3.0).abs() < 1e-6,
+        "{fit:?}"
+    );
+    assert_eq!(fit.weights[5], 0.0);
+    let test = uniform(&mut rng, 20, 4);
+    let r2 = fit.r_squared(&widen(&test), &linear(&test)).unwrap();
+    assert!((r2 - 1.0).abs() < 1e-9, "{r2}");
+    // Without a ridge the duplicated column is singular.
+    assert_eq!(
+        LinearFit::fit_with_ridge(&wide, 6, &y, 0.0),
+        Err(ProbeError::Singular)
+    );
+    // No features at all: the intercept alone predicts the train mean (R^2 <= 0 held out).
+    let mean_only = LinearFit::fit(&[], 0, &y).unwrap();
+    let mean = y.iter().sum::<f64>() / y.len() as f64;
+    assert!((mean_only.intercept - mean).abs() < 1e-12);
+    assert!(mean_only.r_squared(&[], &linear(&test)).unwrap() <= 0.0);
+}
+
+#[test]
+fn a_feature_independent_of_the_target_explains_nothing_on_held_out_data() {
+    let mut rng = StdRng::seed_from_u64(3);
+    let (train_x, test_x) = (uniform(&mut rng, 300, 2), uniform(&mut rng, 300, 2));
+    let (train_y, test_y) = (uniform(&mut rng, 300, 1), uniform(&mut rng, 300, 1));
+    let r2 = held_out_r_squared(&train_x, &train_y, &test_x, &test_y, 2).unwrap();
+    assert!(r2 <= 0.01, "{r2}");
+    assert!(r2 > -0.1, "{r2}");
+}
+
+#[test]
+fn bad_probe_input_is_an_error_not_a_panic() {
+    let x = [1.0, 2.0, 3.0, 4.0];
+    let y = [1.0, 2.0];
+    assert_eq!(
+        LinearFit::fit(&[], 2, &[]),
+        Err(ProbeError::NoSamples("fit"))
+    );
+    assert!(matches!(
+        LinearFit::fit(&x[..3], 2, &y),
+        Err(ProbeError::FeatureLength {
+            got: 3,
+            samples: 2,
+            dim: 2,
+            ..
+        })
+    ));
+    assert_eq!(
+        LinearFit::fit(&[1.0, f64::NAN, 3.0, 4.0], 2, &y),
+        Err(ProbeError::NonFinite("feature"))
+    );
+    let fit = LinearFit::fit(&x, 2, &y).unwrap();
+    assert!(matches!(
+        fit.r_squared(&x[..2], &y),
+        Err(ProbeError::FeatureLength { .. })
+    ));
+    assert_eq!(fit.r_squared(&[], &[]), Err(ProbeError::NoSamples("score")));
+    // Held-out targets that all equal one value: R^2 is undefined.
+    assert_eq!(
+        held_out_r_squared(&x, &y, &x, &[5.0, 5.0], 2),
+        Err(ProbeError::ZeroVariance(2))
+    );
+    assert_eq!(
+        r_squared(&[1.0], &[1.0, 2.0]),
+        Err(ProbeError::LengthMismatch {
+            predicted: 1,
+            targets: 2
+        })
+    );
+    assert_eq!(r_squared(&[], &[]), Err(ProbeError::NoSamples("score")));
+}
+
+/// An 8x8 grid with walls at `walls`.
+fn grid(walls: &[(usize, usize)]) -> Grid {
+    let mut g = Grid::open(8);
+    for &(r, c) in walls {
+        g.set_wall(Cell::new(r, c), true);
+    }
+    g
+}
+
+fn entry(
+    walls: &[(usize, usize)],
+    start: (usize, usize),
+    goal: (usize, usize),
+    split: Split,
+) -> Entry {
+    let maze = Maze::new(
+        grid(walls),
+        Cell::new(start.0, start.1),
+        Cell::new(goal.0, goal.1),
+        Moves::Eight,
+    )
+    .unwrap();
+    Entry { maze, split }
+}
+
+/// Six hand-written mazes, three per split; the third train maze has a free cell, (7, 7),
+/// from which the goal cannot be reached.
+fn hand_mazes() -> Dataset {
+    let column: Vec<(usize, usize)> = (0..=5).map(|r| (r, 4)).collect();
+    let row: Vec<(usize, usize)> = (1..=7).map(|c| (3, c)).collect();
+    let low_column: Vec<(usize, usize)> = (2..=7).map(|r| (r, 2)).collect();
+    let entries = vec![
+        entry(&[], (7, 7), (0, 0), Split::Train),
+        entry(&column, (0, 0), (0, 7), Split::Train),
+        entry(&[(6, 6), (6, 7), (7, 6)], (0, 0), (5, 5), Split::Train),
+        entry(&[], (0, 7), (3, 3), Split::Test),
+        entry(&row, (0, 0), (7, 7), Split::Test),
+        entry(&low_column, (7, 0), (0, 5), Split::Test),
+    ];
+    Dataset::from_entries(8, Moves::Eight, entries).unwrap()
+}
+
+/// Decision states of `split` counted directly: free, not the goal, the goal reachable.
+fn count_states(dataset: &Dataset, split: Split) -> usize {
+    dataset
+        .entries()
+        .iter()
+        .filter(|e| e.split == split)
+        .map(|e| {
+            let m = &e.maze;
+            (0..64)
+                .map(|i| Cell::from_index(i, 8))
+                .filter(|&c| m.grid().is_free(c) && c != m.goal())
+                .filter(|&c| bfs_distance(m.grid(), c, m.goal(), m.moves()).is_some())
+                .count()
+        })
+        .sum()
+}
+
+#[test]
+fn the_probe_states_are_every_decision_cell_with_its_observation_and_exact_value() {
+    let dataset = Arc::new(hand_mazes());
+    let env = MazeEnvConfig::default();
+    let gamma = 0.99;
+    for split in [Split::Train, Split::Test] {
+        let states = value_states(&dataset, split, env, gamma).unwrap();
+        assert_eq!(states.mazes, 3);
+        assert_eq!(states.len(), count_states(&dataset, split));
+        assert_eq!(states.unreachable, usize::from(split == Split::Train));
+        assert_eq!(states.obs.len(), states.len() * 192);
+        let mazes: Vec<&Maze> = dataset
+            .entries()
+            .iter()
+            .filter(|e| e.split == split)
+            .map(|e| &e.maze)
+            .collect();
+        let mut seen = 0;
+        for (obs, &v) in states.obs.chunks_exact(192).zip(&states.values) {
+            // Which maze: the walls and goal channels; where: the agent channel.
+            let walls: Vec<bool> = obs[..64].iter().map(|&w| w == 1.0).collect();
+            let goal = obs[128..].iter().position(|&g| g == 1.0).unwrap();
+            let maze = mazes
+                .iter()
+                .find(|m| m.grid().walls() == walls && m.goal().index(8) == goal)
+                .expect("the observation of one of the split's mazes");
+            let agents: Vec<usize> = (0..64).filter(|&i| obs[64 + i] == 1.0).collect();
+            assert_eq!(agents.len(), 1, "one agent");
+            let cell = Cell::from_index(agents[0], 8);
+            let d = bfs_distance(maze.grid(), cell, maze.goal(), maze.moves()).unwrap();
+            let exact = value_from_distance(d, gamma, env.rewards);
+            assert!((v - exact).abs() < 1e-8, "{cell:?}: {v} vs {exact}");
+            seen += 1;
+        }
+        assert_eq!(seen, states.len());
+    }
+}
+
+/// A tiny finished run of `agent` on 8x8 mazes in `out` (32 PPO steps); returns its
+/// `seed-0` directory.
+fn tiny_run(out: &Path, agent: &str, model: &str) -> std::path::PathBuf {
+    let cfg = ExperimentConfig::from_toml_str(
+        &format!(
+            "env = \"Maze8x8-v0\"\nagent = \"{agent}\"\nseeds = [0]\nbackend = \"cpu\"\n\
+             [maze]\nper_level = 5\nmax_difficulty = 2\n\
+             [model]\n{model}\n\
+             [ppo.regime]\nkind = \"steps\"\nnum_envs = 2\nnum_steps = 16\ntotal_steps = 32\n\
+             [eval]\nepisodes = 2\nlanes = 2\nsampled = false\n"
+        ),
+        &[],
+    )
+    .unwrap();
+    let opts = RunOptions {
+        out_dir: out.to_path_buf(),
+        progress: false,
+        ..RunOptions::default()
+    };
+    let summary = run_experiment(&cfg, &opts).unwrap();
+    summary.runs[0].run_dir.clone().into()
+}
+
+#[test]
+fn a_tiny_xlvin_maze_run_is_probed_on_every_decision_state_of_a_maze_file() {
+    let out = tmp("probe-xlvin");
+    // A random processor of the maze executor's shape stands in for the pretrained one.
+    let exec = out.join("executor");
+    let pc = xlvin_executor::ProcessorConfig::new().with_latent(10);
+    let device = Device::flex();
+    xlvin_executor::save_processor(&exec, &pc.init(&device), &pc).unwrap();
+    let run = tiny_run(
+        &out,
+        "xlvin-r",
+        &format!(
+            "latent = 10\ndepth = 1\nexecutor_dir = {:?}",
+            exec.display().to_string()
+        ),
+    );
+    let file = out.join("hand.json");
+    let dataset = hand_mazes();
+    dataset.save(&file).unwrap();
+    let probe = probe_maze(&run, &file, &ConfigDir::workspace(), 7, &device).unwrap();
+    assert_eq!(probe.agent, "xlvin-r");
+    assert_eq!((probe.train_mazes, probe.test_mazes), (3, 3));
+    assert_eq!(probe.train_states, count_states(&dataset, Split::Train));
+    assert_eq!(probe.test_states, count_states(&dataset, Split::Test));
+    assert_eq!(probe.unreachable_states, 1);
+    assert_eq!((probe.latent_dim, probe.executor_dim), (10, Some(10)));
+    assert_eq!(probe.gamma, 0.99);
+    assert_eq!(probe.random_seed, 7);
+    for s in [probe.trained, probe.random] {
+        let e = s.executor.expect("an executor probe");
+        for r2 in [s.latent, e] {
+            assert!(r2.is_finite() && r2 <= 1.0 + 1e-12, "{probe:?}");
+        }
+        // In sample, least squares with an intercept does at least as well as the mean.
+        let f = s.executor_fit.expect("an executor fit");
+        for r2 in [s.latent_fit, f] {
+            assert!((-1e-9..=1.0 + 1e-12).contains(&r2), "{probe:?}");
+        }
+    }
+    assert_ne!(probe.trained, probe.random, "another network");
+    // The JSON line of `cargo xtask probe-maze --json`.
+    let json = serde_json::to_value(&probe).unwrap();
+    assert!(json["trained"]["executor"].is_f64() && json["random"]["latent"].is_f64());
+}
+
+#[test]
+fn agents_without_an_encoder_latent_are_refused_by_name() {
+    let out = tmp("probe-ppo");
+    let run = tiny_run(&out, "ppo", "");
+    let file = out.join("hand.json");
+    hand_mazes().save(&file).unwrap();
+    let err = probe_maze(&run, &file, &ConfigDir::workspace(), 0, &Device::flex()).unwrap_err();
+    let msg = format!("{err:#}");
+    assert!(msg.contains("agent ppo") && msg.contains("latent"), "{msg}");
+}

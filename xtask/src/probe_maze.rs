@@ -1,0 +1,76 @@
+//! `cargo xtask probe-maze`: how well a linear map of a trained maze agent's encoder latent
+//! and of its executor's output recovers the exact `V*` of held-out mazes, beside a
+//! randomly initialised network of the same shape (`xlvin_trainer::probe::probe_maze`).
+//!
+//! `--run` is the `seed-N` directory of a finished maze run of `ppo-latent`, `xlvin-r` or
+//! `xlvin-cp`; `--mazes` a dataset JSON file (`cargo xtask mazes`): the probe is fitted on
+//! its train split and scored (`R^2`) on its test split. With `--json` the last stdout line
+//! is the `MazeProbe` object: `{"run", "mazes", "agent", "gamma", "random_seed",
+//! "train_mazes", "test_mazes", "train_states", "test_states", "unreachable_states",
+//! "latent_dim", "executor_dim", "trained": {"latent": r2, "executor": r2 | null,
+//! "latent_fit": r2, "executor_fit": r2 | null}, "random": {...}}` (`*_fit`: in sample, on
+//! the train states).
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use xlvin_trainer::probe::ProbeScores;
+use xlvin_trainer::{BackendChoice, ConfigDir};
+
+use crate::util::print_json_line;
+
+/// Arguments of `probe-maze`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// A finished maze run: `<out>/<name>/seed-<n>` (ppo-latent, xlvin-r or xlvin-cp).
+    #[arg(long)]
+    pub run: PathBuf,
+    /// A maze dataset file (`cargo xtask mazes --out FILE`): fitted on train, scored on test.
+    #[arg(long)]
+    pub mazes: PathBuf,
+    /// Seed of the randomly initialised network (the run's own seed gives the run's
+    /// initial encoder, transition and heads, with a random executor).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Backend: cpu, flex, ndarray or wgpu.
+    #[arg(long, default_value = "cpu")]
+    pub backend: BackendChoice,
+    /// Print the result as one JSON object on the last stdout line.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn scores(s: &ProbeScores) -> String {
+    let latent = format!("latent R^2 {:.4} (train {:.4})", s.latent, s.latent_fit);
+    match (s.executor, s.executor_fit) {
+        (Some(e), Some(f)) => format!("{latent}, executor R^2 {e:.4} (train {f:.4})"),
+        _ => format!("{latent}, no executor"),
+    }
+}
+
+/// Runs `probe-maze`.
+pub fn run(args: Args) -> Result<()> {
+    let device = args.backend.device()?;
+    let configs = ConfigDir::workspace();
+    let probe =
+        xlvin_trainer::probe::probe_maze(&args.run, &args.mazes, &configs, args.seed, &device)?;
+    eprintln!(
+        "{}: V* (gamma {}) of {} train states ({} mazes) -> {} test states ({} mazes)",
+        probe.agent,
+        probe.gamma,
+        probe.train_states,
+        probe.train_mazes,
+        probe.test_states,
+        probe.test_mazes
+    );
+    eprintln!("  trained: {}", scores(&probe.trained));
+    eprintln!(
+        "  random (seed {}): {}",
+        probe.random_seed,
+        scores(&probe.random)
+    );
+    if args.json {
+        print_json_line(&probe)?;
+    }
+    Ok(())
+}
