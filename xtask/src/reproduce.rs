@@ -122,6 +122,10 @@ fn command_line(args: &Args) -> String {
     for s in &args.set {
         let _ = write!(cmd, " --set {s}");
     }
+    // Runs kept elsewhere than the default are named, so that the command finds them.
+    if let Some(o) = &args.out {
+        let _ = write!(cmd, " --out {}", o.display());
+    }
     // A report written elsewhere than the default names its file, so that the command
     // rewrites that report and not the default one.
     if let Some(r) = &args.report {

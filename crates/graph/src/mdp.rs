@@ -110,12 +110,13 @@ pub enum MdpError {
         /// What is wrong with it.
         source: Box<MdpError>,
     },
-    /// A generator setting is out of range.
+    /// A generator setting is out of range (boxed, as the next one, to keep the error
+    /// small for the crates that embed it).
     #[error(transparent)]
-    Setting(#[from] crate::maze::InvalidSetting),
+    Setting(Box<crate::maze::InvalidSetting>),
     /// The maze crate refused to build a maze or its MDP.
     #[error("cannot build a maze graph")]
-    Maze(#[from] xlvin_maze::MazeError),
+    Maze(#[source] Box<xlvin_maze::MazeError>),
     /// No maze of the wanted difficulty came out of the generator.
     #[error(
         "no {size}x{size} maze of difficulty {min_difficulty}..={max_difficulty} in {attempts} \
@@ -131,6 +132,18 @@ pub enum MdpError {
         /// Mazes drawn.
         attempts: usize,
     },
+}
+
+impl From<crate::maze::InvalidSetting> for MdpError {
+    fn from(e: crate::maze::InvalidSetting) -> Self {
+        Self::Setting(Box::new(e))
+    }
+}
+
+impl From<xlvin_maze::MazeError> for MdpError {
+    fn from(e: xlvin_maze::MazeError) -> Self {
+        Self::Maze(Box::new(e))
+    }
 }
 
 /// A finite MDP with `S` states and `A` actions.

@@ -260,6 +260,21 @@ struct SavedState {
     lines: Vec<LevelLine>,
 }
 
+fn read_state(checkpoint: &Path) -> anyhow::Result<SavedState> {
+    let path = checkpoint.join(CURRICULUM_STATE);
+    serde_json::from_str(
+        &fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?,
+    )
+    .with_context(|| format!("parsing {}", path.display()))
+}
+
+/// The curriculum as the last checkpoint of the run directory `dir` left it (the run
+/// checkpoints at its end, so for a finished run: the level it stopped on, with that
+/// level's episodes and success window).
+pub fn read_final_curriculum(dir: &Path) -> anyhow::Result<Curriculum> {
+    Ok(read_state(&dir.join(run_dir::CHECKPOINT))?.curriculum)
+}
+
 /// The continual-maze protocol of one run (module docs).
 #[derive(Debug)]
 pub struct Continual {
@@ -381,11 +396,7 @@ impl<M: ActorCritic> Protocol<M> for Continual {
             File::create(&self.log).with_context(|| format!("creating {}", self.log.display()))?;
             return Ok(());
         };
-        let path = checkpoint.join(CURRICULUM_STATE);
-        let saved: SavedState = serde_json::from_str(
-            &fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?,
-        )
-        .with_context(|| format!("parsing {}", path.display()))?;
+        let saved = read_state(checkpoint)?;
         {
             let mut shared = lock(&self.shared);
             shared.curriculum = saved.curriculum;

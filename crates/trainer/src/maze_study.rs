@@ -242,6 +242,9 @@ pub struct LevelStats {
     pub gave_up: usize,
     /// Seeds whose step budget ran out on it.
     pub unfinished: usize,
+    /// Those seeds' mean success rate over the level's last window (1,000 episodes, or
+    /// all of them when fewer).
+    pub unfinished_window: Option<f64>,
     /// Mean training episodes on it, over the seeds that passed it.
     pub episodes: Option<f64>,
     /// Mean PPO environment steps on it, over the seeds that passed it.
@@ -265,6 +268,9 @@ pub struct SeedLevels {
     pub passed: u32,
     /// The level the run stopped on without passing it, if any.
     pub stopped_on: Option<u32>,
+    /// When PPO's step budget ran out on a level: that level's training episodes and the
+    /// success rate over its last window (from the run's final checkpoint).
+    pub unfinished: Option<(u64, f64)>,
     /// PPO environment steps of the whole run.
     pub env_steps: u64,
     /// Training seconds of the whole run (collection and updates).
@@ -312,7 +318,7 @@ pub fn cell_result(
     let mut done = Vec::new();
     let mut missing = Vec::new();
     let mut by_level: BTreeMap<u32, Vec<&LevelLine>> = BTreeMap::new();
-    let mut unfinished: BTreeMap<u32, usize> = BTreeMap::new();
+    let mut unfinished: BTreeMap<u32, Vec<f64>> = BTreeMap::new();
     let mut summaries = Vec::new();
     for &seed in seeds {
         let dir = run_dir::seed_dir(&root, seed);
@@ -338,9 +344,25 @@ pub fn cell_result(
             .iter()
             .find(|l| l.outcome == LevelOutcome::GaveUp)
             .map(|l| l.level);
-        if let Some(l) = curriculum.unfinished_level {
-            *unfinished.entry(l).or_default() += 1;
-        }
+        let dir = run_dir::seed_dir(&root, *seed);
+        let at_stop = match curriculum.unfinished_level {
+            Some(l) => {
+                let c = crate::continual::read_final_curriculum(&dir)?;
+                if c.level() != Some(l) {
+                    bail!(
+                        "{}: the final checkpoint is on level {:?}, the summary stopped on {l}",
+                        dir.display(),
+                        c.level()
+                    );
+                }
+                unfinished
+                    .entry(l)
+                    .or_default()
+                    .push(c.window_success_rate());
+                Some((c.episodes_on_level(), c.window_success_rate()))
+            }
+            None => None,
+        };
         for l in &curriculum.levels {
             by_level.entry(l.level).or_default().push(l);
         }
@@ -348,6 +370,7 @@ pub fn cell_result(
             seed: *seed,
             passed,
             stopped_on: gave_up.or(curriculum.unfinished_level),
+            unfinished: at_stop,
             env_steps: s.env_steps,
             train_s: s.wall_s,
         });
@@ -367,7 +390,8 @@ pub fn cell_result(
                 level,
                 passed: passed.len(),
                 gave_up: lines.len() - passed.len(),
-                unfinished: unfinished.get(&level).copied().unwrap_or(0),
+                unfinished: unfinished.get(&level).map_or(0, Vec::len),
+                unfinished_window: unfinished.get(&level).and_then(|w| mean(w.clone())),
                 episodes: mean(passed.iter().map(|l| l.train_episodes as f64).collect()),
                 env_steps: mean(passed.iter().map(|l| l.env_steps as f64).collect()),
                 train_s: mean(passed.iter().map(|l| l.train_s).collect()),
@@ -485,9 +509,15 @@ pub fn maze_markdown(
             let per_seed: Vec<String> = c
                 .seeds
                 .iter()
-                .map(|s| match s.stopped_on {
-                    Some(l) => format!("s{}: {} (level {l})", s.seed, s.passed),
-                    None => format!("s{}: {}", s.seed, s.passed),
+                .map(|s| match (s.stopped_on, s.unfinished) {
+                    (Some(l), Some((episodes, rate))) => format!(
+                        "s{}: {} (level {l}: {:.1}% of the last window, {episodes} episodes)",
+                        s.seed,
+                        s.passed,
+                        100.0 * rate
+                    ),
+                    (Some(l), None) => format!("s{}: {} (gave up level {l})", s.seed, s.passed),
+                    (None, _) => format!("s{}: {}", s.seed, s.passed),
                 })
                 .collect();
             let _ = writeln!(
@@ -528,18 +558,20 @@ pub fn maze_markdown(
             "\nPer level: seeds that passed / gave up / ran out of steps on it; the mean\n\
              training episodes, PPO steps and seconds it took (seeds that passed it); the\n\
              held-out success right after passing it, on its own test mazes and pooled over\n\
-             the test mazes of every level up to it.\n"
+             the test mazes of every level up to it; for the seeds that ran out of steps on\n\
+             it, their mean training success over its last window (1,000 episodes; 95%\n\
+             passes).\n"
         );
         let _ = writeln!(
             md,
-            "| agent | level | passed / gave up / unfinished | episodes | PPO steps | train s | held-out, this level | held-out, levels up to it |"
+            "| agent | level | passed / gave up / unfinished | episodes | PPO steps | train s | held-out, this level | held-out, levels up to it | unfinished: last window |"
         );
-        let _ = writeln!(md, "|---|---:|---|---:|---:|---:|---:|---:|");
+        let _ = writeln!(md, "|---|---:|---|---:|---:|---:|---:|---:|---:|");
         for c in &cells {
             for l in &c.levels {
                 let _ = writeln!(
                     md,
-                    "| `{}` | {} | {} / {} / {} | {} | {} | {} | {} | {} |",
+                    "| `{}` | {} | {} / {} / {} | {} | {} | {} | {} | {} | {} |",
                     c.cell.entrant,
                     l.level,
                     l.passed,
@@ -550,6 +582,8 @@ pub fn maze_markdown(
                     opt(l.train_s, 0),
                     pm(l.held_out, 2),
                     pm(l.held_out_up_to, 2),
+                    l.unfinished_window
+                        .map_or_else(|| "-".into(), |w| format!("{:.1}%", 100.0 * w)),
                 );
             }
         }
@@ -759,6 +793,24 @@ mod tests {
             serde_json::to_string(&summary).unwrap(),
         )
         .unwrap();
+        // The final checkpoint's curriculum: on the unfinished level, 7 of its 10 episodes
+        // successful.
+        if let Some(level) = unfinished {
+            let mut c = xlvin_maze::Curriculum::new(level, 4, 10, 0.95, 1000).unwrap();
+            for i in 0..10 {
+                c.record(i < 7);
+            }
+            let checkpoint = dir.join(run_dir::CHECKPOINT);
+            std::fs::create_dir_all(&checkpoint).unwrap();
+            let state = serde_json::json!({
+                "curriculum": c, "level_start_steps": 0, "level_start_s": 0.0, "lines": []
+            });
+            std::fs::write(
+                checkpoint.join(crate::continual::CURRICULUM_STATE),
+                state.to_string(),
+            )
+            .unwrap();
+        }
     }
 
     #[test]
@@ -799,9 +851,9 @@ mod tests {
         assert_eq!(
             r.seeds
                 .iter()
-                .map(|s| (s.passed, s.stopped_on))
+                .map(|s| (s.passed, s.stopped_on, s.unfinished))
                 .collect::<Vec<_>>(),
-            vec![(2, Some(3)), (1, Some(2))]
+            vec![(2, Some(3), Some((10, 0.7))), (1, Some(2), None)]
         );
         let (m, se) = r.passed.unwrap();
         assert_eq!((m, se), (1.5, 0.5));
@@ -825,9 +877,10 @@ mod tests {
             (
                 r.levels[2].level,
                 r.levels[2].passed,
-                r.levels[2].unfinished
+                r.levels[2].unfinished,
+                r.levels[2].unfinished_window
             ),
-            (3, 0, 1)
+            (3, 0, 1, Some(0.7))
         );
         // All steps over all seconds: 100 steps/s by construction.
         assert!((r.steps_per_s.unwrap() - 100.0).abs() < 1e-9);
@@ -850,7 +903,19 @@ mod tests {
             "{md}"
         );
         assert!(
-            md.contains("| `vin` | 1 | 2 / 0 / 0 | 250 | 2500 | 25 | 0.90 ± 0.05 | 0.90 ± 0.05 |"),
+            md.contains(
+                "| `vin` | 1 | 2 / 0 / 0 | 250 | 2500 | 25 | 0.90 ± 0.05 | 0.90 ± 0.05 | - |"
+            ),
+            "{md}"
+        );
+        assert!(
+            md.contains(
+                "s0: 2 (level 3: 70.0% of the last window, 10 episodes); s1: 1 (gave up level 2)"
+            ),
+            "{md}"
+        );
+        assert!(
+            md.contains("| `vin` | 3 | 0 / 0 / 1 | - | - | - | - | - | 70.0% |"),
             "{md}"
         );
         assert!(out.join("maze-results/maze8x8.svg").is_file());
