@@ -158,11 +158,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         },
         seeds: args.seeds.as_ref().map(|s| s.0.clone()),
         overrides: args.set.clone(),
-        report: root.join(
-            args.report
-                .clone()
-                .unwrap_or_else(|| PathBuf::from("docs/results.md")),
-        ),
+        report: report_path(&args, "docs/results.md"),
         command: command_line(&args),
         run: RunOptions {
             out_dir: args.out.clone().unwrap_or_else(|| root.join("runs")),
@@ -189,7 +185,6 @@ fn protocol(args: Args) -> anyhow::Result<()> {
             "--envs, --sizes and --fresh do not apply to the protocol study (CartPole-v0; delete a run directory to redo it)"
         );
     }
-    let root = workspace_root();
     let out = plan_out(&args, "cartpole-protocol")?;
     let opts = StudyOptions {
         agents: match &args.agents {
@@ -205,11 +200,7 @@ fn protocol(args: Args) -> anyhow::Result<()> {
         configs: ConfigDir::workspace(),
     };
     study::validate(&opts)?;
-    let report_path = root.join(
-        args.report
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("docs/protocol-study.md")),
-    );
+    let report_path = report_path(&args, "docs/protocol-study.md");
     let plan = study::study_plan(&opts);
     if execute(&plan, &args)? {
         return Ok(());
@@ -251,6 +242,12 @@ fn plan_out(args: &Args, default: &str) -> anyhow::Result<PathBuf> {
     } else {
         std::env::current_dir()?.join(out)
     })
+}
+
+/// The report to write: `--report` (relative paths from the workspace root), else
+/// `default`.
+fn report_path(args: &Args, default: &str) -> PathBuf {
+    workspace_root().join(args.report.clone().unwrap_or_else(|| default.into()))
 }
 
 /// Writes the plan (`--plan FILE`: then returns `true`) or runs its setup and its runs
@@ -325,7 +322,6 @@ fn mazes(args: Args) -> anyhow::Result<()> {
             "--envs and --fresh do not apply to the maze experiment (--sizes picks the mazes; delete a run directory to redo it)"
         );
     }
-    let root = workspace_root();
     let opts = MazeStudyOptions {
         entrants: match &args.agents {
             Some(a) => a
@@ -343,12 +339,7 @@ fn mazes(args: Args) -> anyhow::Result<()> {
         overrides: args.set.clone(),
         configs: ConfigDir::workspace(),
     };
-    maze_study::validate(&opts)?;
-    let report_path = root.join(
-        args.report
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("docs/maze-results.md")),
-    );
+    let report_path = report_path(&args, "docs/maze-results.md");
     let plan = maze_study::maze_plan(&opts)?;
     if execute(&plan, &args)? {
         return Ok(());

@@ -188,20 +188,13 @@ fn named_executor(cfg: &ExperimentConfig, configs: &ConfigDir) -> Option<(PathBu
     ))
 }
 
-/// Checks the options and every cell's config.
-pub fn validate(opts: &MazeStudyOptions) -> anyhow::Result<()> {
+/// The plan: the executor pretrainings, then one `train` command per (cell, seed),
+/// seed-major. Checks the options and loads every cell's config (an error names a
+/// missing or mismatched one).
+pub fn maze_plan(opts: &MazeStudyOptions) -> anyhow::Result<StudyPlan<MazeCell>> {
     if opts.seeds.is_empty() || opts.entrants.is_empty() || opts.sizes.is_empty() {
         bail!("the maze experiment needs at least one seed, one agent and one size");
     }
-    for cell in MazeCell::all(&opts.entrants, &opts.sizes) {
-        load_cell(opts, cell)?;
-    }
-    Ok(())
-}
-
-/// The plan: the executor pretrainings, then one `train` command per (cell, seed),
-/// seed-major.
-pub fn maze_plan(opts: &MazeStudyOptions) -> anyhow::Result<StudyPlan<MazeCell>> {
     let cells = MazeCell::all(&opts.entrants, &opts.sizes);
     let loaded = cells
         .iter()
@@ -307,7 +300,7 @@ fn success(line: &LevelLine, own_only: bool) -> Option<f64> {
     (n > 0).then(|| s as f64 / n as f64)
 }
 
-/// Reads one cell's finished runs (its run name from `cfg`) under `out`.
+/// Reads the finished runs of `cell` under `out` (run directories `<out>/<name>/seed-N`).
 pub fn cell_result(
     out: &Path,
     cell: MazeCell,
@@ -317,35 +310,23 @@ pub fn cell_result(
     let root = out.join(name);
     let mut done = Vec::new();
     let mut missing = Vec::new();
-    let mut by_level: BTreeMap<u32, Vec<&LevelLine>> = BTreeMap::new();
-    let mut unfinished: BTreeMap<u32, Vec<f64>> = BTreeMap::new();
     let mut summaries = Vec::new();
     for &seed in seeds {
         let dir = run_dir::seed_dir(&root, seed);
-        match run_dir::read_summary(&dir) {
-            Ok(s) if s.finished => summaries.push((seed, s)),
-            _ => missing.push(seed),
-        }
-    }
-    for (seed, s) in &summaries {
-        let curriculum = s.curriculum.as_ref().with_context(|| {
+        let summary = match run_dir::read_summary(&dir) {
+            Ok(s) if s.finished => s,
+            _ => {
+                missing.push(seed);
+                continue;
+            }
+        };
+        let curriculum = summary.curriculum.clone().with_context(|| {
             format!(
                 "{}: summary.json has no curriculum (not a maze run)",
-                run_dir::seed_dir(&root, *seed).display()
+                dir.display()
             )
         })?;
-        let passed = curriculum
-            .levels
-            .iter()
-            .filter(|l| l.outcome == LevelOutcome::Passed)
-            .count() as u32;
-        let gave_up = curriculum
-            .levels
-            .iter()
-            .find(|l| l.outcome == LevelOutcome::GaveUp)
-            .map(|l| l.level);
-        let dir = run_dir::seed_dir(&root, *seed);
-        let at_stop = match curriculum.unfinished_level {
+        let unfinished = match curriculum.unfinished_level {
             Some(l) => {
                 let c = crate::continual::read_final_curriculum(&dir)?;
                 if c.level() != Some(l) {
@@ -355,28 +336,36 @@ pub fn cell_result(
                         c.level()
                     );
                 }
-                unfinished
-                    .entry(l)
-                    .or_default()
-                    .push(c.window_success_rate());
                 Some((c.episodes_on_level(), c.window_success_rate()))
             }
             None => None,
         };
-        for l in &curriculum.levels {
-            by_level.entry(l.level).or_default().push(l);
-        }
+        let gave_up = curriculum
+            .levels
+            .iter()
+            .find(|l| l.outcome == LevelOutcome::GaveUp)
+            .map(|l| l.level);
         done.push(SeedLevels {
-            seed: *seed,
-            passed,
+            seed,
+            passed: curriculum
+                .levels
+                .iter()
+                .filter(|l| l.outcome == LevelOutcome::Passed)
+                .count() as u32,
             stopped_on: gave_up.or(curriculum.unfinished_level),
-            unfinished: at_stop,
-            env_steps: s.env_steps,
-            train_s: s.wall_s,
+            unfinished,
+            env_steps: summary.env_steps,
+            train_s: summary.wall_s,
         });
+        summaries.push(curriculum);
     }
-    for l in unfinished.keys() {
-        by_level.entry(*l).or_default();
+    // Every level some seed ended, and those the step budget ran out on.
+    let mut by_level: BTreeMap<u32, Vec<&LevelLine>> = BTreeMap::new();
+    for l in summaries.iter().flat_map(|c| &c.levels) {
+        by_level.entry(l.level).or_default().push(l);
+    }
+    for l in summaries.iter().filter_map(|c| c.unfinished_level) {
+        by_level.entry(l).or_default();
     }
     let mean = |xs: Vec<f64>| mean_se(&xs).map(|(m, _)| m);
     let levels = by_level
@@ -386,12 +375,18 @@ pub fn cell_result(
                 .iter()
                 .filter(|l| l.outcome == LevelOutcome::Passed)
                 .collect();
+            // The seeds whose budget ran out on this level: their last windows.
+            let windows: Vec<f64> = done
+                .iter()
+                .filter(|s| s.stopped_on == Some(level))
+                .filter_map(|s| s.unfinished.map(|(_, rate)| rate))
+                .collect();
             LevelStats {
                 level,
                 passed: passed.len(),
                 gave_up: lines.len() - passed.len(),
-                unfinished: unfinished.get(&level).map_or(0, Vec::len),
-                unfinished_window: unfinished.get(&level).and_then(|w| mean(w.clone())),
+                unfinished: windows.len(),
+                unfinished_window: mean(windows),
                 episodes: mean(passed.iter().map(|l| l.train_episodes as f64).collect()),
                 env_steps: mean(passed.iter().map(|l| l.env_steps as f64).collect()),
                 train_s: mean(passed.iter().map(|l| l.train_s).collect()),
@@ -464,12 +459,25 @@ pub fn figure_dir(report: &Path) -> PathBuf {
     report.with_file_name(stem)
 }
 
+/// A figure of the report: the maze size it shows, its title and its path relative to the
+/// report.
+pub type Figure = (usize, String, PathBuf);
+
+impl MazeReport {
+    /// The maze sizes of the cells, in order.
+    fn sizes(&self) -> Vec<usize> {
+        let mut sizes: Vec<usize> = self.cells.iter().map(|c| c.cell.size).collect();
+        sizes.dedup();
+        sizes
+    }
+}
+
 /// The markdown of the report (the figures it links are written by [`write_maze_markdown`]).
 pub fn maze_markdown(
     report: &MazeReport,
     command: &str,
     seeds: &[u64],
-    figures: &[(String, PathBuf)],
+    figures: &[Figure],
 ) -> String {
     let mut md = String::new();
     let _ = writeln!(
@@ -490,9 +498,7 @@ pub fn maze_markdown(
          passed the level.\n",
         seeds.len()
     );
-    let mut sizes: Vec<usize> = report.cells.iter().map(|c| c.cell.size).collect();
-    sizes.dedup();
-    for size in sizes {
+    for size in report.sizes() {
         let cells: Vec<&MazeCellResult> = report
             .cells
             .iter()
@@ -587,12 +593,7 @@ pub fn maze_markdown(
                 );
             }
         }
-        for (title, file) in figures.iter().filter(|(_, f)| {
-            f.file_stem().is_some_and(|s| {
-                s.to_string_lossy()
-                    .starts_with(&format!("maze{size}x{size}"))
-            })
-        }) {
+        for (_, title, file) in figures.iter().filter(|f| f.0 == size) {
             let _ = writeln!(md, "\n![{title}]({})", file.display());
         }
         md.push('\n');
@@ -610,9 +611,7 @@ pub fn write_maze_markdown(
 ) -> anyhow::Result<()> {
     let dir = figure_dir(path);
     let mut figures = Vec::new();
-    let mut sizes: Vec<usize> = report.cells.iter().map(|c| c.cell.size).collect();
-    sizes.dedup();
-    for size in sizes {
+    for size in report.sizes() {
         for (suffix, what, pick) in [
             (
                 "",
@@ -655,7 +654,7 @@ pub fn write_maze_markdown(
                 .strip_prefix(path.parent().unwrap_or(Path::new(".")))
                 .unwrap_or(&file)
                 .to_path_buf();
-            figures.push((title, rel));
+            figures.push((size, title, rel));
         }
     }
     let kept = std::fs::read_to_string(path)
@@ -683,7 +682,7 @@ mod tests {
 
     #[test]
     fn every_cell_has_a_config_that_trains_its_agent_on_its_size() {
-        validate(&opts(Path::new("/tmp/maze-study"))).unwrap();
+        maze_plan(&opts(&std::env::temp_dir().join("maze-study"))).unwrap();
     }
 
     #[test]
@@ -715,7 +714,7 @@ mod tests {
         assert!(err.contains("gvin") && err.contains("xlvin-mdp"), "{err}");
         let mut o = opts(Path::new("/r"));
         o.sizes = vec![12];
-        let err = validate(&o).unwrap_err().to_string();
+        let err = maze_plan(&o).unwrap_err().to_string();
         assert!(err.contains("12x12"), "{err}");
     }
 

@@ -511,13 +511,23 @@ fn probe_pair(
     Ok((fit.r_squared(test, test_y)?, fit.r_squared(train, train_y)?))
 }
 
-/// Fits the probes of `policy` on `train` and scores them on `test`.
+/// The widths of the features a probe read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FeatureDims {
+    /// `k`, the encoder latent's.
+    pub latent: usize,
+    /// `k_exec`, the executor output's (`None` without a planner).
+    pub executor: Option<usize>,
+}
+
+/// Fits the probes of `policy` on `train` and scores them on `test`; also says how wide
+/// the features were.
 pub fn probe_policy(
     policy: &XlvinPolicy,
     train: &ValueStates,
     test: &ValueStates,
     device: &Device,
-) -> anyhow::Result<ProbeScores> {
+) -> anyhow::Result<(ProbeScores, FeatureDims)> {
     let ftrain = policy_features(policy, &train.obs, train.obs_dim, device)?;
     let ftest = policy_features(policy, &test.obs, test.obs_dim, device)?;
     let (latent, latent_fit) = probe_pair(
@@ -535,12 +545,17 @@ pub fn probe_policy(
         ),
         _ => None,
     };
-    Ok(ProbeScores {
+    let scores = ProbeScores {
         latent,
         executor: executor.map(|e| e.0),
         latent_fit,
         executor_fit: executor.map(|e| e.1),
-    })
+    };
+    let dims = FeatureDims {
+        latent: ftrain.latent_dim,
+        executor: ftrain.executor.is_some().then_some(ftrain.executor_dim),
+    };
+    Ok((scores, dims))
 }
 
 /// What `cargo xtask probe-maze` reports (module docs).
@@ -665,7 +680,7 @@ pub fn probe_maze(
             Ok((*policy, info))
         }
     }
-    let (obs_dim, actions) = env.dims()?;
+    let (_, actions) = env.dims()?;
     let load = Load {
         weights: &weights,
         agent: cfg.agent.as_str(),
@@ -682,11 +697,10 @@ pub fn probe_maze(
         _ => None,
     };
     let random = random_policy(&cfg, trained_on.size, actions, processor, seed, device)?;
-    let trained_scores = probe_policy(&trained, &train, &test, device)
+    let (trained_scores, dims) = probe_policy(&trained, &train, &test, device)
         .with_context(|| format!("probing the trained policy of {}", run.display()))?;
-    let random_scores =
+    let (random_scores, _) =
         probe_policy(&random, &train, &test, device).context("probing the random network")?;
-    let features = policy_features(&trained, &test.obs[..obs_dim], obs_dim, device)?;
     Ok(MazeProbe {
         run: run.display().to_string(),
         mazes: mazes.display().to_string(),
@@ -698,8 +712,8 @@ pub fn probe_maze(
         train_states: train.len(),
         test_states: test.len(),
         unreachable_states: train.unreachable + test.unreachable,
-        latent_dim: features.latent_dim,
-        executor_dim: features.executor.map(|_| features.executor_dim),
+        latent_dim: dims.latent,
+        executor_dim: dims.executor,
         trained: trained_scores,
         random: random_scores,
     })
