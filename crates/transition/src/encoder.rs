@@ -295,6 +295,11 @@ fn im2col_applies(conv: &Conv2d) -> bool {
 /// product: the `k^2` shifted windows of the zero-padded input side by side, times the
 /// weight reordered to `[k^2 C_in, C_out]`.
 ///
+/// The windows are gathered with one `select` of pixel rows (`[b ph pw, C_in]`, row index
+/// [`im2col_rows`]), not as `k^2` slices and a concatenation: under autodiff each slice's
+/// backward writes a zeroed copy of the whole input, and those copies took a third of the
+/// maze agents' update time; the gather's backward is one scatter-add.
+///
 /// `x`: `[b, h, w, C_in]` -> `[b, h + 2p - k + 1, w + 2p - k + 1, C_out]`.
 fn conv_im2col(conv: &Conv2d, x: Tensor<4>) -> Tensor<4> {
     let [k, _] = conv.kernel_size;
@@ -309,13 +314,11 @@ fn conv_im2col(conv: &Conv2d, x: Tensor<4>) -> Tensor<4> {
     };
     let [b, ph, pw, c] = x.dims();
     let (oh, ow) = (ph - k + 1, pw - k + 1);
-    let mut windows = Vec::with_capacity(k * k);
-    for i in 0..k {
-        for j in 0..k {
-            windows.push(x.clone().slice([0..b, i..i + oh, j..j + ow, 0..c])); // [b, oh, ow, c]
-        }
-    }
-    let cols: Tensor<2> = Tensor::cat(windows, 3).reshape([b * oh * ow, k * k * c]);
+    let rows = im2col_rows(b, ph, pw, k);
+    let rows =
+        Tensor::<1, Int>::from_data(TensorData::new(rows, [b * oh * ow * k * k]), &x.device());
+    let pixels: Tensor<2> = x.reshape([b * ph * pw, c]);
+    let cols: Tensor<2> = pixels.select(0, rows).reshape([b * oh * ow, k * k * c]);
     let [out, ..] = conv.weight.dims();
     // [out, c, k, k] -> [k, k, c, out]: row (i k + j) c + ch matches the windows' order.
     let weight: Tensor<2> = conv
@@ -328,6 +331,25 @@ fn conv_im2col(conv: &Conv2d, x: Tensor<4>) -> Tensor<4> {
         y = y + bias.val().unsqueeze_dim(0);
     }
     y.reshape([b, oh, ow, out])
+}
+
+/// The im2col row of every window pixel: for image `n`, output pixel `(y, x)` and kernel
+/// offset `(i, j)` (in that order, `j` fastest), the row `n ph pw + (y + i) pw + x + j` of
+/// the padded images flattened to `[b ph pw, C]`.
+fn im2col_rows(b: usize, ph: usize, pw: usize, k: usize) -> Vec<i64> {
+    let (oh, ow) = (ph - k + 1, pw - k + 1);
+    let mut rows = Vec::with_capacity(b * oh * ow * k * k);
+    for n in 0..b {
+        for y in 0..oh {
+            for x in 0..ow {
+                for i in 0..k {
+                    let start = n * ph * pw + (y + i) * pw + x;
+                    rows.extend((start..start + k).map(|r| r as i64));
+                }
+            }
+        }
+    }
+    rows
 }
 
 /// Configuration of an [`Encoder`]: an MLP or a CNN.
