@@ -58,6 +58,7 @@ enum Command {
 
 fn main() {
     let cli = Cli::parse();
+    warn_without_malloc_tunables();
     let result = match cli.command {
         Command::Train(args) => train::run(args),
         Command::PretrainExecutor(args) => pretrain::run(args),
@@ -75,5 +76,21 @@ fn main() {
     if let Err(err) = result {
         eprintln!("error: {err:#}");
         std::process::exit(1);
+    }
+}
+
+/// On glibc, `cargo xtask` runs with the malloc settings of `.cargo/config.toml`'s
+/// `GLIBC_TUNABLES`, without which burn's CPU tensors are mapped and unmapped on every op
+/// (training 1.7x slower: docs/architecture.md). The binary run directly (from a plan
+/// file, a job script) does not get them: say so once, on stderr.
+fn warn_without_malloc_tunables() {
+    if cfg!(all(target_os = "linux", target_env = "gnu"))
+        && std::env::var_os("GLIBC_TUNABLES").is_none()
+    {
+        eprintln!(
+            "note: GLIBC_TUNABLES is not set, so glibc's malloc returns burn's tensor buffers \
+             to the kernel after every op (up to 1.7x slower training); run through `cargo \
+             xtask`, or export the value in .cargo/config.toml"
+        );
     }
 }
