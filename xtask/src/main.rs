@@ -81,8 +81,9 @@ fn main() {
 
 /// On glibc, `cargo xtask` runs with the malloc settings of `.cargo/config.toml`'s
 /// `GLIBC_TUNABLES`, without which burn's CPU tensors are mapped and unmapped on every op
-/// (training 1.7x slower: docs/architecture.md). The binary run directly (from a plan
-/// file, a job script) does not get them: say so once, on stderr.
+/// (training 1.7x slower: docs/architecture.md). The binary run directly (a copy of it, a
+/// hand-written job script; `--plan` files call `cargo xtask`) does not get them: say so
+/// once, on stderr.
 fn warn_without_malloc_tunables() {
     if cfg!(all(target_os = "linux", target_env = "gnu"))
         && std::env::var_os("GLIBC_TUNABLES").is_none()
