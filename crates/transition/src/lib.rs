@@ -33,7 +33,9 @@
 //! - Errors caused by another error ([`TransitionError::Env`], [`TransitionError::Record`])
 //!   keep it as their `source` instead of repeating it in their message.
 //! - Forward passes are batched tensor programs; `expand_all` shares the state half of the
-//!   first layer across actions instead of materialising `[n*|A|, k+|A|]` inputs.
+//!   first layer across actions instead of materialising `[n*|A|, k+|A|]` inputs. On Flex
+//!   it is one fused operation with a hand-written backward (`fused`'s module docs), the
+//!   planner's cost at depth 3-4; other backends compose burn ops.
 //! - Forward passes panic on mis-shaped tensors (a programming error, as in burn itself);
 //!   the fallible entry points (data collection, pretraining, loading) return
 //!   [`TransitionError`].
@@ -41,6 +43,7 @@
 
 pub mod encoder;
 mod error;
+mod fused;
 pub mod init;
 pub mod loss;
 pub mod model;

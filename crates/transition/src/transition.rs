@@ -7,6 +7,9 @@
 //! first layer's weight `W = [W_h ; W_a]` (rows for `h`, rows for the one-hot action): the
 //! pre-activation of `(h, a)` is `h W_h + W_a[a] + b`, so one `[n, k] x [k, H]` product
 //! serves all `|A|` actions and the `[n*|A|, k+|A|]` concatenated input is never built.
+//! On Flex the whole expansion is one fused operation (`crate::fused`);
+//! [`Transition::expand_all_composed`] is the same function in burn ops, which every other
+//! backend runs.
 
 use burn::nn::{LayerNorm, LayerNormConfig, Linear, LinearConfig};
 use burn::prelude::*;
@@ -34,7 +37,9 @@ impl TransitionConfig {
         let model = Transition {
             l1: LinearConfig::new(self.latent + self.actions, self.hidden).init(device),
             l2: LinearConfig::new(self.hidden, self.hidden).init(device),
-            norm: LayerNormConfig::new(self.hidden).init(device),
+            norm: LayerNormConfig::new(self.hidden)
+                .with_epsilon(NORM_EPSILON)
+                .init(device),
             l3: LinearConfig::new(self.hidden, self.latent).init(device),
             latent: self.latent,
             actions: self.actions,
@@ -42,6 +47,9 @@ impl TransitionConfig {
         seeded(model, self.seed)
     }
 }
+
+/// LayerNorm's epsilon (burn's default), named once for the fused expansion.
+const NORM_EPSILON: f64 = 1e-5;
 
 /// The TransE transition model; see the module docs.
 #[derive(Module, Debug)]
@@ -92,11 +100,42 @@ impl Transition {
 
     /// Every action applied to every latent: `out[i, a] = h[i] + T(h[i], a)`.
     ///
+    /// `h`: `[n, k]` -> `[n, |A|, k]`. On Flex one fused operation with its own backward
+    /// (`crate::fused`); elsewhere [`Transition::expand_all_composed`].
+    pub fn expand_all(&self, h: Tensor<2>) -> Tensor<3> {
+        self.expand_fused(&h)
+            .unwrap_or_else(|| self.expand_all_composed(h))
+    }
+
+    /// The fused expansion, or `None` where it does not run (not Flex, not `f32`, or a
+    /// layer without its bias).
+    fn expand_fused(&self, h: &Tensor<2>) -> Option<Tensor<3>> {
+        let (Some(b1), Some(beta), Some(b2), Some(b3)) =
+            (&self.l1.bias, &self.norm.beta, &self.l2.bias, &self.l3.bias)
+        else {
+            return None;
+        };
+        let params = crate::fused::ExpandParams {
+            w1: self.l1.weight.val(),
+            b1: b1.val(),
+            w2: self.l2.weight.val(),
+            b2: b2.val(),
+            gamma: self.norm.gamma.val(),
+            beta: beta.val(),
+            w3: self.l3.weight.val(),
+            b3: b3.val(),
+        };
+        crate::fused::expand(h, &params, self.actions, NORM_EPSILON)
+    }
+
+    /// [`Transition::expand_all`] composed of burn ops, on any backend (and the fused
+    /// operation's reference in tests).
+    ///
     /// `h`: `[n, k]` -> `[n, |A|, k]`. Tensor ops only (no loop over nodes or actions).
     /// Large inputs are processed in chunks of [`EXPAND_CHUNK_ROWS`] children, so that the
     /// `[rows, H]` intermediates of the MLP stay in cache and are reused by the allocator
     /// instead of being fresh pages (row by row, the result is the same).
-    pub fn expand_all(&self, h: Tensor<2>) -> Tensor<3> {
+    pub fn expand_all_composed(&self, h: Tensor<2>) -> Tensor<3> {
         let [n, k] = h.dims();
         let a = self.actions;
         let parents = (EXPAND_CHUNK_ROWS / a).max(1);
@@ -202,5 +241,88 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// `n` parents whose values vary (a fixed pattern in `[-1, 1)`).
+    fn parents(n: usize, k: usize, device: &Device) -> Tensor<2> {
+        let values: Vec<f32> = (0..n * k)
+            .map(|i| ((i * 37 % 101) as f32) / 50.0 - 1.0)
+            .collect();
+        Tensor::from_data(TensorData::new(values, [n, k]), device)
+    }
+
+    fn close(got: &[f32], want: &[f32], tol: f32, what: &str) {
+        assert_eq!(got.len(), want.len(), "{what}: lengths");
+        for (i, (g, w)) in got.iter().zip(want).enumerate() {
+            assert!(
+                (g - w).abs() <= tol * (1.0 + w.abs()),
+                "{what}[{i}]: fused {g} vs composed {w}"
+            );
+        }
+    }
+
+    fn values<const D: usize>(t: Tensor<D>) -> Vec<f32> {
+        t.into_data().try_to_vec().unwrap()
+    }
+
+    #[test]
+    fn fused_expansion_equals_the_composed_one_without_autodiff() {
+        let device = Device::flex();
+        let (k, a) = (4, 3);
+        let t = TransitionConfig::new(k, a, 16).with_seed(2).init(&device);
+        let h = parents(2 * (crate::fused::CHUNK_ROWS / a) + 5, k, &device);
+        let fused = t.expand_fused(&h).expect("Flex runs the fused expansion");
+        let composed = t.expand_all_composed(h);
+        assert_eq!(fused.dims(), composed.dims());
+        close(&values(fused), &values(composed), 1e-5, "children");
+    }
+
+    #[test]
+    fn fused_expansion_equals_the_composed_one_forward_and_gradients() {
+        // Several chunks with a ragged last one; a loss weighting every output differently,
+        // so that each gradient (parents and all eight parameters) is exercised.
+        let device = Device::flex().autodiff();
+        let (k, a, hidden) = (5, 3, 16);
+        let t = TransitionConfig::new(k, a, hidden)
+            .with_seed(7)
+            .init(&device);
+        let n = 2 * (crate::fused::CHUNK_ROWS / a) + 5;
+        let h = parents(n, k, &device).require_grad();
+        let weights: Vec<f32> = (0..n * a * k)
+            .map(|i| ((i * 53 % 97) as f32) / 48.0 - 1.0)
+            .collect();
+        let weights = Tensor::<3>::from_data(TensorData::new(weights, [n, a, k]), &device);
+        let fused = t.expand_fused(&h).expect("Flex runs the fused expansion");
+        let composed = t.expand_all_composed(h.clone());
+        close(
+            &values(fused.clone()),
+            &values(composed.clone()),
+            1e-5,
+            "children",
+        );
+        let gf = (fused * weights.clone()).sum().backward();
+        let gc = (composed * weights).sum().backward();
+        let pair = |p: &burn::module::Param<Tensor<2>>, what: &str| {
+            let (f, c) = (p.grad(&gf).unwrap(), p.grad(&gc).unwrap());
+            close(&values(f), &values(c), 1e-4, what);
+        };
+        pair(&t.l1.weight, "l1.weight");
+        pair(&t.l2.weight, "l2.weight");
+        pair(&t.l3.weight, "l3.weight");
+        let vector = |p: &burn::module::Param<Tensor<1>>, what: &str| {
+            let (f, c) = (p.grad(&gf).unwrap(), p.grad(&gc).unwrap());
+            close(&values(f), &values(c), 1e-4, what);
+        };
+        vector(t.l1.bias.as_ref().unwrap(), "l1.bias");
+        vector(t.l2.bias.as_ref().unwrap(), "l2.bias");
+        vector(t.l3.bias.as_ref().unwrap(), "l3.bias");
+        vector(&t.norm.gamma, "norm.gamma");
+        vector(t.norm.beta.as_ref().unwrap(), "norm.beta");
+        close(
+            &values(h.grad(&gf).unwrap()),
+            &values(h.grad(&gc).unwrap()),
+            1e-4,
+            "parents",
+        );
     }
 }
