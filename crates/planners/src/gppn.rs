@@ -215,12 +215,7 @@ impl ConvLstm {
         for bias in [&self.ih.bias, &self.hh.bias].into_iter().flatten() {
             gates = gates + bias.val().unsqueeze_dim(0); // [b N^2, 4 l_h]
         }
-        let mut gates = gates.chunk(4, 1).into_iter(); // 4 x [b N^2, l_h]
-        let mut next = || gates.next().expect("four gate chunks");
-        let (i, f, g, o) = (next(), next(), next(), next());
-        let c = sigmoid(f) * c + sigmoid(i) * fast_tanh(g); // [b N^2, l_h]
-        let h = sigmoid(o) * fast_tanh(c.clone()); // [b N^2, l_h]
-        (h, c)
+        crate::fused::lstm_cell(&gates, &c).unwrap_or_else(|| cell_composed(gates, c))
     }
 
     /// The LSTM's input `x = W_F * h + b_F`, `[b, 1, N, N]`, for `h` `[b, l_h, N, N]`
@@ -257,6 +252,17 @@ impl ConvLstm {
             None => x,
         }
     }
+}
+
+/// The LSTM cell in burn ops, on any backend (Flex runs `crate::fused` instead): gates
+/// `[m, 4 l_h]` (`i, f, g, o`) and `c` `[m, l_h]` -> the next `(h, c)`.
+fn cell_composed(gates: Tensor<2>, c: Tensor<2>) -> (Tensor<2>, Tensor<2>) {
+    let mut gates = gates.chunk(4, 1).into_iter(); // 4 x [m, l_h]
+    let mut next = || gates.next().expect("four gate chunks");
+    let (i, f, g, o) = (next(), next(), next(), next());
+    let c = sigmoid(f) * c + sigmoid(i) * fast_tanh(g); // [m, l_h]
+    let h = sigmoid(o) * fast_tanh(c.clone()); // [m, l_h]
+    (h, c)
 }
 
 /// Channel-major maps `[b, C, N, N]` -> cell-major rows `[b N^2, C]`.
@@ -392,5 +398,82 @@ impl ActorCritic for Gppn {
     /// The policy alone (skips the critic).
     fn logits(&self, obs: Tensor<2>) -> Tensor<2> {
         self.policy.forward(self.features(obs)) // [b, actions]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn values(t: Tensor<2>) -> Vec<f32> {
+        t.into_data().try_to_vec().unwrap()
+    }
+
+    fn close(got: &[f32], want: &[f32], tol: f32, what: &str) {
+        assert_eq!(got.len(), want.len(), "{what}: lengths");
+        for (k, (g, w)) in got.iter().zip(want).enumerate() {
+            assert!(
+                (g - w).abs() <= tol * (1.0 + w.abs()),
+                "{what}[{k}]: fused {g} vs composed {w}"
+            );
+        }
+    }
+
+    /// A `[rows, cols]` tensor of varied values in `[-scale, scale)`.
+    fn varied(rows: usize, cols: usize, scale: f32, salt: usize, device: &Device) -> Tensor<2> {
+        let v: Vec<f32> = (0..rows * cols)
+            .map(|k| (((k * 37 + salt) % 101) as f32 / 50.5 - 1.0) * scale)
+            .collect();
+        Tensor::from_data(TensorData::new(v, [rows, cols]), device)
+    }
+
+    #[test]
+    fn fused_lstm_cell_equals_the_composed_one_forward_and_gradients() {
+        // Gates up to +-20 reach both saturations of sigmoid and tanh (and tanh's clamp).
+        let device = Device::flex().autodiff();
+        let (m, hidden) = (37, 6);
+        let gates = varied(m, 4 * hidden, 20.0, 3, &device).require_grad();
+        let c = varied(m, hidden, 2.0, 11, &device).require_grad();
+        let (hf, cf) = crate::fused::lstm_cell(&gates, &c).expect("Flex runs the fused cell");
+        let (hc, cc) = cell_composed(gates.clone(), c.clone());
+        close(&values(hf.clone()), &values(hc.clone()), 1e-5, "h");
+        close(&values(cf.clone()), &values(cc.clone()), 1e-5, "c");
+        // A loss weighting h and c differently, so both output gradients matter.
+        let (wh, wc) = (
+            varied(m, hidden, 1.0, 5, &device),
+            varied(m, hidden, 1.0, 7, &device),
+        );
+        let gf = (hf * wh.clone() + cf * wc.clone()).sum().backward();
+        let gc = (hc * wh + cc * wc).sum().backward();
+        close(
+            &values(gates.grad(&gf).unwrap()),
+            &values(gates.grad(&gc).unwrap()),
+            1e-4,
+            "gates",
+        );
+        close(
+            &values(c.grad(&gf).unwrap()),
+            &values(c.grad(&gc).unwrap()),
+            1e-4,
+            "c",
+        );
+    }
+
+    #[test]
+    fn fused_lstm_cell_runs_without_autodiff_and_only_on_flex() {
+        let device = Device::flex();
+        let gates = varied(5, 8, 3.0, 1, &device);
+        let c = varied(5, 2, 1.0, 2, &device);
+        let (h, c2) = crate::fused::lstm_cell(&gates, &c).expect("Flex runs the fused cell");
+        let (h_ref, c_ref) = cell_composed(gates, c);
+        close(&values(h), &values(h_ref), 1e-5, "h");
+        close(&values(c2), &values(c_ref), 1e-5, "c");
+        #[cfg(feature = "ndarray")]
+        {
+            #[allow(deprecated)] // kept selectable beside Flex
+            let nd = Device::ndarray();
+            let (g, c) = (varied(5, 8, 3.0, 1, &nd), varied(5, 2, 1.0, 2, &nd));
+            assert!(crate::fused::lstm_cell(&g, &c).is_none());
+        }
     }
 }

@@ -85,6 +85,7 @@
 #![deny(missing_docs)]
 
 mod error;
+mod fused;
 pub mod gppn;
 mod grid;
 pub mod planner;

@@ -20,22 +20,25 @@
 //! child). The element-wise loops run with AVX2 and FMA enabled where the CPU has them
 //! (pulp's runtime dispatch: [`simd`]).
 
+use pulp::{Simd, WithSimd};
+
 /// Children per chunk: 512 rows of `H = 128` are 256 KiB per activation buffer. Chosen with
 /// `cargo xtask bench-planner` on the 2-core machine (maze K = 4 forward + backward, best of
 /// three runs: 256 rows 703 ms, 512 693 ms, 1024 674 ms, 2048 746 ms, 4096 825 ms; the
 /// runs of one size varied by up to 40%, so 256-1024 are alike).
 pub(crate) const CHUNK_ROWS: usize = 512;
 
-/// Runs `f` with the widest SIMD instruction set the CPU has enabled for the code inlined
-/// into it (x86-64 v3: AVX2 and FMA), through pulp's safe runtime dispatch. Everything the
-/// loops below call is `#[inline(always)]`, so that it is compiled for that set; `gemm`
-/// dispatches on its own.
-fn simd<R>(f: impl FnOnce() -> R) -> R {
+/// Runs `op` with x86-64 v3 (AVX2, FMA) enabled for the code inlined into it, through
+/// pulp's safe runtime dispatch; plainly elsewhere. `op` is a [`WithSimd`] (not a closure,
+/// which the compiler may leave out of line, compiled for the baseline instruction set)
+/// and everything it calls is `#[inline(always)]`, so that the loops are compiled inside
+/// the dispatched function; `gemm` dispatches on its own.
+fn simd<Op: WithSimd>(op: Op) -> Op::Output {
     #[cfg(target_arch = "x86_64")]
     if let Some(v3) = pulp::x86::V3::try_new() {
-        return pulp::Simd::vectorize(v3, f);
+        return Simd::vectorize(v3, op);
     }
-    f()
+    op.with_simd(pulp::Scalar)
 }
 
 /// `sum(f(x))` over `x` in eight independent lanes (a single sequential sum of floats does
@@ -283,7 +286,23 @@ fn norm(d: Dims, p: &Params, z: &[f32], sc: &mut Scratch) {
 /// The children of every parent, `h` `[n, k]` -> `[n, A, k]`, and, with `keep`, every
 /// child's `z` (`[n * A, H]`) for [`backward`].
 pub(crate) fn forward(d: Dims, p: &Params, h: &[f32], keep: bool) -> (Vec<f32>, Vec<f32>) {
-    simd(|| forward_impl(d, p, h, keep))
+    simd(Forward { d, p, h, keep })
+}
+
+struct Forward<'a> {
+    d: Dims,
+    p: &'a Params<'a>,
+    h: &'a [f32],
+    keep: bool,
+}
+
+impl WithSimd for Forward<'_> {
+    type Output = (Vec<f32>, Vec<f32>);
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _: S) -> Self::Output {
+        forward_impl(self.d, self.p, self.h, self.keep)
+    }
 }
 
 #[inline(always)]
@@ -343,7 +362,24 @@ fn add_column_sums(acc: &mut [f32], m: &[f32], cols: usize) {
 /// Gradients of every input given the output's gradient `dout` (`[n, A, k]`) and the `z`
 /// that [`forward`] kept.
 pub(crate) fn backward(d: Dims, p: &Params, h: &[f32], z: &[f32], dout: &[f32]) -> Grads {
-    simd(|| backward_impl(d, p, h, z, dout))
+    simd(Backward { d, p, h, z, dout })
+}
+
+struct Backward<'a> {
+    d: Dims,
+    p: &'a Params<'a>,
+    h: &'a [f32],
+    z: &'a [f32],
+    dout: &'a [f32],
+}
+
+impl WithSimd for Backward<'_> {
+    type Output = Grads;
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _: S) -> Grads {
+        backward_impl(self.d, self.p, self.h, self.z, self.dout)
+    }
 }
 
 #[inline(always)]
