@@ -404,20 +404,7 @@ impl ActorCritic for Gppn {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn values(t: Tensor<2>) -> Vec<f32> {
-        t.into_data().try_to_vec().unwrap()
-    }
-
-    fn close(got: &[f32], want: &[f32], tol: f32, what: &str) {
-        assert_eq!(got.len(), want.len(), "{what}: lengths");
-        for (k, (g, w)) in got.iter().zip(want).enumerate() {
-            assert!(
-                (g - w).abs() <= tol * (1.0 + w.abs()),
-                "{what}[{k}]: fused {g} vs composed {w}"
-            );
-        }
-    }
+    use xlvin_testkit::{assert_close, to_vec};
 
     /// A `[rows, cols]` tensor of varied values in `[-scale, scale)`.
     fn varied(rows: usize, cols: usize, scale: f32, salt: usize, device: &Device) -> Tensor<2> {
@@ -436,8 +423,8 @@ mod tests {
         let c = varied(m, hidden, 2.0, 11, &device).require_grad();
         let (hf, cf) = crate::fused::lstm_cell(&gates, &c).expect("Flex runs the fused cell");
         let (hc, cc) = cell_composed(gates.clone(), c.clone());
-        close(&values(hf.clone()), &values(hc.clone()), 1e-5, "h");
-        close(&values(cf.clone()), &values(cc.clone()), 1e-5, "c");
+        assert_close(&to_vec(hf.clone()), &to_vec(hc.clone()), 1e-5, "h");
+        assert_close(&to_vec(cf.clone()), &to_vec(cc.clone()), 1e-5, "c");
         // A loss weighting h and c differently, so both output gradients matter.
         let (wh, wc) = (
             varied(m, hidden, 1.0, 5, &device),
@@ -445,15 +432,15 @@ mod tests {
         );
         let gf = (hf * wh.clone() + cf * wc.clone()).sum().backward();
         let gc = (hc * wh + cc * wc).sum().backward();
-        close(
-            &values(gates.grad(&gf).unwrap()),
-            &values(gates.grad(&gc).unwrap()),
+        assert_close(
+            &to_vec(gates.grad(&gf).unwrap()),
+            &to_vec(gates.grad(&gc).unwrap()),
             1e-4,
             "gates",
         );
-        close(
-            &values(c.grad(&gf).unwrap()),
-            &values(c.grad(&gc).unwrap()),
+        assert_close(
+            &to_vec(c.grad(&gf).unwrap()),
+            &to_vec(c.grad(&gc).unwrap()),
             1e-4,
             "c",
         );
@@ -466,8 +453,8 @@ mod tests {
         let c = varied(5, 2, 1.0, 2, &device);
         let (h, c2) = crate::fused::lstm_cell(&gates, &c).expect("Flex runs the fused cell");
         let (h_ref, c_ref) = cell_composed(gates, c);
-        close(&values(h), &values(h_ref), 1e-5, "h");
-        close(&values(c2), &values(c_ref), 1e-5, "c");
+        assert_close(&to_vec(h), &to_vec(h_ref), 1e-5, "h");
+        assert_close(&to_vec(c2), &to_vec(c_ref), 1e-5, "c");
         #[cfg(feature = "ndarray")]
         {
             #[allow(deprecated)] // kept selectable beside Flex

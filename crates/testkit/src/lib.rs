@@ -1,6 +1,7 @@
 //! Test helpers shared by the tests of the burn crates (a dev-dependency only).
 //!
-//! - [`to_vec`], [`max_abs_diff`]: a tensor's values and the largest difference of two.
+//! - [`to_vec`], [`max_abs_diff`], [`assert_close`]: a tensor's values, the largest
+//!   difference of two, and their element-wise agreement within a relative tolerance.
 //! - [`Lcg`], [`values`]: seeded test inputs from a small generator of the tests' own
 //!   (burn's generator is process-global, so tests never draw from it).
 //! - [`grad_paths`]: which parameters of a module received a gradient.
@@ -36,6 +37,21 @@ pub fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
         .zip(b)
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f32::max)
+}
+
+/// Asserts `|got - want| <= tol (1 + |want|)` element by element, naming `what` and the
+/// first index that differs.
+///
+/// # Panics
+/// When the lengths differ or an element is outside the tolerance.
+pub fn assert_close(got: &[f32], want: &[f32], tol: f32, what: &str) {
+    assert_eq!(got.len(), want.len(), "{what}: lengths");
+    for (i, (g, w)) in got.iter().zip(want).enumerate() {
+        assert!(
+            (g - w).abs() <= tol * (1.0 + w.abs()),
+            "{what}[{i}]: {g} vs {w}"
+        );
+    }
 }
 
 /// A small seeded linear congruential generator (Knuth's MMIX constants) for test inputs.

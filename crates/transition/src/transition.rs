@@ -180,6 +180,7 @@ pub const EXPAND_CHUNK_ROWS: usize = 2048;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use xlvin_testkit::{assert_close, to_vec};
 
     fn ids(v: &[i64], device: &Device) -> Tensor<1, Int> {
         Tensor::from_data(TensorData::new(v.to_vec(), [v.len()]), device)
@@ -251,20 +252,6 @@ mod tests {
         Tensor::from_data(TensorData::new(values, [n, k]), device)
     }
 
-    fn close(got: &[f32], want: &[f32], tol: f32, what: &str) {
-        assert_eq!(got.len(), want.len(), "{what}: lengths");
-        for (i, (g, w)) in got.iter().zip(want).enumerate() {
-            assert!(
-                (g - w).abs() <= tol * (1.0 + w.abs()),
-                "{what}[{i}]: fused {g} vs composed {w}"
-            );
-        }
-    }
-
-    fn values<const D: usize>(t: Tensor<D>) -> Vec<f32> {
-        t.into_data().try_to_vec().unwrap()
-    }
-
     #[test]
     fn fused_expansion_equals_the_composed_one_without_autodiff() {
         let device = Device::flex();
@@ -274,7 +261,7 @@ mod tests {
         let fused = t.expand_fused(&h).expect("Flex runs the fused expansion");
         let composed = t.expand_all_composed(h);
         assert_eq!(fused.dims(), composed.dims());
-        close(&values(fused), &values(composed), 1e-5, "children");
+        assert_close(&to_vec(fused), &to_vec(composed), 1e-5, "children");
     }
 
     #[test]
@@ -294,9 +281,9 @@ mod tests {
         let weights = Tensor::<3>::from_data(TensorData::new(weights, [n, a, k]), &device);
         let fused = t.expand_fused(&h).expect("Flex runs the fused expansion");
         let composed = t.expand_all_composed(h.clone());
-        close(
-            &values(fused.clone()),
-            &values(composed.clone()),
+        assert_close(
+            &to_vec(fused.clone()),
+            &to_vec(composed.clone()),
             1e-5,
             "children",
         );
@@ -304,23 +291,23 @@ mod tests {
         let gc = (composed * weights).sum().backward();
         let pair = |p: &burn::module::Param<Tensor<2>>, what: &str| {
             let (f, c) = (p.grad(&gf).unwrap(), p.grad(&gc).unwrap());
-            close(&values(f), &values(c), 1e-4, what);
+            assert_close(&to_vec(f), &to_vec(c), 1e-4, what);
         };
         pair(&t.l1.weight, "l1.weight");
         pair(&t.l2.weight, "l2.weight");
         pair(&t.l3.weight, "l3.weight");
         let vector = |p: &burn::module::Param<Tensor<1>>, what: &str| {
             let (f, c) = (p.grad(&gf).unwrap(), p.grad(&gc).unwrap());
-            close(&values(f), &values(c), 1e-4, what);
+            assert_close(&to_vec(f), &to_vec(c), 1e-4, what);
         };
         vector(t.l1.bias.as_ref().unwrap(), "l1.bias");
         vector(t.l2.bias.as_ref().unwrap(), "l2.bias");
         vector(t.l3.bias.as_ref().unwrap(), "l3.bias");
         vector(&t.norm.gamma, "norm.gamma");
         vector(t.norm.beta.as_ref().unwrap(), "norm.beta");
-        close(
-            &values(h.grad(&gf).unwrap()),
-            &values(h.grad(&gc).unwrap()),
+        assert_close(
+            &to_vec(h.grad(&gf).unwrap()),
+            &to_vec(h.grad(&gc).unwrap()),
             1e-4,
             "parents",
         );

@@ -56,6 +56,25 @@ fn lane_sum(x: &[f32], f: impl Fn(f32) -> f32) -> f32 {
     acc.iter().sum::<f32>() + tail
 }
 
+/// `sum(a * b)` over two equally long slices, in eight lanes as [`lane_sum`].
+#[inline(always)]
+fn lane_dot(a: &[f32], b: &[f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    let (ac, bc) = (a.chunks_exact(8), b.chunks_exact(8));
+    let tail: f32 = ac
+        .remainder()
+        .iter()
+        .zip(bc.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (ac, bc) in ac.zip(bc) {
+        for ((s, &x), &y) in acc.iter_mut().zip(ac).zip(bc) {
+            *s += x * y;
+        }
+    }
+    acc.iter().sum::<f32>() + tail
+}
+
 /// Sizes of one expansion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct Dims {
@@ -113,7 +132,8 @@ struct Scratch {
     ab: Vec<f32>,
     /// `r1`: `[R, H]`.
     r1: Vec<f32>,
-    /// `x` (normalised `z`): `[R, H]`.
+    /// `x` (normalised `z`), then (backward) the gradient at the first layer's
+    /// pre-activation: `[R, H]`.
     x: Vec<f32>,
     /// `1 / sqrt(var z + eps)`: `[R]`.
     rstd: Vec<f32>,
@@ -460,27 +480,13 @@ fn backward_impl(d: Dims, p: &Params, h: &[f32], z: &[f32], dout: &[f32]) -> Gra
                 *v *= gamma;
             }
             let m1 = lane_sum(dz, |v| v) * inv_h;
-            let m2 = {
-                let mut acc = [0.0f32; 8];
-                let (dzc, xc) = (dz.chunks_exact(8), x.chunks_exact(8));
-                let tail: f32 = dzc
-                    .remainder()
-                    .iter()
-                    .zip(xc.remainder())
-                    .map(|(a, b)| a * b)
-                    .sum();
-                for (dc, xc) in dzc.zip(xc) {
-                    for ((s, &dv), &xv) in acc.iter_mut().zip(dc).zip(xc) {
-                        *s += dv * xv;
-                    }
-                }
-                (acc.iter().sum::<f32>() + tail) * inv_h
-            };
+            let m2 = lane_dot(dz, x) * inv_h;
             for (v, &x) in dz.iter_mut().zip(x) {
                 *v = rstd * (*v - m1 - x * m2);
             }
         }
-        // Second layer: `d` becomes d(pre) of the first.
+        // Second layer; the gradient at the first layer's pre-activation goes into `x`,
+        // which this chunk no longer needs.
         let r1 = &sc.r1[..r * hd];
         add_column_sums(&mut g.b2, &sc.d[..r * hd], hd);
         matmul(
@@ -492,17 +498,16 @@ fn backward_impl(d: Dims, p: &Params, h: &[f32], z: &[f32], dout: &[f32]) -> Gra
             transposed(r1, hd),
             rows(&sc.d, hd),
         );
-        let mut dpre = std::mem::take(&mut sc.x);
         matmul(
             r,
             hd,
             hd,
-            &mut dpre,
+            &mut sc.x,
             false,
             rows(&sc.d, hd),
             transposed(p.w2, hd),
         );
-        for (v, &r1) in dpre[..r * hd].iter_mut().zip(r1) {
+        for (v, &r1) in sc.x[..r * hd].iter_mut().zip(r1) {
             if r1 <= 0.0 {
                 *v = 0.0;
             }
@@ -512,7 +517,7 @@ fn backward_impl(d: Dims, p: &Params, h: &[f32], z: &[f32], dout: &[f32]) -> Gra
         let (dwh, dwa) = g.w1.split_at_mut(k * hd);
         for (ds, children) in sc.s[..np * hd]
             .chunks_exact_mut(hd)
-            .zip(dpre.chunks_exact(a * hd))
+            .zip(sc.x.chunks_exact(a * hd))
         {
             ds.fill(0.0);
             for (row, dw) in children.chunks_exact(hd).zip(dwa.chunks_exact_mut(hd)) {
@@ -522,7 +527,6 @@ fn backward_impl(d: Dims, p: &Params, h: &[f32], z: &[f32], dout: &[f32]) -> Gra
                 }
             }
         }
-        sc.x = dpre;
         let ds = &sc.s[..np * hd];
         matmul(k, hd, np, dwh, true, transposed(h_c, k), rows(ds, hd));
         matmul(
