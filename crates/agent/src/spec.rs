@@ -14,6 +14,7 @@ use crate::wiring::{EdgeFeatures, HeadInit, Heads};
 
 /// The defaults of the agent's settings, each with its source (see `docs/agent.md`).
 pub mod defaults {
+    use super::MazeReadout;
     use crate::wiring::{EdgeFeatures, HeadInit, Heads};
 
     /// Latent size `k` of the encoder and the executor (authors' code, unconfirmed by the
@@ -52,6 +53,20 @@ pub mod defaults {
     /// Head initialisation: `orthogonal` (CleanRL's; the authors' heads are PyTorch's
     /// default `nn.Linear`, `pytorch`).
     pub const HEAD_INIT: HeadInit = HeadInit::Orthogonal;
+    /// The maze encoder's read-out: `flatten`, the paper's.
+    pub const MAZE_READOUT: MazeReadout = MazeReadout::Flatten;
+}
+
+/// How the maze encoder reads out its last feature map (`[model] maze_readout`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MazeReadout {
+    /// The whole map flattened into the 128-feature layer (the paper's encoder,
+    /// [`CnnEncoderConfig::maze`]).
+    Flatten,
+    /// The features at the agent's and the goal's cells and the goal's offset
+    /// ([`CnnEncoderConfig::maze_agent_goal`]; this project's ablation).
+    AgentGoal,
 }
 
 /// Whether `env_id` names one of `xlvin-atari`'s games (`<Game>NoFrameskip-v4`): the
@@ -110,6 +125,8 @@ pub struct AgentSpec {
     pub heads: Heads,
     /// Head initialisation: `"orthogonal"` or `"pytorch"`.
     pub head_init: HeadInit,
+    /// The maze encoder's read-out: `"flatten"` or `"agent-goal"` (mazes only).
+    pub maze_readout: MazeReadout,
 }
 
 impl Default for AgentSpec {
@@ -128,6 +145,7 @@ impl Default for AgentSpec {
             readd_latents: defaults::READD_LATENTS,
             heads: defaults::HEADS,
             head_init: defaults::HEAD_INIT,
+            maze_readout: defaults::MAZE_READOUT,
         }
     }
 }
@@ -164,6 +182,11 @@ impl AgentSpec {
         seed: u64,
     ) -> Result<XlvinConfig, AgentError> {
         self.validate()?;
+        if self.maze_readout != MazeReadout::Flatten {
+            return Err(AgentError::Config(format!(
+                "model.maze_readout = \"agent-goal\" applies to the maze encoder only, not to {env_id}"
+            )));
+        }
         let hidden = self.hidden_for(env_id);
         let model = if is_atari(env_id) {
             if obs_dim != ATARI_OBS_LEN {
@@ -182,7 +205,9 @@ impl AgentSpec {
     /// The configuration of `variant` on an `n x n` maze (`env_id` `Maze{n}x{n}-v0`,
     /// observation `3 x n x n`) with `actions` moves: the maze CNN encoder
     /// ([`xlvin_transition::CnnEncoderConfig::maze`]: three convolutions, 128 features,
-    /// latent `k`) and the transition of hidden width `H` (128 on mazes).
+    /// latent `k`; with `maze_readout = "agent-goal"`,
+    /// [`xlvin_transition::CnnEncoderConfig::maze_agent_goal`]) and the transition of
+    /// hidden width `H` (128 on mazes).
     pub fn maze_config(
         &self,
         variant: Variant,
@@ -193,7 +218,10 @@ impl AgentSpec {
     ) -> Result<XlvinConfig, AgentError> {
         self.validate()?;
         let hidden = self.hidden_for(env_id);
-        let encoder = EncoderConfig::Cnn(CnnEncoderConfig::maze(n, self.latent));
+        let encoder = EncoderConfig::Cnn(match self.maze_readout {
+            MazeReadout::Flatten => CnnEncoderConfig::maze(n, self.latent),
+            MazeReadout::AgentGoal => CnnEncoderConfig::maze_agent_goal(n, self.latent),
+        });
         let model = LatentModelConfig::new(encoder, actions, hidden);
         self.finish(XlvinConfig::new(model), variant, seed)
     }
@@ -384,6 +412,29 @@ mod tests {
         assert_eq!(
             spec.validate().unwrap_err().to_string(),
             "invalid agent configuration: hidden and latent must be positive, got hidden = None, latent = 0"
+        );
+    }
+
+    #[test]
+    fn maze_readout_selects_the_maze_encoders_readout_and_is_refused_elsewhere() {
+        use xlvin_transition::CnnReadout;
+        let readout = |spec: &AgentSpec| match spec
+            .maze_config(Variant::XlvinR, "Maze8x8-v0", 8, 8, 0)
+            .unwrap()
+            .model
+            .encoder
+        {
+            EncoderConfig::Cnn(c) => c.readout,
+            other => panic!("not the maze encoder: {other:?}"),
+        };
+        assert_eq!(readout(&AgentSpec::default()), CnnReadout::Flatten);
+        let spec: AgentSpec = serde_json::from_str(r#"{"maze_readout": "agent-goal"}"#).unwrap();
+        assert_eq!(readout(&spec), CnnReadout::AgentGoal { agent: 1, goal: 2 });
+        assert_eq!(
+            spec.config(Variant::XlvinR, "CartPole-v0", 4, 2, 0)
+                .unwrap_err()
+                .to_string(),
+            "invalid agent configuration: model.maze_readout = \"agent-goal\" applies to the maze encoder only, not to CartPole-v0"
         );
     }
 }

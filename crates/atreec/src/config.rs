@@ -250,10 +250,10 @@ impl AtreecConfig {
             ));
         }
         if let EncoderConfig::Cnn(cnn) = &self.encoder
-            && cnn.output_shape().is_none()
+            && cnn.readout_features().is_none()
         {
             return bad(format!(
-                "atreec.encoder: the CNN layers do not fit a {}x{}x{} input",
+                "atreec.encoder: the CNN layers or read-out do not fit a {}x{}x{} input",
                 cnn.in_channels, cnn.height, cnn.width
             ));
         }

@@ -10,7 +10,8 @@
 //! Training env steps/s is about `1024 / (64 act + update)` (the maze env itself costs
 //! well under 1 microsecond a step: `cargo bench -p xlvin-maze`). The agents: the
 //! same-CNN PPO (`ppo-latent`), XLVIN-R at the quick configs' depth K = 2 (an untrained
-//! executor: the time does not depend on its weights), VIN, GVIN and GPPN (K = 10).
+//! executor: the time does not depend on its weights), both also with the encoder's
+//! agent-goal read-out (`-agent-goal`), VIN, GVIN and GPPN (K = 10).
 //!
 //! `cargo bench --workspace --profile dev --bench maze_training` (add `-- --warm-up-time 1
 //! --measurement-time 5` for a quick run); the results are in `docs/maze.md`.
@@ -22,7 +23,7 @@ use burn::tensor::activation::log_softmax;
 use criterion::{Criterion, criterion_group, criterion_main};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use xlvin_agent::{AgentSpec, Variant};
+use xlvin_agent::{AgentSpec, MazeReadout, Variant};
 use xlvin_planners::{GppnConfig, GvinConfig, PlannerConfig, VinConfig};
 use xlvin_ppo::{ActorCritic, DeviceBatch, HostBatch, PpoConfig, PpoUpdater};
 
@@ -105,10 +106,11 @@ impl<M: ActorCritic> AgentModel for M {
     }
 }
 
-fn xlvin(variant: Variant, device: &Device) -> Box<dyn AgentModel> {
+fn xlvin(variant: Variant, readout: MazeReadout, device: &Device) -> Box<dyn AgentModel> {
     let spec = AgentSpec {
         latent: 10,
         depth: 2,
+        maze_readout: readout,
         ..AgentSpec::default()
     };
     let mut config = spec
@@ -120,10 +122,20 @@ fn xlvin(variant: Variant, device: &Device) -> Box<dyn AgentModel> {
     Box::new(config.init(device).expect("a valid policy"))
 }
 
-fn agents() -> [(&'static str, Build); 5] {
+fn agents() -> [(&'static str, Build); 7] {
     [
-        ("ppo-latent", |d| xlvin(Variant::PpoLatent, d)),
-        ("xlvin-r_K2", |d| xlvin(Variant::XlvinR, d)),
+        ("ppo-latent", |d| {
+            xlvin(Variant::PpoLatent, MazeReadout::Flatten, d)
+        }),
+        ("xlvin-r_K2", |d| {
+            xlvin(Variant::XlvinR, MazeReadout::Flatten, d)
+        }),
+        ("ppo-latent-agent-goal", |d| {
+            xlvin(Variant::PpoLatent, MazeReadout::AgentGoal, d)
+        }),
+        ("xlvin-r-agent-goal_K2", |d| {
+            xlvin(Variant::XlvinR, MazeReadout::AgentGoal, d)
+        }),
         ("vin_K10", |d| {
             let vin = VinConfig {
                 k: 10,

@@ -43,6 +43,10 @@ pub enum MazeEntrant {
     XlvinR,
     /// XLVIN, its executor pretrained on maze MDPs (beyond the paper).
     XlvinMdp,
+    /// `ppo-latent` with the maze encoder's agent-goal read-out (this project's ablation).
+    PpoLatentAgentGoal,
+    /// `xlvin-r` with the maze encoder's agent-goal read-out (this project's ablation).
+    XlvinRAgentGoal,
     /// Value Iteration Network (Tamar et al. 2016).
     Vin,
     /// Generalized Value Iteration Network (Niu et al. 2018).
@@ -53,10 +57,12 @@ pub enum MazeEntrant {
 
 impl MazeEntrant {
     /// Every entrant, in report order.
-    pub const ALL: [MazeEntrant; 6] = [
+    pub const ALL: [MazeEntrant; 8] = [
         Self::PpoLatent,
         Self::XlvinR,
         Self::XlvinMdp,
+        Self::PpoLatentAgentGoal,
+        Self::XlvinRAgentGoal,
         Self::Vin,
         Self::Gvin,
         Self::Gppn,
@@ -68,6 +74,8 @@ impl MazeEntrant {
             Self::PpoLatent => "ppo-latent",
             Self::XlvinR => "xlvin-r",
             Self::XlvinMdp => "xlvin-mdp",
+            Self::PpoLatentAgentGoal => "ppo-latent-agent-goal",
+            Self::XlvinRAgentGoal => "xlvin-r-agent-goal",
             Self::Vin => "vin",
             Self::Gvin => "gvin",
             Self::Gppn => "gppn",
@@ -75,11 +83,11 @@ impl MazeEntrant {
     }
 
     /// The trainer's agent behind the entrant (`xlvin-mdp` is `xlvin-r` with another
-    /// executor).
+    /// executor, the `-agent-goal` entrants their agent with another encoder read-out).
     pub fn agent(self) -> AgentKind {
         match self {
-            Self::PpoLatent => AgentKind::PpoLatent,
-            Self::XlvinR | Self::XlvinMdp => AgentKind::XlvinR,
+            Self::PpoLatent | Self::PpoLatentAgentGoal => AgentKind::PpoLatent,
+            Self::XlvinR | Self::XlvinMdp | Self::XlvinRAgentGoal => AgentKind::XlvinR,
             Self::Vin => AgentKind::Vin,
             Self::Gvin => AgentKind::Gvin,
             Self::Gppn => AgentKind::Gppn,
@@ -693,12 +701,13 @@ mod tests {
     #[test]
     fn the_plan_pretrains_each_named_executor_once_then_runs_every_cell_seed_major() {
         let plan = maze_plan(&opts(Path::new("/r"))).unwrap();
-        // xlvin-r (both sizes) share one executor, xlvin-mdp (both sizes) another.
+        // xlvin-r and xlvin-r-agent-goal (both sizes) share one executor, xlvin-mdp (both
+        // sizes) another.
         assert_eq!(plan.setup.len(), 2);
         assert!(plan.setup.iter().all(|c| c.args[0] == "pretrain-executor"));
-        assert_eq!(plan.runs.len(), 2 * 6 * 2);
-        assert!(plan.runs[..12].iter().all(|(_, s, _)| *s == 0));
-        let (cell, _, cmd) = &plan.runs[3];
+        assert_eq!(plan.runs.len(), 2 * 8 * 2);
+        assert!(plan.runs[..16].iter().all(|(_, s, _)| *s == 0));
+        let (cell, _, cmd) = &plan.runs[5];
         assert_eq!(
             *cell,
             MazeCell {

@@ -6,7 +6,8 @@
 //!   *flat*, `[b, C*H*W]` in channel-major order (how every [`Env`](xlvin_envs::Env) hands
 //!   out observations), multiplies it by a constant `scale` (1/255 for Atari's 0..=255
 //!   pixels, 1 elsewhere), reshapes it to `[b, C, H, W]`, applies the configured
-//!   convolutions with ReLU, flattens, optionally applies a hidden fully connected layer
+//!   convolutions with ReLU, reads the feature map out ([`CnnReadout`]: flattened, or at
+//!   the agent's and the goal's cells), optionally applies a hidden fully connected layer
 //!   with ReLU, and projects linearly to `k`.
 //! - [`Encoder`] / [`EncoderConfig`]: either of the two, chosen at run time.
 
@@ -98,6 +99,30 @@ pub struct ConvLayerConfig {
     pub padding: usize,
 }
 
+/// How a [`CnnEncoder`] turns its last feature map `[c, h, w]` into one vector.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CnnReadout {
+    /// All of it, flattened: `c h w` features (the Nature DQN; the plainest reading of the
+    /// paper's maze encoder, whose read-out the paper does not state). A fully connected
+    /// layer over it has separate weights for every cell, so what it learns at one
+    /// position does not carry to another.
+    Flatten,
+    /// Translation-invariant: the features at the agent's cell and at the goal's cell,
+    /// and the goal's offset from the agent, `2 c + 2` features. The cells are those of
+    /// two one-hot observation channels (each channel's values weight the cells, so a
+    /// one-hot channel selects its cell); the offset is `(row, column)` of goal minus
+    /// agent, divided by `h` and `w`. Needs convolutions that keep the input's spatial
+    /// size. This project's ablation, not the paper's: VIN and GPPN read their value map
+    /// at the agent's cell in the same way.
+    AgentGoal {
+        /// Observation channel marking the agent's cell.
+        agent: usize,
+        /// Observation channel marking the goal's cell.
+        goal: usize,
+    },
+}
+
 /// Configuration of a [`CnnEncoder`].
 #[derive(Config, Debug)]
 pub struct CnnEncoderConfig {
@@ -111,8 +136,11 @@ pub struct CnnEncoderConfig {
     pub layers: Vec<ConvLayerConfig>,
     /// Latent size `k` (output of the final linear layer).
     pub latent: usize,
-    /// Width of a fully connected layer (with ReLU) between the flattened feature map and
-    /// the latent; `None`: the feature map is projected to `k` directly.
+    /// How the last feature map is read out.
+    #[config(default = "CnnReadout::Flatten")]
+    pub readout: CnnReadout,
+    /// Width of a fully connected layer (with ReLU) between the read-out feature map and
+    /// the latent; `None`: the read-out features are projected to `k` directly.
     #[config(default = "None")]
     pub hidden: Option<usize>,
     /// Every observation entry is multiplied by this before the first convolution (1/255
@@ -136,6 +164,13 @@ impl CnnEncoderConfig {
         Self::new(3, n, n, vec![conv(), conv(), conv()], latent).with_hidden(Some(MAZE_FEATURES))
     }
 
+    /// [`CnnEncoderConfig::maze`] with the [`CnnReadout::AgentGoal`] read-out on the maze
+    /// observation's agent (1) and goal (2) channels: `2 x 32 + 2` features into the same
+    /// 128-feature layer.
+    pub fn maze_agent_goal(n: usize, latent: usize) -> Self {
+        Self::maze(n, latent).with_readout(CnnReadout::AgentGoal { agent: 1, goal: 2 })
+    }
+
     /// The DQN (Nature) pixel encoder for Atari as PytorchRL's `CNNBase` builds it: `4 x
     /// 84 x 84` stacked grey frames in 0..=255 scaled by 1/255, convolutions 32@8x8/4,
     /// 64@4x4/2, 64@3x3/1 (each with ReLU; feature map 64 x 7 x 7 = 3136), a fully
@@ -156,6 +191,23 @@ impl CnnEncoderConfig {
         )
         .with_hidden(Some(ATARI_FEATURES))
         .with_scale(1.0 / 255.0)
+    }
+
+    /// The number of features the read-out hands to the fully connected layers, or `None`
+    /// when the layers do not fit ([`CnnEncoderConfig::output_shape`]) or the read-out
+    /// does not fit them (an [`CnnReadout::AgentGoal`] channel outside the input, or
+    /// convolutions that change the spatial size).
+    pub fn readout_features(&self) -> Option<usize> {
+        let [c, h, w] = self.output_shape()?;
+        match self.readout {
+            CnnReadout::Flatten => Some(c * h * w),
+            CnnReadout::AgentGoal { agent, goal } => {
+                let fits = agent < self.in_channels
+                    && goal < self.in_channels
+                    && [h, w] == [self.height, self.width];
+                fits.then_some(2 * c + 2)
+            }
+        }
     }
 
     /// Spatial size and channels after the convolutions, or `None` when a layer does not
@@ -183,12 +235,13 @@ impl CnnEncoderConfig {
     /// Builds the encoder on `device`.
     ///
     /// # Panics
-    /// If the layers do not fit the input (see [`CnnEncoderConfig::output_shape`]); check
-    /// with `output_shape` first to handle that as an error.
+    /// If the layers or the read-out do not fit the input (see
+    /// [`CnnEncoderConfig::readout_features`]); check with `readout_features` first to
+    /// handle that as an error.
     pub fn init(&self, device: &Device) -> CnnEncoder {
-        let [c, h, w] = self.output_shape().unwrap_or_else(|| {
+        let features = self.readout_features().unwrap_or_else(|| {
             panic!(
-                "CNN layers do not fit a {}x{}x{} input: {self:?}",
+                "CNN layers or read-out do not fit a {}x{}x{} input: {self:?}",
                 self.in_channels, self.height, self.width
             )
         });
@@ -204,7 +257,6 @@ impl CnnEncoderConfig {
             );
             channels = layer.channels;
         }
-        let features = c * h * w;
         let fc = self
             .hidden
             .map(|width| LinearConfig::new(features, width).init(device));
@@ -216,6 +268,10 @@ impl CnnEncoderConfig {
             height: self.height,
             width: self.width,
             scale: self.scale as f32,
+            agent_goal: match self.readout {
+                CnnReadout::Flatten => None,
+                CnnReadout::AgentGoal { agent, goal } => Some([agent, goal]),
+            },
         };
         seeded(encoder, derive(self.seed, component::ENCODER_LAYERS))
     }
@@ -231,6 +287,9 @@ pub struct CnnEncoder {
     height: usize,
     width: usize,
     scale: f32,
+    /// The agent's and the goal's channels of a [`CnnReadout::AgentGoal`] read-out;
+    /// `None`: flatten.
+    agent_goal: Option<[usize; 2]>,
 }
 
 impl CnnEncoder {
@@ -244,28 +303,78 @@ impl CnnEncoder {
     /// Strided convolutions (the Atari encoder) use burn's `Conv2d::forward`.
     pub fn forward(&self, obs: Tensor<2>) -> Tensor<2> {
         let [b, _] = obs.dims();
+        let markers = self
+            .agent_goal
+            .map(|channels| self.markers(obs.clone(), channels));
         let obs = if self.scale == 1.0 {
             obs
         } else {
             obs * self.scale
         };
-        let mut x: Tensor<4> = obs.reshape([b, self.in_channels, self.height, self.width]);
+        let x: Tensor<4> = obs.reshape([b, self.in_channels, self.height, self.width]);
+        let mut x = match markers {
+            None => self.feature_map(x).flatten(1, 3), // [b, c*h*w]
+            Some(markers) => {
+                let map = self.feature_map(x); // [b, c, h, w]
+                let [_, c, h, w] = map.dims();
+                let cells: Tensor<3> = map.reshape([b, c, h * w]).swap_dims(1, 2); // [b, hw, c]
+                let at = markers.clone().matmul(cells).reshape([b, 2 * c]); // [b, 2c]
+                let offset = self.goal_offset(markers); // [b, 2]
+                Tensor::cat(vec![at, offset], 1) // [b, 2c + 2]
+            }
+        };
+        if let Some(fc) = &self.fc {
+            x = relu(fc.forward(x)); // [b, hidden]
+        }
+        self.head.forward(x) // [b, k]
+    }
+
+    /// The convolutions with their ReLUs: `[b, C, H, W]` -> `[b, c, h, w]`.
+    fn feature_map(&self, x: Tensor<4>) -> Tensor<4> {
         if self.convs.iter().all(im2col_applies) {
             let mut y = x.permute([0, 2, 3, 1]); // [b, h, w, c]
             for conv in &self.convs {
                 y = relu(conv_im2col(conv, y)); // [b, h_l, w_l, c_l]
             }
-            x = y.permute([0, 3, 1, 2]); // [b, c, h, w]
+            y.permute([0, 3, 1, 2]) // [b, c, h, w]
         } else {
+            let mut x = x;
             for conv in &self.convs {
                 x = relu(conv.forward(x)); // [b, c_l, h_l, w_l]
             }
+            x
         }
-        let mut x: Tensor<2> = x.flatten(1, 3); // [b, c*h*w]
-        if let Some(fc) = &self.fc {
-            x = relu(fc.forward(x)); // [b, hidden]
+    }
+
+    /// The agent's and the goal's marker channels of the (unscaled) flat observations:
+    /// `[b, C*H*W]` -> `[b, 2, H*W]`, row 0 the agent's, row 1 the goal's.
+    fn markers(&self, obs: Tensor<2>, [agent, goal]: [usize; 2]) -> Tensor<3> {
+        let [b, _] = obs.dims();
+        let hw = self.height * self.width;
+        let channels = Tensor::<1, Int>::from_data(
+            TensorData::new(vec![agent as i64, goal as i64], [2]),
+            &obs.device(),
+        );
+        obs.reshape([b, self.in_channels, hw]).select(1, channels)
+    }
+
+    /// `(row, column)` of the goal minus the agent's, divided by `(H, W)`, from their
+    /// marker channels (`[b, 2, H*W]`): `[b, 2]`.
+    fn goal_offset(&self, markers: Tensor<3>) -> Tensor<2> {
+        let (h, w) = (self.height, self.width);
+        let mut coords = Vec::with_capacity(h * w * 2);
+        for row in 0..h {
+            for col in 0..w {
+                coords.push(row as f32 / h as f32);
+                coords.push(col as f32 / w as f32);
+            }
         }
-        self.head.forward(x) // [b, k]
+        let coords: Tensor<2> =
+            Tensor::from_data(TensorData::new(coords, [h * w, 2]), &markers.device());
+        let [b, ..] = markers.dims();
+        let goal_minus_agent: Tensor<2> = markers.clone().narrow(1, 1, 1).reshape([b, h * w])
+            - markers.narrow(1, 0, 1).reshape([b, h * w]); // [b, hw]
+        goal_minus_agent.matmul(coords) // [b, 2]
     }
 
     /// Flat observation dimension `C*H*W` this encoder expects.
@@ -506,6 +615,81 @@ mod tests {
         for (x, y) in a.iter().zip(&b) {
             assert!((x - y).abs() < 1e-4 * (1.0 + y.abs()), "{x} vs {y}");
         }
+    }
+
+    /// A flat maze-style observation (walls empty) of an `n x n` grid with the agent and
+    /// the goal at the given cells.
+    fn marked(n: usize, agent: (usize, usize), goal: (usize, usize)) -> Vec<f32> {
+        let mut obs = vec![0.0f32; 3 * n * n];
+        obs[n * n + agent.0 * n + agent.1] = 1.0;
+        obs[2 * n * n + goal.0 * n + goal.1] = 1.0;
+        obs
+    }
+
+    #[test]
+    fn agent_goal_readout_is_the_feature_map_at_the_two_cells_and_the_offset() {
+        let device = Device::flex();
+        let n = 5;
+        let cfg = CnnEncoderConfig::maze_agent_goal(n, 4).with_seed(7);
+        assert_eq!(cfg.readout_features(), Some(2 * 32 + 2));
+        let enc = cfg.init(&device);
+        let mut obs = marked(n, (1, 3), (4, 0));
+        for cell in [2, 7, 11, 20] {
+            obs[cell] = 1.0; // walls
+        }
+        let obs: Tensor<2> = Tensor::from_data(TensorData::new(obs, [1, 3 * n * n]), &device);
+        let got = enc.forward(obs.clone());
+        // By hand: the conv features at (1, 3) and (4, 0), then the offset (3/5, -3/5).
+        let map = enc.feature_map(obs.reshape([1, 3, n, n])); // [1, 32, n, n]
+        let at = |r: usize, c: usize| -> Vec<f32> {
+            xlvin_testkit::to_vec(map.clone().slice([0..1, 0..32, r..r + 1, c..c + 1]))
+        };
+        let mut features = at(1, 3);
+        features.extend(at(4, 0));
+        features.extend([3.0 / 5.0, -3.0 / 5.0]);
+        let x: Tensor<2> = Tensor::from_data(TensorData::new(features, [1, 66]), &device);
+        let want = enc.head.forward(relu(enc.fc.as_ref().unwrap().forward(x)));
+        let (got, want) = (xlvin_testkit::to_vec(got), xlvin_testkit::to_vec(want));
+        for (a, b) in got.iter().zip(&want) {
+            assert!((a - b).abs() < 1e-5, "{a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn agent_goal_readout_does_not_change_when_agent_and_goal_move_together_inside_the_maze() {
+        // On an empty 10x10 maze, a 3-layer 3x3 stack sees 3 cells around each marker: away
+        // from the border the read-out cannot tell the two placements apart; the flattened
+        // read-out can.
+        let device = Device::flex();
+        let n = 10;
+        let run = |cfg: CnnEncoderConfig, agent, goal| -> Vec<f32> {
+            let obs = marked(n, agent, goal);
+            xlvin_testkit::to_vec(cfg.init(&device).forward(Tensor::from_data(
+                TensorData::new(obs, [1, 3 * n * n]),
+                &device,
+            )))
+        };
+        let shifted = |cfg: fn(usize, usize) -> CnnEncoderConfig| {
+            let a = run(cfg(n, 6).with_seed(1), (3, 3), (4, 5));
+            let b = run(cfg(n, 6).with_seed(1), (5, 4), (6, 6));
+            a.iter()
+                .zip(&b)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f32::max)
+        };
+        assert!(shifted(CnnEncoderConfig::maze_agent_goal) < 1e-6);
+        assert!(shifted(CnnEncoderConfig::maze) > 1e-4);
+    }
+
+    #[test]
+    fn agent_goal_readout_that_does_not_fit_is_reported() {
+        let outside =
+            CnnEncoderConfig::maze(4, 8).with_readout(CnnReadout::AgentGoal { agent: 1, goal: 3 });
+        assert_eq!(outside.readout_features(), None);
+        let shrinking = CnnEncoderConfig::new(3, 4, 4, vec![ConvLayerConfig::new(2, 3)], 8)
+            .with_readout(CnnReadout::AgentGoal { agent: 1, goal: 2 });
+        assert_eq!(shrinking.output_shape(), Some([2, 2, 2]));
+        assert_eq!(shrinking.readout_features(), None);
     }
 
     #[test]

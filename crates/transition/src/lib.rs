@@ -53,7 +53,7 @@ pub mod shared;
 pub mod transition;
 
 pub use encoder::{
-    CnnEncoder, CnnEncoderConfig, ConvLayerConfig, Encoder, EncoderConfig, MlpEncoder,
+    CnnEncoder, CnnEncoderConfig, CnnReadout, ConvLayerConfig, Encoder, EncoderConfig, MlpEncoder,
     MlpEncoderConfig,
 };
 pub use error::TransitionError;

@@ -231,7 +231,11 @@ fn outputs_on(device: &Device) -> (Vec<f32>, Vec<f32>) {
     let obs = random([5, 4], 8, device);
     let tree = to_vec(model.transition.expand_all(model.encode(obs)));
     let cnn = EncoderConfig::Cnn(CnnEncoderConfig::maze(4, 8)).init(device);
-    let maze = to_vec(cnn.forward(random([2, 48], 9, device)));
+    let mut maze = to_vec(cnn.forward(random([2, 48], 9, device)));
+    // The agent-goal read-out (its marker channels weight the cells, so random values
+    // exercise the same products as one-hot ones).
+    let cnn = EncoderConfig::Cnn(CnnEncoderConfig::maze_agent_goal(4, 8)).init(device);
+    maze.extend(to_vec(cnn.forward(random([2, 48], 10, device))));
     (tree, maze)
 }
 
