@@ -312,10 +312,10 @@ impl CnnEncoder {
             obs * self.scale
         };
         let x: Tensor<4> = obs.reshape([b, self.in_channels, self.height, self.width]);
+        let map = self.feature_map(x); // [b, c, h, w]
         let mut x = match markers {
-            None => self.feature_map(x).flatten(1, 3), // [b, c*h*w]
+            None => map.flatten(1, 3), // [b, c*h*w]
             Some(markers) => {
-                let map = self.feature_map(x); // [b, c, h, w]
                 let [_, c, h, w] = map.dims();
                 let cells: Tensor<3> = map.reshape([b, c, h * w]).swap_dims(1, 2); // [b, hw, c]
                 let at = markers.clone().matmul(cells).reshape([b, 2 * c]); // [b, 2c]
@@ -350,12 +350,14 @@ impl CnnEncoder {
     /// `[b, C*H*W]` -> `[b, 2, H*W]`, row 0 the agent's, row 1 the goal's.
     fn markers(&self, obs: Tensor<2>, [agent, goal]: [usize; 2]) -> Tensor<3> {
         let [b, _] = obs.dims();
-        let hw = self.height * self.width;
-        let channels = Tensor::<1, Int>::from_data(
-            TensorData::new(vec![agent as i64, goal as i64], [2]),
-            &obs.device(),
-        );
-        obs.reshape([b, self.in_channels, hw]).select(1, channels)
+        let planes: Tensor<3> = obs.reshape([b, self.in_channels, self.height * self.width]);
+        Tensor::cat(
+            vec![
+                planes.clone().narrow(1, agent, 1),
+                planes.narrow(1, goal, 1),
+            ],
+            1,
+        )
     }
 
     /// `(row, column)` of the goal minus the agent's, divided by `(H, W)`, from their
