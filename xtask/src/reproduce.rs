@@ -56,8 +56,8 @@ pub struct Args {
     pub envs: Option<Vec<String>>,
     /// Agents (comma-separated); default ppo, ppo-latent, xlvin-r, xlvin-cp, atreec
     /// (classic-control), ppo, ppo-latent, xlvin-r, xlvin-cp (cartpole-protocol),
-    /// ppo-latent, xlvin-r, xlvin-mdp, ppo-latent-agent-goal, xlvin-r-agent-goal, vin,
-    /// gvin, gppn (mazes).
+    /// ppo-latent, xlvin-r, xlvin-mdp, ppo-latent-agent-goal, xlvin-r-agent-goal,
+    /// xlvin-mdp-agent-goal, vin, gvin, gppn (mazes).
     #[arg(long, value_delimiter = ',')]
     pub agents: Option<Vec<String>>,
     /// mazes: maze sizes (comma-separated); default 8,16.
