@@ -453,12 +453,11 @@ pub struct MazeReport {
 /// the give-up cap (e.g. "levels 1..=4, at most 300,000 PPO steps, a level given up after
 /// 1,000,000 episodes").
 pub fn protocol(cfg: &ExperimentConfig) -> String {
-    let levels = match &cfg.maze {
-        Some(m) => match m.last_level {
-            Some(last) => format!("levels {}..={last}", m.first_level),
-            None => format!("levels {} to the dataset's highest", m.first_level),
-        },
-        None => "the default levels".to_string(),
+    // The section the trainer runs: a config without `[maze]` gets the defaults.
+    let maze = cfg.maze.clone().unwrap_or_default();
+    let levels = match maze.last_level {
+        Some(last) => format!("levels {}..={last}", maze.first_level),
+        None => format!("levels {} to the dataset's highest", maze.first_level),
     };
     let budget = match cfg.ppo.regime {
         Regime::Steps { total_steps, .. } => {
@@ -466,13 +465,10 @@ pub fn protocol(cfg: &ExperimentConfig) -> String {
         }
         other => format!("{} PPO iterations", other.iterations()),
     };
-    let cap = cfg.maze.as_ref().map_or_else(String::new, |m| {
-        format!(
-            ", a level given up after {} episodes",
-            thousands(m.max_episodes_per_level)
-        )
-    });
-    format!("{levels}, {budget}{cap}")
+    format!(
+        "{levels}, {budget}, a level given up after {} episodes",
+        thousands(maze.max_episodes_per_level)
+    )
 }
 
 /// `1234567` -> `"1,234,567"`.
