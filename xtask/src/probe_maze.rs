@@ -1,15 +1,20 @@
-//! `cargo xtask probe-maze`: how well a linear map of a trained maze agent's encoder latent
-//! and of its executor's output recovers the exact `V*` of held-out mazes, beside a
-//! randomly initialised network of the same shape (`xlvin_trainer::probe::probe_maze`).
+//! `cargo xtask probe-maze`: how well a linear map of a trained maze agent's
+//! representations recovers the exact `V*` of held-out mazes, beside a randomly
+//! initialised network of the same shape (`xlvin_trainer::probe::probe_maze`).
 //!
-//! `--run` is the `seed-N` directory of a finished maze run of `ppo-latent`, `xlvin-r` or
-//! `xlvin-cp`; `--mazes` a dataset JSON file (`cargo xtask mazes`): the probe is fitted on
-//! its train split and scored (`R^2`) on its test split. With `--json` the last stdout line
-//! is the `MazeProbe` object: `{"run", "mazes", "agent", "gamma", "random_seed",
+//! `--run` is the `seed-N` directory of a finished maze run of `ppo-latent`, `xlvin-r`,
+//! `xlvin-cp`, `vin`, `gvin` or `gppn`; `--mazes` a dataset JSON file (`cargo xtask
+//! mazes`): the probe is fitted on its train split and scored (`R^2`) on its test split.
+//! For the XLVIN family `latent` is the encoder's latent and `executor` the executor's
+//! output at the tree root; for a grid planner `latent` is the read-out at the agent's
+//! cell that both heads take (VIN's and GVIN's Q vector, GPPN's `h_K`) and `executor` the
+//! value map `v_K` at that cell (VIN, GVIN; `null` for GPPN). `critic` is the critic's own
+//! value (one feature, mapped like the others). With `--json` the last stdout line is
+//! the `MazeProbe` object: `{"run", "mazes", "agent", "planner", "gamma", "random_seed",
 //! "train_mazes", "test_mazes", "train_states", "test_states", "unreachable_states",
 //! "latent_dim", "executor_dim", "trained": {"latent": r2, "executor": r2 | null,
-//! "latent_fit": r2, "executor_fit": r2 | null}, "random": {...}}` (`*_fit`: in sample, on
-//! the train states).
+//! "latent_fit": r2, "executor_fit": r2 | null, "critic": r2, "critic_fit": r2}, "random": {...}}` (`*_fit`:
+//! in sample, on the train states).
 
 use std::path::PathBuf;
 
@@ -22,7 +27,8 @@ use crate::util::print_json_line;
 /// Arguments of `probe-maze`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// A finished maze run: `<out>/<name>/seed-<n>` (ppo-latent, xlvin-r or xlvin-cp).
+    /// A finished maze run: `<out>/<name>/seed-<n>` (ppo-latent, xlvin-r, xlvin-cp, vin,
+    /// gvin or gppn).
     #[arg(long)]
     pub run: PathBuf,
     /// A maze dataset file (`cargo xtask mazes --out FILE`): fitted on train, scored on test.
@@ -40,12 +46,21 @@ pub struct Args {
     pub json: bool,
 }
 
-fn scores(s: &ProbeScores) -> String {
-    let latent = format!("latent R^2 {:.4} (train {:.4})", s.latent, s.latent_fit);
-    match (s.executor, s.executor_fit) {
-        (Some(e), Some(f)) => format!("{latent}, executor R^2 {e:.4} (train {f:.4})"),
-        _ => format!("{latent}, no executor"),
-    }
+fn scores(s: &ProbeScores, planner: bool) -> String {
+    let (latent, executor) = if planner {
+        ("read-out", "value map")
+    } else {
+        ("latent", "executor")
+    };
+    let first = format!("{latent} R^2 {:.4} (train {:.4})", s.latent, s.latent_fit);
+    let second = match (s.executor, s.executor_fit) {
+        (Some(e), Some(f)) => format!("{executor} R^2 {e:.4} (train {f:.4})"),
+        _ => format!("no {executor}"),
+    };
+    format!(
+        "{first}, {second}, critic R^2 {:.4} (train {:.4})",
+        s.critic, s.critic_fit
+    )
 }
 
 /// Runs `probe-maze`.
@@ -63,11 +78,12 @@ pub fn run(args: Args) -> Result<()> {
         probe.test_states,
         probe.test_mazes
     );
-    eprintln!("  trained: {}", scores(&probe.trained));
+    let planner = probe.planner;
+    eprintln!("  trained: {}", scores(&probe.trained, planner));
     eprintln!(
         "  random (seed {}): {}",
         probe.random_seed,
-        scores(&probe.random)
+        scores(&probe.random, planner)
     );
     if args.json {
         print_json_line(&probe)?;

@@ -16,6 +16,7 @@ use xlvin_transition::init::seeded;
 
 use crate::error::{PlannerError, at_least_one};
 use crate::grid::{heads, planes, same_conv, uniform};
+use crate::planner::AgentCell;
 
 /// Component number (for [`xlvin_seeds::derive()`]) of the LSTM gates' initial weights
 /// within a GPPN's seed.
@@ -370,6 +371,18 @@ impl Gppn {
         (h, c, p.agent)
     }
 
+    /// `h_K` at the agent's cell of `obs` `[b, 3 N^2]` as [`AgentCell::readout`]; GPPN
+    /// has no value map ([`AgentCell::value`] is `None`).
+    ///
+    /// # Panics
+    /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
+    pub fn at_agent(&self, obs: Tensor<2>) -> AgentCell {
+        AgentCell {
+            readout: self.features(obs), // [b, l_h]
+            value: None,
+        }
+    }
+
     /// `h_K` at the agent's cell, `[b, l_h]`.
     fn features(&self, obs: Tensor<2>) -> Tensor<2> {
         let [b, _] = obs.dims();
@@ -388,7 +401,7 @@ impl ActorCritic for Gppn {
     /// # Panics
     /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
     fn forward(&self, obs: Tensor<2>) -> PolicyOutput {
-        heads(self.features(obs), &self.policy, &self.critic)
+        heads(self.features(obs), &self.policy, &self.critic, false)
     }
 
     /// The policy alone (skips the critic).

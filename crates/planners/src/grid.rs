@@ -55,9 +55,18 @@ pub(crate) fn read_at(map: Tensor<4>, agent: Tensor<4>) -> Tensor<2> {
 
 /// The heads on the read-out `psi` `[b, d]`: the policy's logits `[b, actions]` and the
 /// critic's value `[b]`.
-pub(crate) fn heads(psi: Tensor<2>, policy: &Linear, critic: &Linear) -> PolicyOutput {
+///
+/// With `detach_critic` the critic reads `psi` with its gradient stopped, so the value
+/// loss trains the critic's own weights and nothing of the planner.
+pub(crate) fn heads(
+    psi: Tensor<2>,
+    policy: &Linear,
+    critic: &Linear,
+    detach_critic: bool,
+) -> PolicyOutput {
     let [b, _] = psi.dims();
     let logits = policy.forward(psi.clone()); // [b, actions]
+    let psi = if detach_critic { psi.detach() } else { psi };
     let value = critic.forward(psi).reshape([b]); // [b]
     PolicyOutput { logits, value }
 }

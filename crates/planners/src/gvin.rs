@@ -20,6 +20,7 @@ use xlvin_ppo::{ActorCritic, PolicyOutput};
 use xlvin_transition::init::seeded;
 
 use crate::error::{PlannerError, at_least_one};
+use crate::planner::AgentCell;
 
 /// Component number of the kernel weights' generator (`xlvin_seeds::derive(seed, _)`).
 const KERNEL_WEIGHTS: u64 = 1;
@@ -71,6 +72,12 @@ pub struct GvinConfig {
     /// The discount `gamma` of the update `q = P (r + gamma v)` (default 0.99).
     #[serde(default = "d_gamma")]
     pub gamma: f32,
+    /// Whether the critic reads the Q vector with its gradient stopped (default `false`:
+    /// the critic and the policy share the planner, as for VIN and GPPN). With `true` the
+    /// value loss trains the critic's linear map alone and the planner learns from the
+    /// policy loss only (docs/maze-results.md, "GVIN is given the maze's graph").
+    #[serde(default)]
+    pub detach_critic: bool,
     /// Seed of the initial weights.
     #[serde(default)]
     pub seed: u64,
@@ -106,6 +113,7 @@ impl GvinConfig {
             directions: Self::DEFAULT_DIRECTIONS,
             sharpness: Self::DEFAULT_SHARPNESS,
             gamma: Self::DEFAULT_GAMMA,
+            detach_critic: false,
             seed: 0,
         }
     }
@@ -137,6 +145,12 @@ impl GvinConfig {
     /// With the discount `gamma`.
     pub fn with_gamma(mut self, gamma: f32) -> Self {
         self.gamma = gamma;
+        self
+    }
+
+    /// With the critic's gradient stopped at the Q vector (or not).
+    pub fn with_detach_critic(mut self, detach_critic: bool) -> Self {
+        self.detach_critic = detach_critic;
         self
     }
 
@@ -210,6 +224,7 @@ impl GvinConfig {
             k: self.k,
             sharpness: self.sharpness,
             gamma: self.gamma,
+            detach_critic: self.detach_critic,
         };
         seeded(gvin, self.seed)
     }
@@ -298,6 +313,8 @@ pub struct Gvin {
     k: usize,
     sharpness: u32,
     gamma: f32,
+    /// [`GvinConfig::detach_critic`] (not in the record: old checkpoints load).
+    detach_critic: bool,
 }
 
 impl Gvin {
@@ -372,6 +389,20 @@ impl Gvin {
         let (maps, agent) = self.plan(obs);
         read_at(maps.q, agent) // [b, l_q]
     }
+
+    /// The Q vector and `v_K` at the agent's cell of `obs` `[b, 3 N^2]` ([`AgentCell`]).
+    ///
+    /// # Panics
+    /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
+    pub fn at_agent(&self, obs: Tensor<2>) -> AgentCell {
+        let (maps, agent) = self.plan(obs);
+        let [b, n, _] = maps.value.dims();
+        let value = read_at(maps.value.reshape([b, 1, n, n]), agent.clone()); // [b, 1]
+        AgentCell {
+            readout: read_at(maps.q, agent), // [b, l_q]
+            value: Some(value),
+        }
+    }
 }
 
 /// The neighbours of every cell along the first `moves` moves of `MOVE_DELTAS`, as one
@@ -431,7 +462,12 @@ impl ActorCritic for Gvin {
     /// # Panics
     /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
     fn forward(&self, obs: Tensor<2>) -> PolicyOutput {
-        heads(self.features(obs), &self.fc, &self.critic)
+        heads(
+            self.features(obs),
+            &self.fc,
+            &self.critic,
+            self.detach_critic,
+        )
     }
 
     /// The policy alone (skips the critic).

@@ -107,7 +107,8 @@
 //!   reports it as a [`PlannerError`].
 //! - Parameter fields are public (named as in the references) so tests set weights through
 //!   burn's `Param` API; [`Vin::maps`], [`Gvin::maps`] and [`Gppn::maps`] expose the
-//!   planning maps.
+//!   planning maps, and [`Planner::at_agent`] the read-out and value at the agent's cell
+//!   (what the value probe of `cargo xtask probe-maze` reads).
 //!
 //! See `docs/planners.md` for the defaults and their sources, the deviations from the
 //! reference code, the tests and the benchmark.
@@ -124,5 +125,5 @@ pub mod vin;
 pub use error::PlannerError;
 pub use gppn::{ConvLstm, Gppn, GppnConfig, GppnMaps};
 pub use gvin::{Gvin, GvinConfig, GvinMaps};
-pub use planner::{Planner, PlannerConfig};
+pub use planner::{AgentCell, Planner, PlannerConfig};
 pub use vin::{Vin, VinConfig, VinMaps};

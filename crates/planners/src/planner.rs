@@ -61,6 +61,18 @@ impl PlannerConfig {
     }
 }
 
+/// What a planner computes at the agent's cell, for probes of its representations
+/// (`cargo xtask probe-maze`); [`Planner::at_agent`].
+#[derive(Debug, Clone)]
+pub struct AgentCell {
+    /// `psi`, the read-out that both heads take, `[b, d]`: the Q vector at the agent's
+    /// cell (VIN's `Q_{K+1}`, GVIN's `q_K`; `d = l_q`) or GPPN's `h_K` there (`d = l_h`).
+    pub readout: Tensor<2>,
+    /// The value map at the agent's cell, `[b, 1]`: `v_K` of VIN and GVIN; `None` for
+    /// GPPN, whose LSTM state is not a value map.
+    pub value: Option<Tensor<2>>,
+}
+
 /// A [`Vin`], a [`Gvin`] or a [`Gppn`].
 // One planner per run: the size difference of the variants is irrelevant, and burn's
 // `Module` derive does not see through a `Box`.
@@ -73,6 +85,21 @@ pub enum Planner {
     Gvin(Gvin),
     /// A Gated Path Planning Network.
     Gppn(Gppn),
+}
+
+impl Planner {
+    /// The read-out and the value map at the agent's cell of `obs` `[b, 3 N^2]`
+    /// ([`AgentCell`]).
+    ///
+    /// # Panics
+    /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
+    pub fn at_agent(&self, obs: Tensor<2>) -> AgentCell {
+        match self {
+            Planner::Vin(p) => p.at_agent(obs),
+            Planner::Gvin(p) => p.at_agent(obs),
+            Planner::Gppn(p) => p.at_agent(obs),
+        }
+    }
 }
 
 impl ActorCritic for Planner {

@@ -12,6 +12,7 @@ use xlvin_transition::init::seeded;
 
 use crate::error::{PlannerError, at_least_one};
 use crate::grid::{heads, planes, read_at, same_conv, zeros};
+use crate::planner::AgentCell;
 
 fn d_k() -> usize {
     VinConfig::DEFAULT_K
@@ -237,6 +238,20 @@ impl Vin {
         let (maps, agent) = self.plan(obs);
         read_at(maps.q, agent) // [b, l_q]
     }
+
+    /// The Q vector and `v_K` at the agent's cell of `obs` `[b, 3 N^2]` ([`AgentCell`]).
+    ///
+    /// # Panics
+    /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
+    pub fn at_agent(&self, obs: Tensor<2>) -> AgentCell {
+        let (maps, agent) = self.plan(obs);
+        let [b, n, _] = maps.value.dims();
+        let value = read_at(maps.value.reshape([b, 1, n, n]), agent.clone()); // [b, 1]
+        AgentCell {
+            readout: read_at(maps.q, agent), // [b, l_q]
+            value: Some(value),
+        }
+    }
 }
 
 impl ActorCritic for Vin {
@@ -245,7 +260,7 @@ impl ActorCritic for Vin {
     /// # Panics
     /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
     fn forward(&self, obs: Tensor<2>) -> PolicyOutput {
-        heads(self.features(obs), &self.fc, &self.critic)
+        heads(self.features(obs), &self.fc, &self.critic, false)
     }
 
     /// The policy alone (skips the critic).

@@ -134,3 +134,38 @@ fn saturated_lstm_gates_give_finite_gradients() {
         finite.1
     );
 }
+
+#[test]
+fn a_gvin_with_a_detached_critic_trains_only_the_critic_on_the_value_loss() {
+    let device = Device::flex().autodiff();
+    let obs = random_obs(8, 4, 3, &device);
+    let config = GvinConfig::new(8, 8).with_k(4).with_seed(2);
+    let shared = config.clone().init(&device);
+    let detached = config.with_detach_critic(true).init(&device);
+    // The same numbers either way: only the gradient's path differs.
+    let (a, b) = (shared.forward(obs.clone()), detached.forward(obs.clone()));
+    assert_eq!(a.value.into_data(), b.value.into_data());
+    assert_eq!(a.logits.into_data(), b.logits.into_data());
+    let value_paths = |model: &xlvin_planners::Gvin| {
+        let grads = model.forward(obs.clone()).value.sum().backward();
+        let (mut with_grad, _) = grad_paths(model, &grads);
+        with_grad.sort();
+        with_grad
+    };
+    let critic = ["critic.bias".to_string(), "critic.weight".to_string()];
+    assert_eq!(value_paths(&detached), critic);
+    let shared_paths = value_paths(&shared);
+    assert!(
+        shared_paths.len() > 2 && critic.iter().all(|p| shared_paths.contains(p)),
+        "{shared_paths:?}"
+    );
+    // The policy loss still reaches every parameter but the critic's.
+    let out = detached.forward(obs.clone());
+    let grads = out.logits.sum_dim(1).powf_scalar(2.0).sum().backward();
+    let (with_grad, all) = grad_paths(&detached, &grads);
+    let planner: Vec<&String> = all.iter().filter(|p| !p.starts_with("critic")).collect();
+    assert!(
+        planner.iter().all(|p| with_grad.contains(p)),
+        "{with_grad:?} of {all:?}"
+    );
+}

@@ -191,6 +191,85 @@ fn gvin_logits_are_the_policy_of_the_q_vector_at_the_agents_node() {
     assert_logits_read_the_map_at_the_agents_cell(&gvin, 8, 10, |obs| gvin.maps(obs).q, &fc);
 }
 
+/// Checks [`Planner::at_agent`] on a batch of two mazes: its read-out through the policy
+/// weight (`[d, 8]`, row-major) gives the forward's logits, and its value is `value_map`
+/// (`[b, N, N]`, flattened) at each maze's agent cell, or absent when `value_map` is.
+fn assert_at_agent_reads_what_the_heads_read(
+    planner: &Planner,
+    policy: &[f32],
+    value_map: Option<Vec<f32>>,
+    obs: Tensor<2>,
+    agents: &[usize],
+) {
+    let n2 = obs.dims()[1] / 3;
+    let cell = planner.at_agent(obs.clone());
+    let d = cell.readout.dims()[1];
+    assert_eq!(cell.readout.dims(), [agents.len(), d]);
+    let readout = to_vec(cell.readout);
+    let logits = to_vec(planner.forward(obs).logits);
+    for (row, psi) in readout.chunks(d).enumerate() {
+        let want = linear(psi, policy, 8);
+        let got = &logits[row * 8..(row + 1) * 8];
+        assert!(
+            max_abs_diff(got, &want) < 1e-5,
+            "row {row}: {got:?} vs {want:?}"
+        );
+    }
+    match (cell.value, value_map) {
+        (Some(value), Some(map)) => {
+            assert_eq!(value.dims(), [agents.len(), 1]);
+            let want: Vec<f32> = agents
+                .iter()
+                .enumerate()
+                .map(|(row, &a)| map[row * n2 + a])
+                .collect();
+            assert_eq!(to_vec(value), want);
+        }
+        (None, None) => {}
+        (got, want) => panic!("value {:?}, map {:?}", got.is_some(), want.is_some()),
+    }
+}
+
+#[test]
+fn at_agent_gives_the_heads_read_out_and_the_value_map_at_the_agents_cell() {
+    let device = Device::flex();
+    let mut g = Lcg::new(21);
+    let (mut flat, mut agents) = (Vec::new(), Vec::new());
+    for _ in 0..2 {
+        let (walls, agent, goal) = random_maze(8, &mut g);
+        flat.extend(observation(8, &walls, agent, goal));
+        agents.push(agent);
+    }
+    let obs = Tensor::<2>::from_data(TensorData::new(flat, [2, 192]), &device);
+    let vin = VinConfig::new(8, 8).with_k(5).with_seed(6).init(&device);
+    let (fc, map) = (to_vec(vin.fc.weight.val()), vin.maps(obs.clone()).value);
+    let planner = Planner::Vin(vin);
+    assert_at_agent_reads_what_the_heads_read(
+        &planner,
+        &fc,
+        Some(to_vec(map)),
+        obs.clone(),
+        &agents,
+    );
+    let gvin = GvinConfig::new(8, 8).with_k(5).with_seed(6).init(&device);
+    let (fc, map) = (to_vec(gvin.fc.weight.val()), gvin.maps(obs.clone()).value);
+    let planner = Planner::Gvin(gvin);
+    assert_at_agent_reads_what_the_heads_read(
+        &planner,
+        &fc,
+        Some(to_vec(map)),
+        obs.clone(),
+        &agents,
+    );
+    let gppn = GppnConfig::new(8, 8)
+        .with_k(4)
+        .with_hidden_channels(6)
+        .with_seed(6)
+        .init(&device);
+    let w = to_vec(gppn.policy.weight.val());
+    assert_at_agent_reads_what_the_heads_read(&Planner::Gppn(gppn), &w, None, obs, &agents);
+}
+
 #[test]
 #[should_panic(
     expected = "VIN for 8x8 mazes takes observations [b, 192] (3 x 8 x 8: walls, agent, goal, channel-major), got [2, 100]"
@@ -343,6 +422,9 @@ fn toml_tables_need_only_size_and_actions_and_reject_unknown_keys() {
         gvin,
         PlannerConfig::Gvin(GvinConfig::new(8, 8).with_k(10).with_gamma(0.9))
     );
+    let gvin: GvinConfig = toml::from_str("size = 8\nactions = 8\ndetach_critic = true").unwrap();
+    assert_eq!(gvin, GvinConfig::new(8, 8).with_detach_critic(true));
+    assert!(!GvinConfig::new(8, 8).detach_critic);
     let planner: PlannerConfig = toml::from_str("kind = \"vin\"\nsize = 8\nactions = 8").unwrap();
     assert_eq!(planner, PlannerConfig::Vin(VinConfig::new(8, 8)));
     assert!(

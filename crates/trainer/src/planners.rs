@@ -15,9 +15,8 @@ use crate::envs::EnvSource;
 /// The keys of the `[model]` table that the trainer fills in.
 const FILLED: [&str; 3] = ["size", "actions", "seed"];
 
-/// The planner config of `cfg.agent` on `env` for `seed`, as JSON (what `model.json`
-/// records) and built.
-fn config(
+/// The planner config of `cfg.agent` on `env` for `seed` (what `model.json` records).
+pub(crate) fn config(
     cfg: &ExperimentConfig,
     env: &EnvSource,
     seed: u64,

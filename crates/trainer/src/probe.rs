@@ -30,6 +30,16 @@
 //!   initialised network of the same config ([`random_policy`]: every part random,
 //!   the executor included). Each [`ProbeScores`] also carries the same maps' in-sample
 //!   `R^2` on the train states, for reference.
+//! - **Grid planners** (`vin`, `gvin`, `gppn`; [`planner_features`]): the same states and
+//!   targets, read from [`Planner::at_agent`]: the read-out `psi` that both heads take
+//!   (the Q vector at the agent's cell, or GPPN's `h_K` there) in place of the latent, and
+//!   the value map `v_K` at that cell (one feature; none for GPPN) in place of the
+//!   executor's output. The random network is the run's planner config with `seed`.
+//! - **The critic** (every agent): the value head's own estimate, mapped to `V*` by a
+//!   one-feature fit, because the critic estimates the return of the policy that trained
+//!   it (wall bumps, the step limit), not `V*`: its `R^2` is its squared correlation with
+//!   `V*` across the held-out states, a check that the network's own value function
+//!   orders states as the optimal one does.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -42,10 +52,11 @@ use xlvin_agent::{Variant, XlvinPolicy};
 use xlvin_envs::Env;
 use xlvin_maze::grid::UNREACHABLE;
 use xlvin_maze::{Bfs, Cell, Dataset, MazeEnv, MazeEnvConfig, MazeMdp, Split, value_iteration};
+use xlvin_planners::{AgentCell, Planner};
 use xlvin_ppo::ActorCritic;
 
 use crate::agent::{PolicyUse, XlvinModelConfig, build_policy};
-use crate::config::{ConfigDir, ExperimentConfig};
+use crate::config::{AgentKind, ConfigDir, ExperimentConfig};
 use crate::continual::{MazeRun, open_maze_run};
 
 /// The ridge of [`LinearFit::fit`], relative to the unit diagonal of the standardised
@@ -433,6 +444,8 @@ pub struct PolicyFeatures {
     pub executor: Option<Vec<f64>>,
     /// `k_exec` (0 without a planner).
     pub executor_dim: usize,
+    /// The critic's value of each observation `[n]` (the network's own estimate).
+    pub critic: Vec<f64>,
 }
 
 fn to_f64(t: Tensor<2>) -> anyhow::Result<Vec<f64>> {
@@ -464,10 +477,13 @@ pub fn policy_features(
         latent_dim: 0,
         executor: policy.has_planner().then(Vec::new),
         executor_dim: 0,
+        critic: Vec::new(),
     };
     for rows in obs.chunks(chunk * obs_dim) {
         let b = rows.len() / obs_dim;
         let x = Tensor::<2>::from_data(TensorData::new(rows.to_vec(), [b, obs_dim]), device);
+        let value = policy.forward(x.clone()).value; // [b]
+        out.critic.extend(to_f64(value.reshape([b, 1]))?);
         let h = policy.model.encode(x); // [b, k]
         out.latent_dim = h.dims()[1];
         if let Some(exec) = out.executor.as_mut() {
@@ -479,6 +495,42 @@ pub fn policy_features(
             exec.extend(to_f64(chi)?);
         }
         out.latent.extend(to_f64(h)?);
+    }
+    Ok(out)
+}
+
+/// The read-out and the value map at the agent's cell of the grid planner `planner` for
+/// `obs` `[n, obs_dim]` (flat), as [`PolicyFeatures`]: `latent` is the read-out `psi`
+/// that both heads take ([`AgentCell::readout`]), `executor` the value map `v_K` there
+/// (one feature; `None` for GPPN, [`AgentCell::value`]).
+pub fn planner_features(
+    planner: &Planner,
+    obs: &[f32],
+    obs_dim: usize,
+    device: &Device,
+) -> anyhow::Result<PolicyFeatures> {
+    if obs_dim == 0 || !obs.len().is_multiple_of(obs_dim) {
+        anyhow::bail!("{} observation values are not rows of {obs_dim}", obs.len());
+    }
+    let mut out = PolicyFeatures {
+        latent: Vec::new(),
+        latent_dim: 0,
+        executor: None,
+        executor_dim: 0,
+        critic: Vec::new(),
+    };
+    for rows in obs.chunks(MAX_CHUNK * obs_dim) {
+        let b = rows.len() / obs_dim;
+        let x = Tensor::<2>::from_data(TensorData::new(rows.to_vec(), [b, obs_dim]), device);
+        let value = planner.forward(x.clone()).value; // [b]
+        out.critic.extend(to_f64(value.reshape([b, 1]))?);
+        let AgentCell { readout, value } = planner.at_agent(x); // [b, d], [b, 1]
+        out.latent_dim = readout.dims()[1];
+        out.latent.extend(to_f64(readout)?);
+        if let Some(v) = value {
+            out.executor_dim = 1;
+            out.executor.get_or_insert_with(Vec::new).extend(to_f64(v)?);
+        }
     }
     Ok(out)
 }
@@ -497,6 +549,13 @@ pub struct ProbeScores {
     pub latent_fit: f64,
     /// From `chi_s`, on the train states (in sample); `None` without a planner.
     pub executor_fit: Option<f64>,
+    /// From the critic's own value (one feature), on the test states. The critic
+    /// estimates the return of the policy that trained it (bumps into walls, the step
+    /// limit), not `V*`, so its values are mapped too: this is how well it ranks states
+    /// by `V*`, its squared correlation with `V*` across mazes.
+    pub critic: f64,
+    /// From the critic's value, on the train states (in sample).
+    pub critic_fit: f64,
 }
 
 /// The probe of `dim`-wide features: `(held-out R^2, in-sample R^2)`.
@@ -520,16 +579,41 @@ pub struct FeatureDims {
     pub executor: Option<usize>,
 }
 
-/// Fits the probes of `policy` on `train` and scores them on `test`; also says how wide
+/// A network that the probe reads: an XLVIN-family policy or a grid planner.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug)]
+pub enum ProbedNet {
+    /// `ppo-latent`, `xlvin-r`, `xlvin-cp` ([`policy_features`]).
+    Xlvin(XlvinPolicy),
+    /// `vin`, `gvin`, `gppn` ([`planner_features`]).
+    Planner(Planner),
+}
+
+impl ProbedNet {
+    /// What the network computes on `obs` `[n, obs_dim]` (flat).
+    pub fn features(
+        &self,
+        obs: &[f32],
+        obs_dim: usize,
+        device: &Device,
+    ) -> anyhow::Result<PolicyFeatures> {
+        match self {
+            ProbedNet::Xlvin(p) => policy_features(p, obs, obs_dim, device),
+            ProbedNet::Planner(p) => planner_features(p, obs, obs_dim, device),
+        }
+    }
+}
+
+/// Fits the probes of `net` on `train` and scores them on `test`; also says how wide
 /// the features were.
 pub fn probe_policy(
-    policy: &XlvinPolicy,
+    net: &ProbedNet,
     train: &ValueStates,
     test: &ValueStates,
     device: &Device,
 ) -> anyhow::Result<(ProbeScores, FeatureDims)> {
-    let ftrain = policy_features(policy, &train.obs, train.obs_dim, device)?;
-    let ftest = policy_features(policy, &test.obs, test.obs_dim, device)?;
+    let ftrain = net.features(&train.obs, train.obs_dim, device)?;
+    let ftest = net.features(&test.obs, test.obs_dim, device)?;
     let (latent, latent_fit) = probe_pair(
         &ftrain.latent,
         &train.values,
@@ -545,11 +629,21 @@ pub fn probe_policy(
         ),
         _ => None,
     };
+    let (critic, critic_fit) = probe_pair(
+        &ftrain.critic,
+        &train.values,
+        &ftest.critic,
+        &test.values,
+        1,
+    )
+    .context("the critic probe")?;
     let scores = ProbeScores {
         latent,
         executor: executor.map(|e| e.0),
         latent_fit,
         executor_fit: executor.map(|e| e.1),
+        critic,
+        critic_fit,
     };
     let dims = FeatureDims {
         latent: ftrain.latent_dim,
@@ -567,6 +661,10 @@ pub struct MazeProbe {
     pub mazes: String,
     /// The run's agent.
     pub agent: String,
+    /// Whether it is a grid planner (`vin`, `gvin`, `gppn`): then [`ProbeScores::latent`]
+    /// probes its read-out at the agent's cell and [`ProbeScores::executor`] its value map
+    /// there ([`planner_features`]).
+    pub planner: bool,
     /// The discount of the `V*` targets (the run's `ppo.gamma`).
     pub gamma: f64,
     /// Seed of the randomly initialised network.
@@ -581,9 +679,10 @@ pub struct MazeProbe {
     pub test_states: usize,
     /// Free non-goal cells left out (both splits): the goal is unreachable from them.
     pub unreachable_states: usize,
-    /// `k`, the encoder latent's size.
+    /// `k`, the encoder latent's size (a grid planner's read-out width).
     pub latent_dim: usize,
-    /// `k_exec`, the executor output's size (`None` without a planner).
+    /// `k_exec`, the executor output's size (`None` without a planner; 1 for the value
+    /// map of VIN and GVIN, `None` for GPPN).
     pub executor_dim: Option<usize>,
     /// The trained policy (`model.bpk`).
     pub trained: ProbeScores,
@@ -604,7 +703,12 @@ pub fn random_policy(
     seed: u64,
     device: &Device,
 ) -> anyhow::Result<XlvinPolicy> {
-    let variant = xlvin_variant(cfg)?;
+    let variant = probed_kind(cfg)?.ok_or_else(|| {
+        anyhow::anyhow!(
+            "agent {} is a grid planner, not an XLVIN network",
+            cfg.agent
+        )
+    })?;
     let m = XlvinModelConfig::from_table(&cfg.model, cfg.agent)?;
     let mut xc = m
         .spec
@@ -616,10 +720,18 @@ pub fn random_policy(
     Ok(xc.init(device)?)
 }
 
-fn xlvin_variant(cfg: &ExperimentConfig) -> anyhow::Result<Variant> {
-    cfg.agent.variant().ok_or_else(|| {
+/// Which kind of network the probe reads for `cfg.agent` (an error naming the agent for
+/// one it cannot read).
+fn probed_kind(cfg: &ExperimentConfig) -> anyhow::Result<Option<Variant>> {
+    if matches!(
+        cfg.agent,
+        AgentKind::Vin | AgentKind::Gvin | AgentKind::Gppn
+    ) {
+        return Ok(None);
+    }
+    cfg.agent.variant().map(Some).ok_or_else(|| {
         anyhow::anyhow!(
-            "agent {} has no XLVIN encoder latent to probe: probe-maze reads the latent of ppo-latent, xlvin-r and xlvin-cp (and the executor of the last two)",
+            "agent {} has no latent to probe: probe-maze reads the encoder latent of ppo-latent, xlvin-r and xlvin-cp (and the executor of the last two) and the read-out of vin, gvin and gppn",
             cfg.agent
         )
     })
@@ -646,7 +758,7 @@ pub fn probe_maze(
         dataset,
         opts,
     } = open_maze_run(run, mazes, configs)?;
-    let variant = xlvin_variant(&cfg)?;
+    let variant = probed_kind(&cfg)?;
     let dataset = Arc::new(dataset);
     let gamma = cfg.ppo.gamma;
     let env_cfg = trained_on.section.env_config();
@@ -667,17 +779,23 @@ pub fn probe_maze(
         agent: &'a str,
     }
     impl PolicyUse for Load<'_> {
-        type Output = (XlvinPolicy, Value);
+        type Output = (ProbedNet, Value);
         fn apply<M: ActorCritic>(self, model: M, info: Value) -> anyhow::Result<Self::Output> {
             let model = model
                 .try_load_file(self.weights)
                 .map_err(|e| anyhow::anyhow!("loading {}: {e:?}", self.weights.display()))?
                 .valid();
             let any: Box<dyn std::any::Any> = Box::new(model);
-            let policy = any.downcast::<XlvinPolicy>().map_err(|_| {
-                anyhow::anyhow!("agent {} is not built as an XlvinPolicy", self.agent)
-            })?;
-            Ok((*policy, info))
+            let net = match any.downcast::<XlvinPolicy>() {
+                Ok(policy) => ProbedNet::Xlvin(*policy),
+                Err(any) => ProbedNet::Planner(*any.downcast::<Planner>().map_err(|_| {
+                    anyhow::anyhow!(
+                        "agent {} is built as neither an XlvinPolicy nor a Planner",
+                        self.agent
+                    )
+                })?),
+            };
+            Ok((net, info))
         }
     }
     let (_, actions) = env.dims()?;
@@ -688,15 +806,32 @@ pub fn probe_maze(
     let (trained, info) = build_policy(&cfg, &env, run_seed, run, device, &opts, false, load)?;
     // The random network's processor has the trained one's config (the pretrained
     // executor's, read from the directory the run's model was built around).
-    let processor = match info.get("executor_dir").and_then(Value::as_str) {
-        Some(dir) if variant.planner() => Some(
-            xlvin_executor::load_processor(Path::new(dir), device)
-                .with_context(|| format!("reading the executor config in {dir}"))?
-                .1,
-        ),
-        _ => None,
+    let random = match variant {
+        Some(variant) => {
+            let processor = match info.get("executor_dir").and_then(Value::as_str) {
+                Some(dir) if variant.planner() => Some(
+                    xlvin_executor::load_processor(Path::new(dir), device)
+                        .with_context(|| format!("reading the executor config in {dir}"))?
+                        .1,
+                ),
+                _ => None,
+            };
+            ProbedNet::Xlvin(random_policy(
+                &cfg,
+                trained_on.size,
+                actions,
+                processor,
+                seed,
+                device,
+            )?)
+        }
+        None => {
+            let (obs_dim, _) = env.dims()?;
+            ProbedNet::Planner(
+                crate::planners::config(&cfg, &env, seed, obs_dim, actions)?.init(device),
+            )
+        }
     };
-    let random = random_policy(&cfg, trained_on.size, actions, processor, seed, device)?;
     let (trained_scores, dims) = probe_policy(&trained, &train, &test, device)
         .with_context(|| format!("probing the trained policy of {}", run.display()))?;
     let (random_scores, _) =
@@ -705,6 +840,7 @@ pub fn probe_maze(
         run: run.display().to_string(),
         mazes: mazes.display().to_string(),
         agent: cfg.agent.as_str().to_string(),
+        planner: variant.is_none(),
         gamma,
         random_seed: seed,
         train_mazes: train.mazes,

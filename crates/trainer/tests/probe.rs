@@ -1,7 +1,8 @@
 //! The value probe (`xlvin_trainer::probe`, `cargo xtask probe-maze`): least squares with
 //! an intercept against hand values, held-out `R^2` of an unrelated feature, the error
-//! cases, the probe's states and exact values on hand-written mazes, and a whole probe of
-//! a tiny XLVIN-R maze run (a random executor saved by hand, a few PPO steps).
+//! cases, the probe's states and exact values on hand-written mazes, and whole probes of
+//! a tiny XLVIN-R maze run (a random executor saved by hand, a few PPO steps) and of tiny
+//! VIN, GVIN and GPPN runs.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -306,9 +307,55 @@ fn a_tiny_xlvin_maze_run_is_probed_on_every_decision_state_of_a_maze_file() {
         }
     }
     assert_ne!(probe.trained, probe.random, "another network");
+    assert!(!probe.planner);
+    // The critic's value, mapped by a one-feature fit.
+    for s in [probe.trained, probe.random] {
+        assert!(s.critic.is_finite() && s.critic <= 1.0 + 1e-12, "{probe:?}");
+        assert!((-1e-9..=1.0 + 1e-12).contains(&s.critic_fit), "{probe:?}");
+    }
     // The JSON line of `cargo xtask probe-maze --json`.
     let json = serde_json::to_value(&probe).unwrap();
     assert!(json["trained"]["executor"].is_f64() && json["random"]["latent"].is_f64());
+    assert!(json["trained"]["critic"].is_f64() && json["planner"] == false);
+}
+
+#[test]
+fn tiny_grid_planner_runs_are_probed_on_their_read_out_value_map_and_critic() {
+    let out = tmp("probe-planners");
+    let file = out.join("hand.json");
+    let dataset = hand_mazes();
+    dataset.save(&file).unwrap();
+    let device = Device::flex();
+    // (agent, model table, read-out width, value map width)
+    let cases = [
+        ("vin", "k = 2", 10, Some(1)),
+        ("gvin", "k = 2", 10, Some(1)),
+        ("gppn", "k = 2\nhidden_channels = 4\nkernel = 3", 4, None),
+    ];
+    for (agent, model, readout, value) in cases {
+        let run = tiny_run(&out.join(agent), agent, model);
+        let probe = probe_maze(&run, &file, &ConfigDir::workspace(), 3, &device).unwrap();
+        assert_eq!(probe.agent, agent);
+        assert!(probe.planner);
+        assert_eq!(probe.train_states, count_states(&dataset, Split::Train));
+        assert_eq!((probe.latent_dim, probe.executor_dim), (readout, value));
+        for s in [probe.trained, probe.random] {
+            assert_eq!(s.executor.is_some(), value.is_some(), "{agent}: {probe:?}");
+            for r2 in [Some(s.latent), s.executor, Some(s.critic)]
+                .into_iter()
+                .flatten()
+            {
+                assert!(r2.is_finite() && r2 <= 1.0 + 1e-12, "{agent}: {probe:?}");
+            }
+            for r2 in [Some(s.latent_fit), s.executor_fit, Some(s.critic_fit)]
+                .into_iter()
+                .flatten()
+            {
+                assert!((-1e-9..=1.0 + 1e-12).contains(&r2), "{agent}: {probe:?}");
+            }
+        }
+        assert_ne!(probe.trained, probe.random, "{agent}: another network");
+    }
 }
 
 #[test]
