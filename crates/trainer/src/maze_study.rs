@@ -54,13 +54,16 @@ pub enum MazeEntrant {
     Vin,
     /// Generalized Value Iteration Network (Niu et al. 2018).
     Gvin,
+    /// `gvin` with its critic's gradient stopped at the read-out
+    /// (`xlvin_planners::GvinConfig::detach_critic`; this project's ablation).
+    GvinDetached,
     /// Gated Path Planning Network (Lee et al. 2018).
     Gppn,
 }
 
 impl MazeEntrant {
     /// Every entrant, in report order.
-    pub const ALL: [MazeEntrant; 9] = [
+    pub const ALL: [MazeEntrant; 10] = [
         Self::PpoLatent,
         Self::XlvinR,
         Self::XlvinMdp,
@@ -69,6 +72,7 @@ impl MazeEntrant {
         Self::XlvinMdpAgentGoal,
         Self::Vin,
         Self::Gvin,
+        Self::GvinDetached,
         Self::Gppn,
     ];
 
@@ -83,12 +87,14 @@ impl MazeEntrant {
             Self::XlvinMdpAgentGoal => "xlvin-mdp-agent-goal",
             Self::Vin => "vin",
             Self::Gvin => "gvin",
+            Self::GvinDetached => "gvin-detached",
             Self::Gppn => "gppn",
         }
     }
 
     /// The trainer's agent behind the entrant (`xlvin-mdp` is `xlvin-r` with another
-    /// executor, the `-agent-goal` entrants their agent with another encoder read-out).
+    /// executor, the `-agent-goal` entrants their agent with another encoder read-out,
+    /// `gvin-detached` GVIN with another critic wiring).
     pub fn agent(self) -> AgentKind {
         match self {
             Self::PpoLatent | Self::PpoLatentAgentGoal => AgentKind::PpoLatent,
@@ -96,7 +102,7 @@ impl MazeEntrant {
                 AgentKind::XlvinR
             }
             Self::Vin => AgentKind::Vin,
-            Self::Gvin => AgentKind::Gvin,
+            Self::Gvin | Self::GvinDetached => AgentKind::Gvin,
             Self::Gppn => AgentKind::Gppn,
         }
     }
@@ -776,8 +782,8 @@ mod tests {
         // xlvin-mdp-agent-goal (both sizes) another.
         assert_eq!(plan.setup.len(), 2);
         assert!(plan.setup.iter().all(|c| c.args[0] == "pretrain-executor"));
-        assert_eq!(plan.runs.len(), 2 * 9 * 2);
-        assert!(plan.runs[..18].iter().all(|(_, s, _)| *s == 0));
+        assert_eq!(plan.runs.len(), 2 * 10 * 2);
+        assert!(plan.runs[..20].iter().all(|(_, s, _)| *s == 0));
         let (cell, _, cmd) = &plan.runs[6];
         assert_eq!(
             *cell,
@@ -796,7 +802,10 @@ mod tests {
     #[test]
     fn unknown_agents_and_sizes_without_configs_are_named() {
         let err = "gvn".parse::<MazeEntrant>().unwrap_err().to_string();
-        assert!(err.contains("gvn") && err.contains("gvin, gppn"), "{err}");
+        assert!(
+            err.contains("gvn") && err.contains("gvin, gvin-detached, gppn"),
+            "{err}"
+        );
         let mut o = opts(Path::new("/r"));
         o.sizes = vec![12];
         let err = maze_plan(&o).unwrap_err().to_string();

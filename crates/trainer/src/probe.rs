@@ -56,7 +56,7 @@ use xlvin_planners::{AgentCell, Planner};
 use xlvin_ppo::ActorCritic;
 
 use crate::agent::{PolicyUse, XlvinModelConfig, build_policy};
-use crate::config::{AgentKind, ConfigDir, ExperimentConfig};
+use crate::config::{ConfigDir, ExperimentConfig};
 use crate::continual::{MazeRun, open_maze_run};
 
 /// The ridge of [`LinearFit::fit`], relative to the unit diagonal of the standardised
@@ -723,10 +723,7 @@ pub fn random_policy(
 /// Which kind of network the probe reads for `cfg.agent` (an error naming the agent for
 /// one it cannot read).
 fn probed_kind(cfg: &ExperimentConfig) -> anyhow::Result<Option<Variant>> {
-    if matches!(
-        cfg.agent,
-        AgentKind::Vin | AgentKind::Gvin | AgentKind::Gppn
-    ) {
+    if cfg.agent.mazes_only() {
         return Ok(None);
     }
     cfg.agent.variant().map(Some).ok_or_else(|| {
