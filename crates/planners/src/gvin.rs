@@ -396,12 +396,7 @@ impl Gvin {
     /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
     pub fn at_agent(&self, obs: Tensor<2>) -> AgentCell {
         let (maps, agent) = self.plan(obs);
-        let [b, n, _] = maps.value.dims();
-        let value = read_at(maps.value.reshape([b, 1, n, n]), agent.clone()); // [b, 1]
-        AgentCell {
-            readout: read_at(maps.q, agent), // [b, l_q]
-            value: Some(value),
-        }
+        AgentCell::of_value_maps(maps.q, maps.value, agent)
     }
 }
 

@@ -8,6 +8,7 @@ use xlvin_ppo::{ActorCritic, PolicyOutput};
 
 use crate::error::PlannerError;
 use crate::gppn::{Gppn, GppnConfig};
+use crate::grid::read_at;
 use crate::gvin::{Gvin, GvinConfig};
 use crate::vin::{Vin, VinConfig};
 
@@ -71,6 +72,19 @@ pub struct AgentCell {
     /// The value map at the agent's cell, `[b, 1]`: `v_K` of VIN and GVIN; `None` for
     /// GPPN, whose LSTM state is not a value map.
     pub value: Option<Tensor<2>>,
+}
+
+impl AgentCell {
+    /// The Q map `q` `[b, l_q, N, N]` and the value map `value` `[b, N, N]` of a VIN or a
+    /// GVIN read at the one-hot `agent` `[b, 1, N, N]`.
+    pub(crate) fn of_value_maps(q: Tensor<4>, value: Tensor<3>, agent: Tensor<4>) -> Self {
+        let [b, n, m] = value.dims();
+        let value = read_at(value.reshape([b, 1, n, m]), agent.clone()); // [b, 1]
+        AgentCell {
+            readout: read_at(q, agent), // [b, l_q]
+            value: Some(value),
+        }
+    }
 }
 
 /// A [`Vin`], a [`Gvin`] or a [`Gppn`].

@@ -242,32 +242,29 @@ fn at_agent_gives_the_heads_read_out_and_the_value_map_at_the_agents_cell() {
     }
     let obs = Tensor::<2>::from_data(TensorData::new(flat, [2, 192]), &device);
     let vin = VinConfig::new(8, 8).with_k(5).with_seed(6).init(&device);
-    let (fc, map) = (to_vec(vin.fc.weight.val()), vin.maps(obs.clone()).value);
-    let planner = Planner::Vin(vin);
-    assert_at_agent_reads_what_the_heads_read(
-        &planner,
-        &fc,
-        Some(to_vec(map)),
-        obs.clone(),
-        &agents,
-    );
     let gvin = GvinConfig::new(8, 8).with_k(5).with_seed(6).init(&device);
-    let (fc, map) = (to_vec(gvin.fc.weight.val()), gvin.maps(obs.clone()).value);
-    let planner = Planner::Gvin(gvin);
-    assert_at_agent_reads_what_the_heads_read(
-        &planner,
-        &fc,
-        Some(to_vec(map)),
-        obs.clone(),
-        &agents,
-    );
     let gppn = GppnConfig::new(8, 8)
         .with_k(4)
         .with_hidden_channels(6)
         .with_seed(6)
         .init(&device);
-    let w = to_vec(gppn.policy.weight.val());
-    assert_at_agent_reads_what_the_heads_read(&Planner::Gppn(gppn), &w, None, obs, &agents);
+    // (its policy weight, its value map, the planner)
+    let cases = [
+        (
+            to_vec(vin.fc.weight.val()),
+            Some(to_vec(vin.maps(obs.clone()).value)),
+            Planner::Vin(vin),
+        ),
+        (
+            to_vec(gvin.fc.weight.val()),
+            Some(to_vec(gvin.maps(obs.clone()).value)),
+            Planner::Gvin(gvin),
+        ),
+        (to_vec(gppn.policy.weight.val()), None, Planner::Gppn(gppn)),
+    ];
+    for (policy, map, planner) in cases {
+        assert_at_agent_reads_what_the_heads_read(&planner, &policy, map, obs.clone(), &agents);
+    }
 }
 
 #[test]

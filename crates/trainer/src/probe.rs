@@ -448,10 +448,41 @@ pub struct PolicyFeatures {
     pub critic: Vec<f64>,
 }
 
+impl PolicyFeatures {
+    /// No rows yet; `executor` present (empty) when `executor`.
+    fn empty(executor: bool) -> Self {
+        PolicyFeatures {
+            latent: Vec::new(),
+            latent_dim: 0,
+            executor: executor.then(Vec::new),
+            executor_dim: 0,
+            critic: Vec::new(),
+        }
+    }
+}
+
 fn to_f64(t: Tensor<2>) -> anyhow::Result<Vec<f64>> {
     t.into_data()
         .try_into_vec_as::<f64>()
         .map_err(|e| anyhow::anyhow!("reading a tensor: {e:?}"))
+}
+
+/// The rows of `obs` `[n, obs_dim]` (flat) as tensors of up to `chunk` rows: `(b, [b,
+/// obs_dim])`; an error when `obs` is not whole rows.
+fn row_batches<'a>(
+    obs: &'a [f32],
+    obs_dim: usize,
+    chunk: usize,
+    device: &'a Device,
+) -> anyhow::Result<impl Iterator<Item = (usize, Tensor<2>)> + 'a> {
+    if obs_dim == 0 || !obs.len().is_multiple_of(obs_dim) {
+        anyhow::bail!("{} observation values are not rows of {obs_dim}", obs.len());
+    }
+    Ok(obs.chunks(chunk * obs_dim).map(move |rows| {
+        let b = rows.len() / obs_dim;
+        let x = Tensor::<2>::from_data(TensorData::new(rows.to_vec(), [b, obs_dim]), device);
+        (b, x)
+    }))
 }
 
 /// The encoder latent and the root's executor output of `policy` for `obs`
@@ -463,25 +494,14 @@ pub fn policy_features(
     obs_dim: usize,
     device: &Device,
 ) -> anyhow::Result<PolicyFeatures> {
-    if obs_dim == 0 || !obs.len().is_multiple_of(obs_dim) {
-        anyhow::bail!("{} observation values are not rows of {obs_dim}", obs.len());
-    }
     let nodes = if policy.has_planner() {
         policy.tree_nodes().max(1)
     } else {
         1
     };
     let chunk = (NODES_PER_CHUNK / nodes).clamp(1, MAX_CHUNK);
-    let mut out = PolicyFeatures {
-        latent: Vec::new(),
-        latent_dim: 0,
-        executor: policy.has_planner().then(Vec::new),
-        executor_dim: 0,
-        critic: Vec::new(),
-    };
-    for rows in obs.chunks(chunk * obs_dim) {
-        let b = rows.len() / obs_dim;
-        let x = Tensor::<2>::from_data(TensorData::new(rows.to_vec(), [b, obs_dim]), device);
+    let mut out = PolicyFeatures::empty(policy.has_planner());
+    for (b, x) in row_batches(obs, obs_dim, chunk, device)? {
         let value = policy.forward(x.clone()).value; // [b]
         out.critic.extend(to_f64(value.reshape([b, 1]))?);
         let h = policy.model.encode(x); // [b, k]
@@ -509,19 +529,8 @@ pub fn planner_features(
     obs_dim: usize,
     device: &Device,
 ) -> anyhow::Result<PolicyFeatures> {
-    if obs_dim == 0 || !obs.len().is_multiple_of(obs_dim) {
-        anyhow::bail!("{} observation values are not rows of {obs_dim}", obs.len());
-    }
-    let mut out = PolicyFeatures {
-        latent: Vec::new(),
-        latent_dim: 0,
-        executor: None,
-        executor_dim: 0,
-        critic: Vec::new(),
-    };
-    for rows in obs.chunks(MAX_CHUNK * obs_dim) {
-        let b = rows.len() / obs_dim;
-        let x = Tensor::<2>::from_data(TensorData::new(rows.to_vec(), [b, obs_dim]), device);
+    let mut out = PolicyFeatures::empty(false);
+    for (b, x) in row_batches(obs, obs_dim, MAX_CHUNK, device)? {
         let value = planner.forward(x.clone()).value; // [b]
         out.critic.extend(to_f64(value.reshape([b, 1]))?);
         let AgentCell { readout, value } = planner.at_agent(x); // [b, d], [b, 1]
