@@ -371,16 +371,23 @@ impl Gppn {
         (h, c, p.agent)
     }
 
-    /// `h_K` at the agent's cell of `obs` `[b, 3 N^2]` as [`AgentCell::readout`]; GPPN
-    /// has no value map ([`AgentCell::value`] is `None`).
+    /// `h_K` at the agent's cell of `obs` `[b, 3 N^2]` as [`AgentCell::readout`], with the
+    /// heads' output on it; GPPN has no value map ([`AgentCell::value`] is `None`).
     ///
     /// # Panics
     /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
     pub fn at_agent(&self, obs: Tensor<2>) -> AgentCell {
+        let readout = self.features(obs); // [b, l_h]
         AgentCell {
-            readout: self.features(obs), // [b, l_h]
+            output: self.heads(readout.clone()),
+            readout,
             value: None,
         }
+    }
+
+    /// The policy and the critic on the read-out `psi` `[b, l_h]`.
+    fn heads(&self, psi: Tensor<2>) -> PolicyOutput {
+        heads(psi, &self.policy, &self.critic, false)
     }
 
     /// `h_K` at the agent's cell, `[b, l_h]`.
@@ -401,7 +408,7 @@ impl ActorCritic for Gppn {
     /// # Panics
     /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
     fn forward(&self, obs: Tensor<2>) -> PolicyOutput {
-        heads(self.features(obs), &self.policy, &self.critic, false)
+        self.heads(self.features(obs))
     }
 
     /// The policy alone (skips the critic).

@@ -390,13 +390,20 @@ impl Gvin {
         read_at(maps.q, agent) // [b, l_q]
     }
 
-    /// The Q vector and `v_K` at the agent's cell of `obs` `[b, 3 N^2]` ([`AgentCell`]).
+    /// The Q vector, `v_K` and the heads' output at the agent's cell of `obs` `[b, 3 N^2]`
+    /// ([`AgentCell`]).
     ///
     /// # Panics
     /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
     pub fn at_agent(&self, obs: Tensor<2>) -> AgentCell {
         let (maps, agent) = self.plan(obs);
-        AgentCell::of_value_maps(maps.q, maps.value, agent)
+        AgentCell::of_value_maps(maps.q, maps.value, agent, |psi| self.heads(psi))
+    }
+
+    /// The policy and the critic on the read-out `psi` `[b, l_q]` (the critic's gradient
+    /// stopped at `psi` with [`GvinConfig::detach_critic`]).
+    fn heads(&self, psi: Tensor<2>) -> PolicyOutput {
+        heads(psi, &self.fc, &self.critic, self.detach_critic)
     }
 }
 
@@ -457,12 +464,7 @@ impl ActorCritic for Gvin {
     /// # Panics
     /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).
     fn forward(&self, obs: Tensor<2>) -> PolicyOutput {
-        heads(
-            self.features(obs),
-            &self.fc,
-            &self.critic,
-            self.detach_critic,
-        )
+        self.heads(self.features(obs))
     }
 
     /// The policy alone (skips the critic).

@@ -72,16 +72,27 @@ pub struct AgentCell {
     /// The value map at the agent's cell, `[b, 1]`: `v_K` of VIN and GVIN; `None` for
     /// GPPN, whose LSTM state is not a value map.
     pub value: Option<Tensor<2>>,
+    /// The heads on `readout`: what [`ActorCritic::forward`] returns for the same
+    /// observations (logits `[b, actions]`, the critic's value `[b]`).
+    pub output: PolicyOutput,
 }
 
 impl AgentCell {
     /// The Q map `q` `[b, l_q, N, N]` and the value map `value` `[b, N, N]` of a VIN or a
-    /// GVIN read at the one-hot `agent` `[b, 1, N, N]`.
-    pub(crate) fn of_value_maps(q: Tensor<4>, value: Tensor<3>, agent: Tensor<4>) -> Self {
+    /// GVIN read at the one-hot `agent` `[b, 1, N, N]`, with the planner's `heads` on the
+    /// read-out.
+    pub(crate) fn of_value_maps(
+        q: Tensor<4>,
+        value: Tensor<3>,
+        agent: Tensor<4>,
+        heads: impl FnOnce(Tensor<2>) -> PolicyOutput,
+    ) -> Self {
         let [b, n, m] = value.dims();
         let value = read_at(value.reshape([b, 1, n, m]), agent.clone()); // [b, 1]
+        let readout = read_at(q, agent); // [b, l_q]
         AgentCell {
-            readout: read_at(q, agent), // [b, l_q]
+            output: heads(readout.clone()),
+            readout,
             value: Some(value),
         }
     }
@@ -102,8 +113,8 @@ pub enum Planner {
 }
 
 impl Planner {
-    /// The read-out and the value map at the agent's cell of `obs` `[b, 3 N^2]`
-    /// ([`AgentCell`]).
+    /// The read-out, the value map and the heads' output at the agent's cell of `obs`
+    /// `[b, 3 N^2]` ([`AgentCell`]), from one planning pass.
     ///
     /// # Panics
     /// When `obs` is not `[b, 3 N^2]` (the message gives both shapes).

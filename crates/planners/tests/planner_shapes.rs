@@ -191,8 +191,9 @@ fn gvin_logits_are_the_policy_of_the_q_vector_at_the_agents_node() {
     assert_logits_read_the_map_at_the_agents_cell(&gvin, 8, 10, |obs| gvin.maps(obs).q, &fc);
 }
 
-/// Checks [`Planner::at_agent`] on a batch of two mazes: its read-out through the policy
-/// weight (`[d, 8]`, row-major) gives the forward's logits, and its value is `value_map`
+/// Checks [`Planner::at_agent`] on a batch of two mazes: its heads' output is the
+/// forward's, its read-out through the policy weight (`[d, 8]`, row-major) gives the
+/// forward's logits, and its value is `value_map`
 /// (`[b, N, N]`, flattened) at each maze's agent cell, or absent when `value_map` is.
 fn assert_at_agent_reads_what_the_heads_read(
     planner: &Planner,
@@ -206,7 +207,14 @@ fn assert_at_agent_reads_what_the_heads_read(
     let d = cell.readout.dims()[1];
     assert_eq!(cell.readout.dims(), [agents.len(), d]);
     let readout = to_vec(cell.readout);
-    let logits = to_vec(planner.forward(obs).logits);
+    let forward = planner.forward(obs);
+    // The heads' output it carries is the forward pass's, bit for bit.
+    assert_eq!(
+        cell.output.logits.into_data(),
+        forward.logits.clone().into_data()
+    );
+    assert_eq!(cell.output.value.into_data(), forward.value.into_data());
+    let logits = to_vec(forward.logits);
     for (row, psi) in readout.chunks(d).enumerate() {
         let want = linear(psi, policy, 8);
         let got = &logits[row * 8..(row + 1) * 8];

@@ -502,14 +502,15 @@ pub fn policy_features(
     let chunk = (NODES_PER_CHUNK / nodes).clamp(1, MAX_CHUNK);
     let mut out = PolicyFeatures::empty(policy.has_planner());
     for (b, x) in row_batches(obs, obs_dim, chunk, device)? {
-        let value = policy.forward(x.clone()).value; // [b]
-        out.critic.extend(to_f64(value.reshape([b, 1]))?);
         let h = policy.model.encode(x); // [b, k]
         out.latent_dim = h.dims()[1];
+        // One tree expansion for the executor's output and the critic (the forward pass).
+        let levels = policy.plan_for_heads(h.clone());
+        let features = policy.features_from_levels(h.clone(), levels.clone());
+        let value = policy.heads(features).value; // [b]
+        out.critic.extend(to_f64(value.reshape([b, 1]))?);
         if let Some(exec) = out.executor.as_mut() {
-            let levels = policy
-                .plan_for_heads(h.clone())
-                .context("the policy has a processor but no plan")?;
+            let levels = levels.context("the policy has a processor but no plan")?;
             let chi = levels.into_iter().next().context("no root level")?; // [b, k_exec]
             out.executor_dim = chi.dims()[1];
             exec.extend(to_f64(chi)?);
@@ -522,7 +523,8 @@ pub fn policy_features(
 /// The read-out and the value map at the agent's cell of the grid planner `planner` for
 /// `obs` `[n, obs_dim]` (flat), as [`PolicyFeatures`]: `latent` is the read-out `psi`
 /// that both heads take ([`AgentCell::readout`]), `executor` the value map `v_K` there
-/// (one feature; `None` for GPPN, [`AgentCell::value`]).
+/// (one feature; `None` for GPPN, [`AgentCell::value`]), `critic` the value of the heads
+/// on it ([`AgentCell::output`]): one planning pass per batch.
 pub fn planner_features(
     planner: &Planner,
     obs: &[f32],
@@ -531,9 +533,12 @@ pub fn planner_features(
 ) -> anyhow::Result<PolicyFeatures> {
     let mut out = PolicyFeatures::empty(false);
     for (b, x) in row_batches(obs, obs_dim, MAX_CHUNK, device)? {
-        let value = planner.forward(x.clone()).value; // [b]
-        out.critic.extend(to_f64(value.reshape([b, 1]))?);
-        let AgentCell { readout, value } = planner.at_agent(x); // [b, d], [b, 1]
+        let AgentCell {
+            readout,
+            value,
+            output,
+        } = planner.at_agent(x); // [b, d], [b, 1], the heads'
+        out.critic.extend(to_f64(output.value.reshape([b, 1]))?);
         out.latent_dim = readout.dims()[1];
         out.latent.extend(to_f64(readout)?);
         if let Some(v) = value {
@@ -804,7 +809,7 @@ pub fn probe_maze(
             Ok((net, info))
         }
     }
-    let (_, actions) = env.dims()?;
+    let (obs_dim, actions) = env.dims()?;
     let load = Load {
         weights: &weights,
         agent: cfg.agent.as_str(),
@@ -831,12 +836,9 @@ pub fn probe_maze(
                 device,
             )?)
         }
-        None => {
-            let (obs_dim, _) = env.dims()?;
-            ProbedNet::Planner(
-                crate::planners::config(&cfg, &env, seed, obs_dim, actions)?.init(device),
-            )
-        }
+        None => ProbedNet::Planner(
+            crate::planners::config(&cfg, &env, seed, obs_dim, actions)?.init(device),
+        ),
     };
     let (trained_scores, dims) = probe_policy(&trained, &train, &test, device)
         .with_context(|| format!("probing the trained policy of {}", run.display()))?;
