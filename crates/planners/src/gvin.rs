@@ -78,6 +78,16 @@ pub struct GvinConfig {
     /// policy loss only (docs/maze-results.md, "GVIN is given the maze's graph").
     #[serde(default)]
     pub detach_critic: bool,
+    /// Whether every row of the operator is scaled to an L1 norm of at most 1, `P[a] /
+    /// max(1, sum_m |P[a, m]|)` (default `false`: `P = w K` as the paper writes it). A row
+    /// of value iteration's transition matrix sums to 1, so its backup is a
+    /// `gamma`-contraction; with the rows bounded the GVIN's is too, for any weights, and
+    /// `|v_t| <= max |r| (1 - gamma^t) / (1 - gamma)`. The untrained GVIN is the same
+    /// network either way (its rows start at norm 1, [`GvinConfig::init`]); what the bound
+    /// stops is training growing a row past 1, after which `v_K` grows geometrically in
+    /// `K` (docs/maze-results.md, "What the failing GVINs share").
+    #[serde(default)]
+    pub bounded_operator: bool,
     /// Seed of the initial weights.
     #[serde(default)]
     pub seed: u64,
@@ -114,6 +124,7 @@ impl GvinConfig {
             sharpness: Self::DEFAULT_SHARPNESS,
             gamma: Self::DEFAULT_GAMMA,
             detach_critic: false,
+            bounded_operator: false,
             seed: 0,
         }
     }
@@ -151,6 +162,12 @@ impl GvinConfig {
     /// With the critic's gradient stopped at the Q vector (or not).
     pub fn with_detach_critic(mut self, detach_critic: bool) -> Self {
         self.detach_critic = detach_critic;
+        self
+    }
+
+    /// With the operator's rows bounded to an L1 norm of 1 (or not).
+    pub fn with_bounded_operator(mut self, bounded_operator: bool) -> Self {
+        self.bounded_operator = bounded_operator;
         self
     }
 
@@ -225,6 +242,7 @@ impl GvinConfig {
             sharpness: self.sharpness,
             gamma: self.gamma,
             detach_critic: self.detach_critic,
+            bounded_operator: self.bounded_operator,
         };
         seeded(gvin, self.seed)
     }
@@ -283,7 +301,8 @@ pub struct GvinMaps {
     /// maze (the target inside the grid and free, the diagonal corner rule of
     /// `xlvin_maze::grid`), else 0; `[b, moves, N, N]`.
     pub edges: Tensor<4>,
-    /// The graph convolution operator per Q channel and move, `P = w K`, `[l_q, moves]`.
+    /// The graph convolution operator per Q channel and move, `P = w K` (its rows scaled
+    /// to an L1 norm of at most 1 with [`GvinConfig::bounded_operator`]), `[l_q, moves]`.
     pub operator: Tensor<2>,
     /// `v_K`, the value map after the `K` iterations, `[b, N, N]`.
     pub value: Tensor<3>,
@@ -315,6 +334,8 @@ pub struct Gvin {
     gamma: f32,
     /// [`GvinConfig::detach_critic`] (not in the record: old checkpoints load).
     detach_critic: bool,
+    /// [`GvinConfig::bounded_operator`] (not in the record: old checkpoints load).
+    bounded_operator: bool,
 }
 
 impl Gvin {
@@ -359,7 +380,11 @@ impl Gvin {
             TensorData::new(directional_kernel(l, moves, self.sharpness), [l, moves]),
             &device,
         ); // [L, moves]
-        let operator = w.matmul(kernel); // [l_q, moves]
+        let mut operator = w.matmul(kernel); // [l_q, moves]
+        if self.bounded_operator {
+            let norm = operator.clone().abs().sum_dim(1).clamp_min(1.0); // [l_q, 1]
+            operator = operator / norm; // [l_q, moves]
+        }
         let op: Tensor<3> = operator.clone().reshape([1, l_q, moves]); // [1, l_q, moves]
 
         // q_t[a, i] = sum_d P[a, d] edge_d(i) (r + gamma v_{t-1})(i + d),  v_0 = 0.

@@ -62,7 +62,9 @@
 //! not through the reward. On a lattice `theta_ij` takes one value per move, so `P` is an
 //! `l_q x moves` matrix. With `L` = `moves`, `w = K^-1` and `gamma` the discount, one
 //! iteration is one Bellman backup over the legal moves (tested against a hand-written
-//! value iteration).
+//! value iteration). `GvinConfig::bounded_operator` divides each row `P[a]` by
+//! `max(1, sum_m |P[a, m]|)`, which makes the backup a `gamma`-contraction for any
+//! weights, as value iteration's is.
 //!
 //! # GPPN
 //! With `x = [1 - walls, goal]` (the reference's map design has 1 = free):

@@ -82,13 +82,16 @@ fn inverse(a: &[f64], n: usize) -> Vec<f64> {
 }
 
 /// A GVIN whose iterations are Bellman backups of the maze's move graph.
-fn value_iteration_gvin(k: usize, moves: usize) -> Gvin {
+/// `bounded` selects [`GvinConfig::bounded_operator`], which leaves this GVIN as it is: the
+/// identity's rows have norm 1.
+fn value_iteration_gvin(k: usize, moves: usize, bounded: bool) -> Gvin {
     let device = Device::flex();
     let mut gvin = GvinConfig::new(N, moves)
         .with_k(k)
         .with_q_channels(moves)
         .with_directions(moves)
         .with_gamma(GAMMA)
+        .with_bounded_operator(bounded)
         .with_seed(1)
         .init(&device);
     gvin.reward.weight = set(gvin.reward.weight, vec![0.0, GOAL]);
@@ -162,8 +165,8 @@ fn assert_close(what: &str, got: &[f32], want: &[f64]) {
     assert_matches_loops("GVIN", what, got, want);
 }
 
-fn check(k: usize, moves: usize, seed: u64) {
-    let gvin = value_iteration_gvin(k, moves);
+fn check(k: usize, moves: usize, seed: u64, bounded: bool) {
+    let gvin = value_iteration_gvin(k, moves, bounded);
     let mut g = Lcg::new(seed);
     let (walls, agent, goal) = random_maze(N, &mut g);
     let obs = one_observation(N, &walls, agent, goal);
@@ -192,19 +195,82 @@ fn check(k: usize, moves: usize, seed: u64) {
 
 #[test]
 fn one_gvin_iteration_is_one_bellman_backup_over_the_legal_moves() {
-    check(1, 8, 3);
+    check(1, 8, 3, false);
 }
 
 #[test]
 fn k_gvin_iterations_equal_k_steps_of_value_iteration_on_eight_moves() {
     for (k, seed) in [(2, 4), (5, 5), (12, 6)] {
-        check(k, 8, seed);
+        check(k, 8, seed, false);
     }
 }
 
 #[test]
+fn a_bounded_operator_leaves_value_iteration_exact() {
+    check(12, 8, 6, true);
+    check(7, 4, 7, true);
+}
+
+#[test]
 fn k_gvin_iterations_equal_k_steps_of_value_iteration_on_four_moves() {
-    check(7, 4, 7);
+    check(7, 4, 7, false);
+}
+
+#[test]
+fn a_bounded_operator_scales_rows_past_norm_one_and_keeps_the_values_within_the_contraction_bound()
+{
+    // The same weights in both networks: kernel weights drawn from U(-3, 3), so that most
+    // rows of P = w K have L1 norm above 1 and the unbounded iterations grow.
+    let (n, k, moves) = (6, 20, 8);
+    let device = Device::flex();
+    let config = GvinConfig::new(n, moves).with_k(k).with_seed(3);
+    let mut g = Lcg::new(11);
+    let [l_q, l] = [config.q_channels, config.directions];
+    let w: Vec<f32> = (0..l_q * l).map(|_| 3.0 * g.signed()).collect();
+    let mut raw = config.clone().init(&device);
+    raw.w = set(raw.w, w.clone());
+    let mut bounded = config.clone().with_bounded_operator(true).init(&device);
+    bounded.w = set(bounded.w, w);
+    let (walls, agent, goal) = random_maze(n, &mut g);
+    let obs = one_observation(n, &walls, agent, goal);
+    let (raw_maps, maps) = (raw.maps(obs.clone()), bounded.maps(obs));
+
+    // Row a of the bounded operator is row a of w K divided by max(1, its L1 norm).
+    let (p_raw, p) = (to_vec(raw_maps.operator), to_vec(maps.operator));
+    let mut scaled = 0;
+    for a in 0..l_q {
+        let row = &p_raw[a * moves..(a + 1) * moves];
+        let norm: f64 = row.iter().map(|x| f64::from(x.abs())).sum();
+        let want: Vec<f64> = row.iter().map(|&x| f64::from(x) / norm.max(1.0)).collect();
+        assert_close(
+            &format!("bounded row {a}"),
+            &p[a * moves..(a + 1) * moves],
+            &want,
+        );
+        scaled += usize::from(norm > 1.0);
+    }
+    assert!(
+        scaled >= l_q / 2,
+        "only {scaled} of {l_q} rows exceed norm 1: weak test"
+    );
+
+    // |v_t| <= max |r| (1 - gamma^t) / (1 - gamma) (induction: |q_t| <= sum_m |P[a, m]|
+    // (|r| + gamma |v_{t-1}|)), and the unbounded GVIN of the same weights is past it.
+    let gamma = f64::from(config.gamma);
+    let r_max = to_vec(maps.reward)
+        .iter()
+        .fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
+    let bound = r_max * (1.0 - gamma.powi(k as i32)) / (1.0 - gamma);
+    let v_max = |v: Vec<f32>| v.iter().fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
+    let (v_raw, v) = (v_max(to_vec(raw_maps.value)), v_max(to_vec(maps.value)));
+    assert!(
+        v <= bound * (1.0 + 1e-5),
+        "bounded max |v_K| {v} above the bound {bound}"
+    );
+    assert!(
+        v_raw > 10.0 * bound,
+        "unbounded max |v_K| {v_raw} not past the bound {bound}"
+    );
 }
 
 #[test]

@@ -5,6 +5,7 @@
 //! - [`Lcg`], [`values`]: seeded test inputs from a small generator of the tests' own
 //!   (burn's generator is process-global, so tests never draw from it).
 //! - [`grad_paths`]: which parameters of a module received a gradient.
+//! - [`set`]: a parameter set to hand-picked values.
 //! - [`wgpu_device`]: the one probe of a wgpu adapter.
 //!
 //! [`wgpu_device`] is the one probe of a wgpu adapter. On a machine without one (a user's
@@ -180,6 +181,18 @@ pub fn wgpu_device(test: &str) -> Option<Device> {
             None
         }
     }
+}
+
+/// `param` set to `values` (its own shape), on its device and with its gradient
+/// requirement.
+pub fn set<const D: usize>(param: Param<Tensor<D>>, values: Vec<f32>) -> Param<Tensor<D>> {
+    let shape = param.lazy_shape();
+    let device = param.lazy_device();
+    let id = param.id;
+    param.transform_for_load(
+        Tensor::from_data(TensorData::new(values, shape), &device),
+        id,
+    )
 }
 
 #[cfg(test)]

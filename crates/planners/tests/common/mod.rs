@@ -62,16 +62,4 @@ pub fn random_obs(n: usize, b: usize, seed: u64, device: &Device) -> Tensor<2> {
     Tensor::from_data(TensorData::new(flat, [b, 3 * n * n]), device)
 }
 
-/// `param` set to `values` (its own shape), on its device and with its gradient
-/// requirement.
-pub fn set<const D: usize>(param: Param<Tensor<D>>, values: Vec<f32>) -> Param<Tensor<D>> {
-    let shape = param.lazy_shape();
-    let device = param.lazy_device();
-    let id = param.id;
-    param.transform_for_load(
-        Tensor::from_data(TensorData::new(values, shape), &device),
-        id,
-    )
-}
-
-pub use xlvin_testkit::grad_paths;
+pub use xlvin_testkit::{grad_paths, set};
