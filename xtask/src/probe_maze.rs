@@ -13,8 +13,13 @@
 //! the `MazeProbe` object: `{"run", "mazes", "agent", "planner", "gamma", "random_seed",
 //! "train_mazes", "test_mazes", "train_states", "test_states", "unreachable_states",
 //! "latent_dim", "executor_dim", "trained": {"latent": r2, "executor": r2 | null,
-//! "latent_fit": r2, "executor_fit": r2 | null, "critic": r2, "critic_fit": r2}, "random": {...}}` (`*_fit`:
-//! in sample, on the train states).
+//! "latent_fit": r2, "executor_fit": r2 | null, "critic": r2, "critic_fit": r2,
+//! "latent_max_abs": x, "executor_max_abs": x | null, "entropy": nats}, "random": {...},
+//! "operator_rows": {"norms": [x, ...], "sums": [x, ...]} | null}` (`*_fit`: in sample,
+//! on the train states; `*_max_abs` the largest `|feature|` over the test states,
+//! `entropy` the policy's mean there; `operator_rows` GVIN's only, the L1 norm and the sum
+//! of each row of its operator). A value map that has blown up shows there as
+//! a read-out far above the rewards' scale and an entropy near 0.
 
 use std::path::PathBuf;
 
@@ -57,9 +62,16 @@ fn scores(s: &ProbeScores, planner: bool) -> String {
         (Some(e), Some(f)) => format!("{executor} R^2 {e:.4} (train {f:.4})"),
         _ => format!("no {executor}"),
     };
+    let scale = match s.executor_max_abs {
+        Some(e) => format!(
+            "max |{latent}| {:.3e}, max |{executor}| {e:.3e}",
+            s.latent_max_abs
+        ),
+        None => format!("max |{latent}| {:.3e}", s.latent_max_abs),
+    };
     format!(
-        "{first}, {second}, critic R^2 {:.4} (train {:.4})",
-        s.critic, s.critic_fit
+        "{first}, {second}, critic R^2 {:.4} (train {:.4}); {scale}, entropy {:.3}",
+        s.critic, s.critic_fit, s.entropy
     )
 }
 
@@ -85,6 +97,14 @@ pub fn run(args: Args) -> Result<()> {
         probe.random_seed,
         scores(&probe.random, planner)
     );
+    if let Some(rows) = &probe.operator_rows {
+        let list = |xs: &[f64]| xs.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>();
+        eprintln!(
+            "  trained operator's rows: L1 norms {}; sums {}",
+            list(&rows.norms).join(", "),
+            list(&rows.sums).join(", ")
+        );
+    }
     if args.json {
         print_json_line(&probe)?;
     }

@@ -40,12 +40,19 @@
 //!   it (wall bumps, the step limit), not `V*`: its `R^2` is its squared correlation with
 //!   `V*` across the held-out states, a check that the network's own value function
 //!   orders states as the optimal one does.
+//! - **Scale** (every agent): beside the `R^2`s, the largest `|feature|` of each feature
+//!   set over the test states and the policy's mean entropy there, and for GVIN the L1
+//!   norms of its operator's rows. A planner whose values have grown geometrically with
+//!   its iterations (a GVIN row past norm 1, `xlvin_planners::GvinConfig::bounded_operator`)
+//!   shows as a read-out orders of magnitude above the rewards and an entropy near 0:
+//!   its policy is deterministic everywhere and its gradients explode.
 
 use std::path::Path;
 use std::sync::Arc;
 
 use anyhow::Context;
 use burn::prelude::*;
+use burn::tensor::activation::log_softmax;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use xlvin_agent::{Variant, XlvinPolicy};
@@ -446,6 +453,8 @@ pub struct PolicyFeatures {
     pub executor_dim: usize,
     /// The critic's value of each observation `[n]` (the network's own estimate).
     pub critic: Vec<f64>,
+    /// The entropy of the policy at each observation `[n]`, in nats.
+    pub entropy: Vec<f64>,
 }
 
 impl PolicyFeatures {
@@ -457,8 +466,23 @@ impl PolicyFeatures {
             executor: executor.then(Vec::new),
             executor_dim: 0,
             critic: Vec::new(),
+            entropy: Vec::new(),
         }
     }
+}
+
+/// `-sum_a pi(a) log pi(a)` of each row of `logits` `[b, actions]`, in nats (finite for
+/// saturated logits: `log_softmax` is stable, and `0 log 0` comes out 0).
+fn entropies(logits: Tensor<2>) -> anyhow::Result<Vec<f64>> {
+    let [b, _] = logits.dims();
+    let log_pi = log_softmax(logits, 1); // [b, actions]
+    let h = (log_pi.clone().exp() * log_pi).sum_dim(1).neg(); // [b, 1]
+    to_f64(h.reshape([b, 1]))
+}
+
+/// The largest `|x|` of `x` (0 when empty).
+fn max_abs(x: &[f64]) -> f64 {
+    x.iter().fold(0.0, |m, v| m.max(v.abs()))
 }
 
 fn to_f64(t: Tensor<2>) -> anyhow::Result<Vec<f64>> {
@@ -507,8 +531,9 @@ pub fn policy_features(
         // One tree expansion for the executor's output and the critic (the forward pass).
         let levels = policy.plan_for_heads(h.clone());
         let features = policy.features_from_levels(h.clone(), levels.clone());
-        let value = policy.heads(features).value; // [b]
-        out.critic.extend(to_f64(value.reshape([b, 1]))?);
+        let heads = policy.heads(features); // logits [b, actions], value [b]
+        out.critic.extend(to_f64(heads.value.reshape([b, 1]))?);
+        out.entropy.extend(entropies(heads.logits)?);
         if let Some(exec) = out.executor.as_mut() {
             let levels = levels.context("the policy has a processor but no plan")?;
             let chi = levels.into_iter().next().context("no root level")?; // [b, k_exec]
@@ -539,6 +564,7 @@ pub fn planner_features(
             output,
         } = planner.at_agent(x); // [b, d], [b, 1], the heads'
         out.critic.extend(to_f64(output.value.reshape([b, 1]))?);
+        out.entropy.extend(entropies(output.logits)?);
         out.latent_dim = readout.dims()[1];
         out.latent.extend(to_f64(readout)?);
         if let Some(v) = value {
@@ -570,6 +596,18 @@ pub struct ProbeScores {
     pub critic: f64,
     /// From the critic's value, on the train states (in sample).
     pub critic_fit: f64,
+    /// The largest `|h_s|` (a grid planner's `|psi|`) over the test states' features
+    /// (module docs, "Scale").
+    #[serde(default)]
+    pub latent_max_abs: f64,
+    /// The largest `|chi_s|` (a grid planner's `|v_K|` at the agent's cell) over the test
+    /// states; `None` where there is no executor output or value map.
+    #[serde(default)]
+    pub executor_max_abs: Option<f64>,
+    /// The policy's entropy averaged over the test states, in nats (uniform over `A`
+    /// actions: `ln A`; a deterministic policy: 0).
+    #[serde(default)]
+    pub entropy: f64,
 }
 
 /// The probe of `dim`-wide features: `(held-out R^2, in-sample R^2)`.
@@ -658,6 +696,9 @@ pub fn probe_policy(
         executor_fit: executor.map(|e| e.1),
         critic,
         critic_fit,
+        latent_max_abs: max_abs(&ftest.latent),
+        executor_max_abs: ftest.executor.as_deref().map(max_abs),
+        entropy: ftest.entropy.iter().sum::<f64>() / ftest.entropy.len().max(1) as f64,
     };
     let dims = FeatureDims {
         latent: ftrain.latent_dim,
@@ -702,6 +743,47 @@ pub struct MazeProbe {
     pub trained: ProbeScores,
     /// A freshly initialised network of the same config ([`random_policy`]).
     pub random: ProbeScores,
+    /// GVIN only: the rows of the trained operator ([`OperatorRows`]); `None` for every
+    /// other agent.
+    #[serde(default)]
+    pub operator_rows: Option<OperatorRows>,
+}
+
+/// The rows `P[a]` of a GVIN's operator (`xlvin_planners::GvinMaps::operator`), one
+/// number per Q channel `a`. Every row of the untrained GVIN has norm 1.
+///
+/// `norms` bound how much an iteration can amplify the values anywhere (`|q_t| <= norm
+/// (|r| + gamma |v_{t-1}|)`); `sums` are the amplification where every move is legal and
+/// the values equal (an open region): a channel whose sum exceeds `1 / gamma` makes the
+/// values there grow geometrically in `K`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OperatorRows {
+    /// `sum_m |P[a, m]|`.
+    pub norms: Vec<f64>,
+    /// `sum_m P[a, m]`.
+    pub sums: Vec<f64>,
+}
+
+/// The rows of `net`'s GVIN operator (`None` for any other network), read from one
+/// planning pass on the first observation of `states` (the operator does not depend on
+/// the maze).
+pub fn operator_rows(
+    net: &ProbedNet,
+    states: &ValueStates,
+    device: &Device,
+) -> anyhow::Result<Option<OperatorRows>> {
+    let ProbedNet::Planner(Planner::Gvin(gvin)) = net else {
+        return Ok(None);
+    };
+    let (_, obs) = row_batches(&states.obs, states.obs_dim, 1, device)?
+        .next()
+        .context("no state to plan on")?;
+    let operator = gvin.maps(obs).operator; // [l_q, moves]
+    let [l_q, _] = operator.dims();
+    Ok(Some(OperatorRows {
+        norms: to_f64(operator.clone().abs().sum_dim(1).reshape([l_q, 1]))?,
+        sums: to_f64(operator.sum_dim(1).reshape([l_q, 1]))?,
+    }))
 }
 
 /// A freshly initialised XLVIN network of the run's config `cfg` on an `n x n` maze
@@ -860,5 +942,6 @@ pub fn probe_maze(
         executor_dim: dims.executor,
         trained: trained_scores,
         random: random_scores,
+        operator_rows: operator_rows(&trained, &test, device)?,
     })
 }

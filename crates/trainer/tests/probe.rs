@@ -12,8 +12,11 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use xlvin_maze::solve::value_from_distance;
 use xlvin_maze::{Cell, Dataset, Entry, Grid, Maze, MazeEnvConfig, Moves, Split, bfs_distance};
+use xlvin_planners::{GvinConfig, Planner};
+use xlvin_testkit::set;
 use xlvin_trainer::probe::{
-    LinearFit, ProbeError, held_out_r_squared, probe_maze, r_squared, value_states,
+    LinearFit, ProbeError, ProbedNet, held_out_r_squared, operator_rows, probe_maze, probe_policy,
+    r_squared, value_states,
 };
 use xlvin_trainer::{ConfigDir, ExperimentConfig, RunOptions, run_experiment};
 mod common;
@@ -354,8 +357,104 @@ fn tiny_grid_planner_runs_are_probed_on_their_read_out_value_map_and_critic() {
                 assert!((-1e-9..=1.0 + 1e-12).contains(&r2), "{agent}: {probe:?}");
             }
         }
+        for s in [probe.trained, probe.random] {
+            assert!(
+                (0.0..=8f64.ln() + 1e-9).contains(&s.entropy),
+                "{agent}: {probe:?}"
+            );
+            assert!(
+                s.latent_max_abs.is_finite() && s.latent_max_abs > 0.0,
+                "{probe:?}"
+            );
+            assert_eq!(s.executor_max_abs.is_some(), value.is_some(), "{probe:?}");
+        }
+        let rows = probe.operator_rows.as_ref();
+        let widths = rows.map(|r| (r.norms.len(), r.sums.len()));
+        assert_eq!(
+            widths,
+            (agent == "gvin").then_some((10, 10)),
+            "{agent}: {probe:?}"
+        );
+        for (norm, sum) in rows.iter().flat_map(|r| r.norms.iter().zip(&r.sums)) {
+            assert!(
+                sum.abs() <= norm + 1e-9,
+                "|sum| {sum} above the norm {norm}"
+            );
+        }
         assert_ne!(probe.trained, probe.random, "{agent}: another network");
     }
+}
+
+/// A GVIN (`k` iterations, 8 Q channels, one per move) whose every node has reward `c`,
+/// whose operator is `s I` (`w = s I` against a kernel of sharpness 400, whose off-diagonal
+/// entries, at most `((1 + cos 45 deg) / 2)^400 < 1e-27`, vanish beside 1) and whose
+/// policy weights are zero.
+fn uniform_gvin(k: usize, c: f32, s: f32, bounded: bool) -> ProbedNet {
+    let config = GvinConfig::new(8, 8)
+        .with_k(k)
+        .with_q_channels(8)
+        .with_sharpness(400)
+        .with_bounded_operator(bounded);
+    let mut gvin = config.init(&Device::flex());
+    gvin.reward.weight = set(gvin.reward.weight, vec![0.0, 0.0]);
+    gvin.reward.bias = gvin.reward.bias.map(|b| set(b, vec![c]));
+    let w = (0..64)
+        .map(|i| if i / 8 == i % 8 { s } else { 0.0 })
+        .collect();
+    gvin.w = set(gvin.w, w);
+    gvin.fc.weight = set(gvin.fc.weight, vec![0.0; 64]);
+    ProbedNet::Planner(Planner::Gvin(gvin))
+}
+
+#[test]
+fn the_probe_reports_a_gvin_value_map_grown_past_its_rewards_and_the_bound_that_stops_it() {
+    // On an open maze every cell has a legal move and, from v_0 = 0, every value is the
+    // same: v_t = s (c + gamma v_{t-1}), so v_K = s c sum_{j < K} (s gamma)^j. The Q vector
+    // at the agent holds v_K on its legal moves and 0 on the others; the zero policy
+    // weights make the policy uniform, entropy ln 8.
+    let dataset = Arc::new(
+        Dataset::from_entries(
+            8,
+            Moves::Eight,
+            vec![
+                entry(&[], (7, 7), (0, 0), Split::Train),
+                entry(&[], (0, 7), (3, 3), Split::Test),
+            ],
+        )
+        .unwrap(),
+    );
+    let env = MazeEnvConfig::default();
+    let train = value_states(&dataset, Split::Train, env, 0.99).unwrap();
+    let test = value_states(&dataset, Split::Test, env, 0.99).unwrap();
+    let device = Device::flex();
+    let (k, c, s, gamma) = (10, 0.1f64, 1.5f64, f64::from(GvinConfig::DEFAULT_GAMMA));
+    let v_k = |s: f64| s * c * (0..k).map(|j| (s * gamma).powi(j)).sum::<f64>();
+    // Bounded, row a of s I is divided by its norm s: the operator is I.
+    for (bounded, norm, v) in [(false, s, v_k(s)), (true, 1.0, v_k(1.0))] {
+        let net = uniform_gvin(k as usize, c as f32, s as f32, bounded);
+        let (scores, _) = probe_policy(&net, &train, &test, &device).unwrap();
+        let close = |got: f64, want: f64| (got - want).abs() <= 1e-5 * want.max(1.0);
+        assert!(
+            close(scores.latent_max_abs, v),
+            "bounded {bounded}: {scores:?}, v_K {v}"
+        );
+        let value = scores.executor_max_abs.unwrap();
+        assert!(close(value, v), "bounded {bounded}: {scores:?}, v_K {v}");
+        assert!(close(scores.entropy, 8f64.ln()), "{scores:?}");
+        // P = norm I: each row's sum is its norm.
+        let rows = operator_rows(&net, &test, &device).unwrap().unwrap();
+        assert_eq!((rows.norms.len(), rows.sums.len()), (8, 8));
+        for x in rows.norms.iter().chain(&rows.sums) {
+            assert!(close(*x, norm), "{rows:?}, want {norm}");
+        }
+    }
+    // The two cases differ by more than a rounding: 15.8 against 0.956.
+    assert!(
+        v_k(s) > 10.0 * v_k(1.0),
+        "weak test: {} against {}",
+        v_k(s),
+        v_k(1.0)
+    );
 }
 
 #[test]
