@@ -272,6 +272,10 @@ impl CnnEncoderConfig {
                 CnnReadout::Flatten => None,
                 CnnReadout::AgentGoal { agent, goal } => Some([agent, goal]),
             },
+            coords: match self.readout {
+                CnnReadout::Flatten => None,
+                CnnReadout::AgentGoal { .. } => Some(cell_coords(self.height, self.width, device)),
+            },
         };
         seeded(encoder, derive(self.seed, component::ENCODER_LAYERS))
     }
@@ -290,6 +294,32 @@ pub struct CnnEncoder {
     /// The agent's and the goal's channels of a [`CnnReadout::AgentGoal`] read-out;
     /// `None`: flatten.
     agent_goal: Option<[usize; 2]>,
+    /// With `agent_goal`, every input cell's `(row / H, column / W)`, `[H W, 2]`
+    /// ([`cell_coords`]): a constant, built once; not in the record, so checkpoints saved
+    /// before it was kept here load unchanged.
+    coords: Option<Tensor<2>>,
+}
+
+/// `(row / h, column / w)` of every cell of an `h x w` map, row-major: `[h w, 2]`.
+fn cell_coords(h: usize, w: usize, device: &Device) -> Tensor<2> {
+    let mut coords = Vec::with_capacity(h * w * 2);
+    for row in 0..h {
+        for col in 0..w {
+            coords.push(row as f32 / h as f32);
+            coords.push(col as f32 / w as f32);
+        }
+    }
+    Tensor::from_data(TensorData::new(coords, [h * w, 2]), device)
+}
+
+/// `(row, column)` of the goal minus the agent's, divided by `(H, W)`, from their marker
+/// channels (`[b, 2, H*W]`) and the cells' coordinates `coords` (`[H*W, 2]`,
+/// [`cell_coords`]): `[b, 2]`.
+fn goal_offset(markers: Tensor<3>, coords: Tensor<2>) -> Tensor<2> {
+    let [b, _, hw] = markers.dims();
+    let goal_minus_agent: Tensor<2> =
+        markers.clone().narrow(1, 1, 1).reshape([b, hw]) - markers.narrow(1, 0, 1).reshape([b, hw]); // [b, hw]
+    goal_minus_agent.matmul(coords) // [b, 2]
 }
 
 impl CnnEncoder {
@@ -303,9 +333,9 @@ impl CnnEncoder {
     /// Strided convolutions (the Atari encoder) use burn's `Conv2d::forward`.
     pub fn forward(&self, obs: Tensor<2>) -> Tensor<2> {
         let [b, _] = obs.dims();
-        let markers = self
-            .agent_goal
-            .map(|channels| self.markers(obs.clone(), channels));
+        let readout = self.agent_goal.zip(self.coords.as_ref());
+        let markers =
+            readout.map(|(channels, coords)| (self.markers(obs.clone(), channels), coords));
         let obs = if self.scale == 1.0 {
             obs
         } else {
@@ -315,11 +345,11 @@ impl CnnEncoder {
         let map = self.feature_map(x); // [b, c, h, w]
         let mut x = match markers {
             None => map.flatten(1, 3), // [b, c*h*w]
-            Some(markers) => {
+            Some((markers, coords)) => {
                 let [_, c, h, w] = map.dims();
                 let cells: Tensor<3> = map.reshape([b, c, h * w]).swap_dims(1, 2); // [b, hw, c]
                 let at = markers.clone().matmul(cells).reshape([b, 2 * c]); // [b, 2c]
-                let offset = self.goal_offset(markers); // [b, 2]
+                let offset = goal_offset(markers, coords.clone()); // [b, 2]
                 Tensor::cat(vec![at, offset], 1) // [b, 2c + 2]
             }
         };
@@ -358,25 +388,6 @@ impl CnnEncoder {
             ],
             1,
         )
-    }
-
-    /// `(row, column)` of the goal minus the agent's, divided by `(H, W)`, from their
-    /// marker channels (`[b, 2, H*W]`): `[b, 2]`.
-    fn goal_offset(&self, markers: Tensor<3>) -> Tensor<2> {
-        let (h, w) = (self.height, self.width);
-        let mut coords = Vec::with_capacity(h * w * 2);
-        for row in 0..h {
-            for col in 0..w {
-                coords.push(row as f32 / h as f32);
-                coords.push(col as f32 / w as f32);
-            }
-        }
-        let coords: Tensor<2> =
-            Tensor::from_data(TensorData::new(coords, [h * w, 2]), &markers.device());
-        let [b, ..] = markers.dims();
-        let goal_minus_agent: Tensor<2> = markers.clone().narrow(1, 1, 1).reshape([b, h * w])
-            - markers.narrow(1, 0, 1).reshape([b, h * w]); // [b, hw]
-        goal_minus_agent.matmul(coords) // [b, 2]
     }
 
     /// Flat observation dimension `C*H*W` this encoder expects.
