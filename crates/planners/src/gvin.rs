@@ -354,6 +354,26 @@ impl Gvin {
         self.fc.weight.lazy_shape()[1]
     }
 
+    /// The graph convolution operator `P = w K` per Q channel and move (its rows scaled to
+    /// an L1 norm of at most 1 with [`GvinConfig::bounded_operator`]), `[l_q, moves]`: the
+    /// weights' alone, the same for every maze ([`GvinMaps::operator`]).
+    pub fn operator(&self) -> Tensor<2> {
+        let w = self.w.val(); // [l_q, L]
+        let [_, l] = w.dims();
+        let moves = self.actions();
+        let kernel = Tensor::<2>::from_data(
+            TensorData::new(directional_kernel(l, moves, self.sharpness), [l, moves]),
+            &w.device(),
+        ); // [L, moves]
+        let operator = w.matmul(kernel); // [l_q, moves]
+        if self.bounded_operator {
+            let norm = operator.clone().abs().sum_dim(1).clamp_min(1.0); // [l_q, 1]
+            operator / norm // [l_q, moves]
+        } else {
+            operator
+        }
+    }
+
     /// Reward, edges, operator, value and Q maps of `obs` `[b, 3 N^2]` (see [`GvinMaps`]);
     /// they depend on the walls and the goal only, not on where the agent is.
     ///
@@ -374,17 +394,8 @@ impl Gvin {
         let edges = shift.edges(free, p.walls.clone()); // [b, moves, N, N]
         let r = self.reward.forward(Tensor::cat(vec![p.walls, p.goal], 1)); // [b, 1, N, N]
 
-        let w = self.w.val(); // [l_q, L]
-        let [l_q, l] = w.dims();
-        let kernel = Tensor::<2>::from_data(
-            TensorData::new(directional_kernel(l, moves, self.sharpness), [l, moves]),
-            &device,
-        ); // [L, moves]
-        let mut operator = w.matmul(kernel); // [l_q, moves]
-        if self.bounded_operator {
-            let norm = operator.clone().abs().sum_dim(1).clamp_min(1.0); // [l_q, 1]
-            operator = operator / norm; // [l_q, moves]
-        }
+        let operator = self.operator(); // [l_q, moves]
+        let [l_q, _] = operator.dims();
         let op: Tensor<3> = operator.clone().reshape([1, l_q, moves]); // [1, l_q, moves]
 
         // q_t[a, i] = sum_d P[a, d] edge_d(i) (r + gamma v_{t-1})(i + d),  v_0 = 0.

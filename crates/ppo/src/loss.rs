@@ -18,6 +18,17 @@ use burn::tensor::activation::log_softmax;
 use burn::tensor::{Int, Tensor};
 use serde::{Deserialize, Serialize};
 
+/// The entropy `-sum_a pi(a|s) log pi(a|s)` of each row of `log_probs` `[b, actions]`
+/// (`log_softmax` of the logits): `[b]`, in nats. Finite for saturated logits, where
+/// `log_softmax` is stable and `0 log 0` comes out 0. [`ppo_loss`]'s `H` is its mean.
+pub fn entropies(log_probs: Tensor<2>) -> Tensor<1> {
+    let [b, _] = log_probs.dims();
+    (log_probs.clone().exp() * log_probs)
+        .sum_dim(1)
+        .neg()
+        .reshape([b]) // [b]
+}
+
 /// Coefficients and switches of the PPO loss.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LossSettings {
@@ -78,10 +89,7 @@ pub fn ppo_loss(
         .clone()
         .gather(1, actions.reshape([b, 1]))
         .reshape([b]); // [b]
-    let entropy = (log_probs_all.clone().exp() * log_probs_all)
-        .sum_dim(1)
-        .neg()
-        .mean(); // [1]
+    let entropy = entropies(log_probs_all).mean(); // [1]
 
     // The log-ratio is clamped to +-LOG_RATIO_LIMIT before `exp`: a nearly deterministic
     // policy can put -60 or less on an old action, and `exp` of that difference overflows

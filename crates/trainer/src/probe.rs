@@ -472,12 +472,12 @@ impl PolicyFeatures {
     }
 }
 
-/// `-sum_a pi(a) log pi(a)` of each row of `logits` `[b, actions]`, in nats (finite for
-/// saturated logits: `log_softmax` is stable, and `0 log 0` comes out 0).
+/// The policy's entropy at each row of `logits` `[b, actions]`, in nats (PPO's own
+/// [`xlvin_ppo::loss::entropies`], so it is the `entropy` of a run's `metrics.jsonl` per
+/// state).
 fn entropies(logits: Tensor<2>) -> anyhow::Result<Vec<f64>> {
     let [b, _] = logits.dims();
-    let log_pi = log_softmax(logits, 1); // [b, actions]
-    let h = (log_pi.clone().exp() * log_pi).sum_dim(1).neg(); // [b, 1]
+    let h = xlvin_ppo::loss::entropies(log_softmax(logits, 1)); // [b]
     to_f64(h.reshape([b, 1]))
 }
 
@@ -765,21 +765,13 @@ pub struct OperatorRows {
     pub sums: Vec<f64>,
 }
 
-/// The rows of `net`'s GVIN operator (`None` for any other network), read from one
-/// planning pass on the first observation of `states` (the operator does not depend on
-/// the maze).
-pub fn operator_rows(
-    net: &ProbedNet,
-    states: &ValueStates,
-    device: &Device,
-) -> anyhow::Result<Option<OperatorRows>> {
+/// The rows of `net`'s GVIN operator ([`xlvin_planners::Gvin::operator`]); `None` for
+/// any other network.
+pub fn operator_rows(net: &ProbedNet) -> anyhow::Result<Option<OperatorRows>> {
     let ProbedNet::Planner(Planner::Gvin(gvin)) = net else {
         return Ok(None);
     };
-    let (_, obs) = row_batches(&states.obs, states.obs_dim, 1, device)?
-        .next()
-        .context("no state to plan on")?;
-    let operator = gvin.maps(obs).operator; // [l_q, moves]
+    let operator = gvin.operator(); // [l_q, moves]
     let [l_q, _] = operator.dims();
     Ok(Some(OperatorRows {
         norms: to_f64(operator.clone().abs().sum_dim(1).reshape([l_q, 1]))?,
@@ -943,6 +935,6 @@ pub fn probe_maze(
         executor_dim: dims.executor,
         trained: trained_scores,
         random: random_scores,
-        operator_rows: operator_rows(&trained, &test, device)?,
+        operator_rows: operator_rows(&trained)?,
     })
 }

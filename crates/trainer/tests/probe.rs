@@ -442,7 +442,7 @@ fn the_probe_reports_a_gvin_value_map_grown_past_its_rewards_and_the_bound_that_
         assert!(close(value, v), "bounded {bounded}: {scores:?}, v_K {v}");
         assert!(close(scores.entropy, 8f64.ln()), "{scores:?}");
         // P = norm I: each row's sum is its norm.
-        let rows = operator_rows(&net, &test, &device).unwrap().unwrap();
+        let rows = operator_rows(&net).unwrap().unwrap();
         assert_eq!((rows.norms.len(), rows.sums.len()), (8, 8));
         for x in rows.norms.iter().chain(&rows.sums) {
             assert!(close(*x, norm), "{rows:?}, want {norm}");
