@@ -42,6 +42,10 @@ fn d_gamma() -> f32 {
     GvinConfig::DEFAULT_GAMMA
 }
 
+fn d_operator_bound() -> f32 {
+    GvinConfig::DEFAULT_OPERATOR_BOUND
+}
+
 /// Configuration of a [`Gvin`].
 ///
 /// Serde (and so TOML) takes a table with `size` and `actions` and any of the other keys;
@@ -79,7 +83,8 @@ pub struct GvinConfig {
     #[serde(default)]
     pub detach_critic: bool,
     /// Whether every row of the operator is scaled to an L1 norm of at most 1, `P[a] /
-    /// max(1, sum_m |P[a, m]|)` (default `false`: `P = w K` as the paper writes it). A row
+    /// max(1, sum_m |P[a, m]|)` (or of at most [`GvinConfig::operator_bound`]; default
+    /// `false`: `P = w K` as the paper writes it). A row
     /// of value iteration's transition matrix sums to 1, so its backup is a
     /// `gamma`-contraction; with the rows bounded the GVIN's is too, for any weights, and
     /// `|v_t| <= max |r| (1 - gamma^t) / (1 - gamma)`. The untrained GVIN is the same
@@ -88,6 +93,12 @@ pub struct GvinConfig {
     /// `K` (docs/maze-results.md, "What the failing GVINs share").
     #[serde(default)]
     pub bounded_operator: bool,
+    /// The largest L1 norm `b` a row may keep when [`GvinConfig::bounded_operator`] is on
+    /// (default 1): each row becomes `P[a] / max(1, sum_m |P[a, m]| / b)`. Above 1 the
+    /// backup is no longer a contraction, but its growth is capped:
+    /// `|v_t| <= b max |r| sum_{j < t} (b gamma)^j`. Ignored when the bound is off.
+    #[serde(default = "d_operator_bound")]
+    pub operator_bound: f32,
     /// Seed of the initial weights.
     #[serde(default)]
     pub seed: u64,
@@ -111,6 +122,8 @@ impl GvinConfig {
     pub const DEFAULT_SHARPNESS: u32 = 4;
     /// Default `gamma` = 0.99.
     pub const DEFAULT_GAMMA: f32 = 0.99;
+    /// Default row bound `b` = 1: a row of value iteration's transition matrix sums to 1.
+    pub const DEFAULT_OPERATOR_BOUND: f32 = 1.0;
 
     /// A GVIN for `size x size` mazes with `actions` actions and the default settings and
     /// seed 0.
@@ -125,6 +138,7 @@ impl GvinConfig {
             gamma: Self::DEFAULT_GAMMA,
             detach_critic: false,
             bounded_operator: false,
+            operator_bound: Self::DEFAULT_OPERATOR_BOUND,
             seed: 0,
         }
     }
@@ -165,9 +179,16 @@ impl GvinConfig {
         self
     }
 
-    /// With the operator's rows bounded to an L1 norm of 1 (or not).
+    /// With the operator's rows bounded to an L1 norm of [`GvinConfig::operator_bound`]
+    /// (or not).
     pub fn with_bounded_operator(mut self, bounded_operator: bool) -> Self {
         self.bounded_operator = bounded_operator;
+        self
+    }
+
+    /// With the largest L1 norm `b` of a bounded row.
+    pub fn with_operator_bound(mut self, operator_bound: f32) -> Self {
+        self.operator_bound = operator_bound;
         self
     }
 
@@ -200,6 +221,13 @@ impl GvinConfig {
             return Err(PlannerError::Config(format!(
                 "gvin.gamma = {} must be in (0, 1]",
                 self.gamma
+            )));
+        }
+        if !(self.operator_bound.is_finite() && self.operator_bound > 0.0) {
+            return Err(PlannerError::Config(format!(
+                "gvin.operator_bound = {} must be a positive number (the largest L1 norm \
+                 of a bounded operator row)",
+                self.operator_bound
             )));
         }
         Ok(())
@@ -243,6 +271,7 @@ impl GvinConfig {
             gamma: self.gamma,
             detach_critic: self.detach_critic,
             bounded_operator: self.bounded_operator,
+            operator_bound: self.operator_bound,
         };
         seeded(gvin, self.seed)
     }
@@ -302,7 +331,7 @@ pub struct GvinMaps {
     /// `xlvin_maze::grid`), else 0; `[b, moves, N, N]`.
     pub edges: Tensor<4>,
     /// The graph convolution operator per Q channel and move, `P = w K` (its rows scaled
-    /// to an L1 norm of at most 1 with [`GvinConfig::bounded_operator`]), `[l_q, moves]`.
+    /// to an L1 norm of at most `b` with [`GvinConfig::bounded_operator`]), `[l_q, moves]`.
     pub operator: Tensor<2>,
     /// `v_K`, the value map after the `K` iterations, `[b, N, N]`.
     pub value: Tensor<3>,
@@ -336,6 +365,8 @@ pub struct Gvin {
     detach_critic: bool,
     /// [`GvinConfig::bounded_operator`] (not in the record: old checkpoints load).
     bounded_operator: bool,
+    /// [`GvinConfig::operator_bound`] (not in the record).
+    operator_bound: f32,
 }
 
 impl Gvin {
@@ -355,7 +386,7 @@ impl Gvin {
     }
 
     /// The graph convolution operator `P = w K` per Q channel and move (its rows scaled to
-    /// an L1 norm of at most 1 with [`GvinConfig::bounded_operator`]), `[l_q, moves]`: the
+    /// an L1 norm of at most `b` with [`GvinConfig::bounded_operator`]), `[l_q, moves]`: the
     /// weights' alone, the same for every maze ([`GvinMaps::operator`]).
     pub fn operator(&self) -> Tensor<2> {
         let w = self.w.val(); // [l_q, L]
@@ -367,8 +398,13 @@ impl Gvin {
         ); // [L, moves]
         let operator = w.matmul(kernel); // [l_q, moves]
         if self.bounded_operator {
-            let norm = operator.clone().abs().sum_dim(1).clamp_min(1.0); // [l_q, 1]
-            operator / norm // [l_q, moves]
+            let scale = operator
+                .clone()
+                .abs()
+                .sum_dim(1)
+                .div_scalar(self.operator_bound)
+                .clamp_min(1.0); // [l_q, 1]
+            operator / scale // [l_q, moves]
         } else {
             operator
         }

@@ -64,7 +64,9 @@
 //! iteration is one Bellman backup over the legal moves (tested against a hand-written
 //! value iteration). `GvinConfig::bounded_operator` divides each row `P[a]` by
 //! `max(1, sum_m |P[a, m]|)`, which makes the backup a `gamma`-contraction for any
-//! weights, as value iteration's is.
+//! weights, as value iteration's is; `GvinConfig::operator_bound` `b` lets a row keep an
+//! L1 norm up to `b` instead (`max(1, sum_m |P[a, m]| / b)`), capping the values' growth
+//! at `(b gamma)^K` rather than ruling it out.
 //!
 //! # GPPN
 //! With `x = [1 - walls, goal]` (the reference's map design has 1 = free):

@@ -219,8 +219,22 @@ fn k_gvin_iterations_equal_k_steps_of_value_iteration_on_four_moves() {
 #[test]
 fn a_bounded_operator_scales_rows_past_norm_one_and_keeps_the_values_within_the_contraction_bound()
 {
+    check_bounded_rows(1.0);
+}
+
+#[test]
+fn a_bound_above_one_scales_rows_past_it_and_caps_the_values_growth() {
+    check_bounded_rows(1.5);
+}
+
+/// A GVIN with [`GvinConfig::operator_bound`] `b` against the unbounded GVIN of the same
+/// weights: each bounded row is the raw row over `max(1, norm / b)`, and
+/// `max |v_K| <= b max |r| sum_{j < K} (b gamma)^j` (the contraction bound
+/// `max |r| (1 - gamma^K) / (1 - gamma)` at `b = 1`), which the unbounded GVIN exceeds
+/// more than tenfold.
+fn check_bounded_rows(b: f32) {
     // The same weights in both networks: kernel weights drawn from U(-3, 3), so that most
-    // rows of P = w K have L1 norm above 1 and the unbounded iterations grow.
+    // rows of P = w K have L1 norm above b and the unbounded iterations grow.
     let (n, k, moves) = (6, 20, 8);
     let device = Device::flex();
     let config = GvinConfig::new(n, moves).with_k(k).with_seed(3);
@@ -229,47 +243,56 @@ fn a_bounded_operator_scales_rows_past_norm_one_and_keeps_the_values_within_the_
     let w: Vec<f32> = (0..l_q * l).map(|_| 3.0 * g.signed()).collect();
     let mut raw = config.clone().init(&device);
     raw.w = set(raw.w, w.clone());
-    let mut bounded = config.clone().with_bounded_operator(true).init(&device);
+    let mut bounded = config
+        .clone()
+        .with_bounded_operator(true)
+        .with_operator_bound(b)
+        .init(&device);
     bounded.w = set(bounded.w, w);
     let (walls, agent, goal) = random_maze(n, &mut g);
     let obs = one_observation(n, &walls, agent, goal);
     let (raw_maps, maps) = (raw.maps(obs.clone()), bounded.maps(obs));
 
-    // Row a of the bounded operator is row a of w K divided by max(1, its L1 norm).
+    // Row a of the bounded operator is row a of w K divided by max(1, its L1 norm / b).
+    let b = f64::from(b);
     let (p_raw, p) = (to_vec(raw_maps.operator), to_vec(maps.operator));
     let mut scaled = 0;
     for a in 0..l_q {
         let row = &p_raw[a * moves..(a + 1) * moves];
         let norm: f64 = row.iter().map(|x| f64::from(x.abs())).sum();
-        let want: Vec<f64> = row.iter().map(|&x| f64::from(x) / norm.max(1.0)).collect();
+        let want: Vec<f64> = row
+            .iter()
+            .map(|&x| f64::from(x) / (norm / b).max(1.0))
+            .collect();
         assert_close(
-            &format!("bounded row {a}"),
+            &format!("bounded row {a} (b = {b})"),
             &p[a * moves..(a + 1) * moves],
             &want,
         );
-        scaled += usize::from(norm > 1.0);
+        scaled += usize::from(norm > b);
     }
     assert!(
         scaled >= l_q / 2,
-        "only {scaled} of {l_q} rows exceed norm 1: weak test"
+        "only {scaled} of {l_q} rows exceed norm {b}: weak test"
     );
 
-    // |v_t| <= max |r| (1 - gamma^t) / (1 - gamma) (induction: |q_t| <= sum_m |P[a, m]|
-    // (|r| + gamma |v_{t-1}|)), and the unbounded GVIN of the same weights is past it.
+    // |v_t| <= b max |r| sum_{j < t} (b gamma)^j (induction: |q_t| <= sum_m |P[a, m]|
+    // (|r| + gamma |v_{t-1}|) <= b (|r| + gamma |v_{t-1}|)), and the unbounded GVIN of the
+    // same weights is past it.
     let gamma = f64::from(config.gamma);
     let r_max = to_vec(maps.reward)
         .iter()
         .fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
-    let bound = r_max * (1.0 - gamma.powi(k as i32)) / (1.0 - gamma);
+    let bound = b * r_max * (0..k).map(|j| (b * gamma).powi(j as i32)).sum::<f64>();
     let v_max = |v: Vec<f32>| v.iter().fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
     let (v_raw, v) = (v_max(to_vec(raw_maps.value)), v_max(to_vec(maps.value)));
     assert!(
         v <= bound * (1.0 + 1e-5),
-        "bounded max |v_K| {v} above the bound {bound}"
+        "bounded max |v_K| {v} above the bound {bound} (b = {b})"
     );
     assert!(
         v_raw > 10.0 * bound,
-        "unbounded max |v_K| {v_raw} not past the bound {bound}"
+        "unbounded max |v_K| {v_raw} not past the bound {bound} (b = {b})"
     );
 }
 

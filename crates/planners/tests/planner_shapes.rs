@@ -337,6 +337,11 @@ fn invalid_configs_are_reported_naming_the_setting() {
         err(GvinConfig::new(8, 8).with_directions(0).validate()),
         "gvin.directions = 0 must be at least 1"
     );
+    assert_eq!(
+        err(GvinConfig::new(8, 8).with_operator_bound(0.0).validate()),
+        "gvin.operator_bound = 0 must be a positive number (the largest L1 norm of a \
+         bounded operator row)"
+    );
     assert!(VinConfig::new(16, 4).validate().is_ok());
     assert_eq!(VinConfig::new(16, 4).obs_dim(), 768);
 }
