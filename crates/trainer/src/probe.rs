@@ -42,7 +42,7 @@
 //!   orders states as the optimal one does.
 //! - **Scale** (every agent): beside the `R^2`s, the largest `|feature|` of each feature
 //!   set over the test states and the policy's mean entropy there, and for GVIN the L1
-//!   norm and the sum of each row of its operator ([`OperatorRows`]). A planner whose
+//!   norm, the sum and the peak share of each row of its operator ([`OperatorRows`]). A planner whose
 //!   values grow geometrically with its iterations (a GVIN row of positive entries summing
 //!   past `1 / gamma`; `xlvin_planners::GvinConfig::bounded_operator` rules it out) shows
 //!   as a read-out orders of magnitude above the rewards' scale, and where its policy
@@ -763,6 +763,12 @@ pub struct OperatorRows {
     pub norms: Vec<f64>,
     /// `sum_m P[a, m]`.
     pub sums: Vec<f64>,
+    /// `max_m |P[a, m]| / sum_m |P[a, m]|`, the share of the row's norm on its largest
+    /// entry: 1 for a row with one nonzero entry (value iteration's rows of deterministic
+    /// moves, one per move), `1 / moves` for a row that weighs every move alike (a
+    /// channel that averages its neighbours' values instead of choosing one).
+    #[serde(default)]
+    pub peaks: Vec<f64>,
 }
 
 /// The rows of `net`'s GVIN operator ([`xlvin_planners::Gvin::operator`]); `None` for
@@ -773,8 +779,16 @@ pub fn operator_rows(net: &ProbedNet) -> anyhow::Result<Option<OperatorRows>> {
     };
     let operator = gvin.operator(); // [l_q, moves]
     let [l_q, _] = operator.dims();
+    let abs = operator.clone().abs(); // [l_q, moves]
+    let norms = to_f64(abs.clone().sum_dim(1).reshape([l_q, 1]))?;
+    let largest = to_f64(abs.max_dim(1).reshape([l_q, 1]))?;
     Ok(Some(OperatorRows {
-        norms: to_f64(operator.clone().abs().sum_dim(1).reshape([l_q, 1]))?,
+        peaks: largest
+            .iter()
+            .zip(&norms)
+            .map(|(m, n)| if *n > 0.0 { m / n } else { 0.0 })
+            .collect(),
+        norms,
         sums: to_f64(operator.sum_dim(1).reshape([l_q, 1]))?,
     }))
 }

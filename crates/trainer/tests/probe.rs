@@ -369,12 +369,18 @@ fn tiny_grid_planner_runs_are_probed_on_their_read_out_value_map_and_critic() {
             assert_eq!(s.executor_max_abs.is_some(), value.is_some(), "{probe:?}");
         }
         let rows = probe.operator_rows.as_ref();
-        let widths = rows.map(|r| (r.norms.len(), r.sums.len()));
+        let widths = rows.map(|r| (r.norms.len(), r.sums.len(), r.peaks.len()));
         assert_eq!(
             widths,
-            (agent == "gvin").then_some((10, 10)),
+            (agent == "gvin").then_some((10, 10, 10)),
             "{agent}: {probe:?}"
         );
+        for peak in rows.iter().flat_map(|r| &r.peaks) {
+            assert!(
+                (1.0 / 8.0 - 1e-9..=1.0 + 1e-9).contains(peak),
+                "{agent}: a peak share outside [1 / moves, 1]: {probe:?}"
+            );
+        }
         for (norm, sum) in rows.iter().flat_map(|r| r.norms.iter().zip(&r.sums)) {
             assert!(
                 sum.abs() <= norm + 1e-9,
@@ -441,11 +447,15 @@ fn the_probe_reports_a_gvin_value_map_grown_past_its_rewards_and_the_bound_that_
         let value = scores.executor_max_abs.unwrap();
         assert!(close(value, v), "bounded {bounded}: {scores:?}, v_K {v}");
         assert!(close(scores.entropy, 8f64.ln()), "{scores:?}");
-        // P = norm I: each row's sum is its norm.
+        // P = norm I: each row's sum is its norm, all of it on one entry.
         let rows = operator_rows(&net).unwrap().unwrap();
         assert_eq!((rows.norms.len(), rows.sums.len()), (8, 8));
         for x in rows.norms.iter().chain(&rows.sums) {
             assert!(close(*x, norm), "{rows:?}, want {norm}");
+        }
+        assert_eq!(rows.peaks.len(), 8);
+        for x in &rows.peaks {
+            assert!(close(*x, 1.0), "{rows:?}, want peak shares of 1");
         }
     }
     // The two cases differ by more than a rounding: 15.8 against 0.956.
