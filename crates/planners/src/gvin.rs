@@ -84,9 +84,9 @@ pub struct GvinConfig {
     pub detach_critic: bool,
     /// Whether every row of the operator is scaled to an L1 norm of at most 1, `P[a] /
     /// max(1, sum_m |P[a, m]|)` (or of at most [`GvinConfig::operator_bound`]; default
-    /// `false`: `P = w K` as the paper writes it). A row
-    /// of value iteration's transition matrix sums to 1, so its backup is a
-    /// `gamma`-contraction; with the rows bounded the GVIN's is too, for any weights, and
+    /// `false`: `P = w K` as the paper writes it). A row of value iteration's transition
+    /// matrix sums to 1, so its backup is a `gamma`-contraction; with the rows bounded
+    /// to 1 the GVIN's is too, for any weights, and
     /// `|v_t| <= max |r| (1 - gamma^t) / (1 - gamma)`. The untrained GVIN is the same
     /// network either way (its rows start at norm 1, [`GvinConfig::init`]); what the bound
     /// stops is training growing a row past 1, after which `v_K` grows geometrically in
@@ -96,7 +96,8 @@ pub struct GvinConfig {
     /// The largest L1 norm `b` a row may keep when [`GvinConfig::bounded_operator`] is on
     /// (default 1): each row becomes `P[a] / max(1, sum_m |P[a, m]| / b)`. Above 1 the
     /// backup is no longer a contraction, but its growth is capped:
-    /// `|v_t| <= b max |r| sum_{j < t} (b gamma)^j`. Ignored when the bound is off.
+    /// `|v_t| <= b max |r| sum_{j < t} (b gamma)^j`. With `b >= 1` the untrained GVIN is
+    /// unchanged (its rows start at norm 1). Ignored when the bound is off.
     #[serde(default = "d_operator_bound")]
     pub operator_bound: f32,
     /// Seed of the initial weights.
