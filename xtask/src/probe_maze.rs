@@ -15,11 +15,12 @@
 //! "latent_dim", "executor_dim", "trained": {"latent": r2, "executor": r2 | null,
 //! "latent_fit": r2, "executor_fit": r2 | null, "critic": r2, "critic_fit": r2,
 //! "latent_max_abs": x, "executor_max_abs": x | null, "entropy": nats}, "random": {...},
-//! "operator_rows": {"norms": [x, ...], "sums": [x, ...], "peaks": [x, ...]} | null}` (`*_fit`: in sample,
-//! on the train states; `*_max_abs` the largest `|feature|` over the test states,
-//! `entropy` the policy's mean there; `operator_rows` GVIN's only, the L1 norm, the sum
-//! and the share of the norm on the largest entry of each row of its operator). A value map that has blown up shows there as
-//! a read-out far above the rewards' scale and an entropy near 0.
+//! "operator_rows": {"norms": [x, ...], "sums": [x, ...], "peaks": [x, ...]} | null}`
+//! (`*_fit`: in sample, on the train states; `*_max_abs` the largest `|feature|` over the
+//! test states, `entropy` the policy's mean there; `operator_rows` GVIN's only, the L1
+//! norm, the sum and the share of the norm on the largest entry of each row of its
+//! operator). A value map that has blown up shows there as a read-out far above the
+//! rewards' scale and an entropy near 0.
 
 use std::path::PathBuf;
 

@@ -332,7 +332,8 @@ pub struct GvinMaps {
     /// `xlvin_maze::grid`), else 0; `[b, moves, N, N]`.
     pub edges: Tensor<4>,
     /// The graph convolution operator per Q channel and move, `P = w K` (its rows scaled
-    /// to an L1 norm of at most `b` with [`GvinConfig::bounded_operator`]), `[l_q, moves]`.
+    /// to an L1 norm of at most [`GvinConfig::operator_bound`] with
+    /// [`GvinConfig::bounded_operator`]), `[l_q, moves]`.
     pub operator: Tensor<2>,
     /// `v_K`, the value map after the `K` iterations, `[b, N, N]`.
     pub value: Tensor<3>,
@@ -387,8 +388,9 @@ impl Gvin {
     }
 
     /// The graph convolution operator `P = w K` per Q channel and move (its rows scaled to
-    /// an L1 norm of at most `b` with [`GvinConfig::bounded_operator`]), `[l_q, moves]`: the
-    /// weights' alone, the same for every maze ([`GvinMaps::operator`]).
+    /// an L1 norm of at most [`GvinConfig::operator_bound`] with
+    /// [`GvinConfig::bounded_operator`]), `[l_q, moves]`: the weights' alone, the same for
+    /// every maze ([`GvinMaps::operator`]).
     pub fn operator(&self) -> Tensor<2> {
         let w = self.w.val(); // [l_q, L]
         let [_, l] = w.dims();
