@@ -579,7 +579,7 @@ pub fn maze_markdown(
         let _ = writeln!(md, "## {size}x{size} mazes\n");
         let _ = writeln!(
             md,
-            "| agent | run | seeds | levels passed | per seed (passed, stopped on) | PPO steps per seed | train s per seed | steps/s |"
+            "| agent | run | seeds | levels passed | per seed (passed; stopped on, or the steps to pass every level) | PPO steps per seed | train s per seed | steps/s |"
         );
         let _ = writeln!(md, "|---|---|---:|---:|---|---:|---:|---:|");
         for c in &cells {
@@ -595,7 +595,7 @@ pub fn maze_markdown(
                         100.0 * rate
                     ),
                     (Some(l), None) => format!("s{}: {} (gave up level {l})", s.seed, s.passed),
-                    (None, _) => format!("s{}: {}", s.seed, s.passed),
+                    (None, _) => format!("s{}: {} in {} steps", s.seed, s.passed, s.env_steps),
                 })
                 .collect();
             let _ = writeln!(
@@ -1020,6 +1020,40 @@ mod tests {
         );
         assert!(out.join("maze-results/maze8x8.svg").is_file());
         assert!(md.contains("](maze-results/maze8x8-up-to.svg)"), "{md}");
+        let _ = std::fs::remove_dir_all(&out);
+    }
+
+    #[test]
+    fn a_seed_that_passed_every_level_is_reported_with_the_steps_it_took() {
+        let out =
+            std::env::temp_dir().join(format!("xlvin-maze-study-steps-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&out);
+        let root = out.join("vin-maze8x8-quick");
+        let passed = LevelOutcome::Passed;
+        // Levels 1-4 passed in 2,000 + 1,000 + 3,000 + 4,000 steps; `write_run` adds 1,000
+        // steps of the run beyond the levels' (the rollout the last level passed in).
+        let levels = (1..=4)
+            .zip([2000, 1000, 3000, 4000])
+            .map(|(level, steps)| line(level, passed, steps, &[(level, 20, 19)]))
+            .collect();
+        write_run(&root, 7, true, levels, None);
+        let cell = MazeCell {
+            entrant: MazeEntrant::Vin,
+            size: 8,
+        };
+        let r = cell_result(&out, cell, "vin-maze8x8-quick", &[7]).unwrap();
+        assert_eq!(r.seeds[0].stopped_on, None);
+        let report = MazeReport {
+            cells: vec![r],
+            protocols: vec![],
+        };
+        let md_path = out.join("maze-results.md");
+        write_maze_markdown(&report, &md_path, "cargo xtask reproduce mazes", &[7]).unwrap();
+        let md = std::fs::read_to_string(&md_path).unwrap();
+        assert!(
+            md.contains("| 4.0 | s7: 4 in 11000 steps | 11000 |"),
+            "{md}"
+        );
         let _ = std::fs::remove_dir_all(&out);
     }
 }
