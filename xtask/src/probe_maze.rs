@@ -14,12 +14,15 @@
 //! "train_mazes", "test_mazes", "train_states", "test_states", "unreachable_states",
 //! "latent_dim", "executor_dim", "trained": {"latent": r2, "executor": r2 | null,
 //! "latent_fit": r2, "executor_fit": r2 | null, "critic": r2, "critic_fit": r2,
-//! "latent_max_abs": x, "executor_max_abs": x | null, "entropy": nats}, "random": {...},
-//! "operator_rows": {"norms": [x, ...], "sums": [x, ...], "peaks": [x, ...]} | null}`
+//! "latent_max_abs": x, "executor_max_abs": x | null, "entropy": nats, "cell_rewards":
+//! {"free": x, "goal": x, "wall": x} | null}, "random": {...}, "operator_rows": {"norms":
+//! [x, ...], "sums": [x, ...], "peaks": [x, ...]} | null}`
 //! (`*_fit`: in sample, on the train states; `*_max_abs` the largest `|feature|` over the
 //! test states, `entropy` the policy's mean there; `operator_rows` GVIN's only, the L1
 //! norm, the sum and the share of the norm on the largest entry of each row of its
-//! operator). A value map that has blown up shows there as a read-out far above the
+//! operator; `cell_rewards` GVIN's only, its reward signal on a free cell, the goal and
+//! a wall, the random network's with `--seed` the run's own being the run's initial
+//! one). A value map that has blown up shows there as a read-out far above the
 //! rewards' scale and an entropy near 0.
 
 use std::path::PathBuf;
@@ -106,6 +109,14 @@ pub fn run(args: Args) -> Result<()> {
             list(&rows.sums).join(", "),
             list(&rows.peaks).join(", ")
         );
+    }
+    for (which, scores) in [("trained", &probe.trained), ("random", &probe.random)] {
+        if let Some(r) = &scores.cell_rewards {
+            eprintln!(
+                "  {which} reward signal: free cell {:.4}, goal {:.4}, wall {:.4}",
+                r.free, r.goal, r.wall
+            );
+        }
     }
     if args.json {
         print_json_line(&probe)?;

@@ -100,6 +100,15 @@ pub struct GvinConfig {
     /// unchanged (its rows start at norm 1). Ignored when the bound is off.
     #[serde(default = "d_operator_bound")]
     pub operator_bound: f32,
+    /// Whether `f_R` starts at 0 on free cells and above 0 on the goal: its bias 0 and its
+    /// goal weight the magnitude of the drawn one (default `false`: bias and both weights
+    /// as drawn, like every other layer's). GVIN scores a move that is not an edge 0, so
+    /// its max over Q channels is value iteration's only while the values of legal moves
+    /// are not below 0; an untrained reward below 0 at the goal makes the goal's cell the
+    /// least valued, and on 8x8 and 16x16 every seed drawn so was a run that stalled
+    /// (docs/maze-results.md, "What decides a GVIN run: the sign of its goal's reward").
+    #[serde(default)]
+    pub positive_goal_init: bool,
     /// Seed of the initial weights.
     #[serde(default)]
     pub seed: u64,
@@ -140,6 +149,7 @@ impl GvinConfig {
             detach_critic: false,
             bounded_operator: false,
             operator_bound: Self::DEFAULT_OPERATOR_BOUND,
+            positive_goal_init: false,
             seed: 0,
         }
     }
@@ -190,6 +200,12 @@ impl GvinConfig {
     /// With the largest L1 norm `b` of a bounded row.
     pub fn with_operator_bound(mut self, operator_bound: f32) -> Self {
         self.operator_bound = operator_bound;
+        self
+    }
+
+    /// With `f_R` started at 0 on free cells and above 0 on the goal (or not).
+    pub fn with_positive_goal_init(mut self, positive_goal_init: bool) -> Self {
+        self.positive_goal_init = positive_goal_init;
         self
     }
 
@@ -246,7 +262,8 @@ impl GvinConfig {
     /// gain is about 2 per iteration, and an untrained GVIN's values reached 1e4 after 10
     /// iterations on 8x8 and 1e8 after 20 on 16x16, which saturates the policy; from zero
     /// (as VIN's `W_v`) the planner starts silent and learned more slowly
-    /// (docs/planners.md).
+    /// (docs/planners.md). With [`GvinConfig::positive_goal_init`], `f_R`'s bias is then
+    /// set to 0 and its goal weight to its absolute value.
     ///
     /// # Panics
     /// When [`GvinConfig::validate`] fails (the message names the setting).
@@ -274,7 +291,11 @@ impl GvinConfig {
             bounded_operator: self.bounded_operator,
             operator_bound: self.operator_bound,
         };
-        seeded(gvin, self.seed)
+        let mut gvin = seeded(gvin, self.seed);
+        if self.positive_goal_init {
+            gvin.reward = positive_goal(gvin.reward);
+        }
+        gvin
     }
 
     /// The initial `w` `[l_q, L]`, row-major (see [`GvinConfig::init`]).
@@ -299,6 +320,29 @@ impl GvinConfig {
         }
         w
     }
+}
+
+/// `f_R` (`[walls, goal] -> 1`, 1x1 with bias) with its bias 0 and its goal weight made
+/// non-negative: the reward is then 0 on free cells and `|w_goal|` on the goal. The new
+/// values are loaded into the same parameters (as [`seeded`] loads its draws), so they stay
+/// leaves that train.
+fn positive_goal(mut reward: Conv2d) -> Conv2d {
+    let weight = reward.weight;
+    let (id, shape, device) = (weight.id, weight.lazy_shape(), weight.lazy_device());
+    let mut w: Vec<f32> = weight
+        .val()
+        .into_data()
+        .try_to_vec()
+        .expect("f32 parameters");
+    // [1, 2, 1, 1]: channel 0 the walls, 1 the goal.
+    w[1] = w[1].abs();
+    reward.weight =
+        weight.transform_for_load(Tensor::from_data(TensorData::new(w, shape), &device), id);
+    reward.bias = reward.bias.map(|b| {
+        let (id, shape, device) = (b.id, b.lazy_shape(), b.lazy_device());
+        b.transform_for_load(Tensor::zeros(shape, &device), id)
+    });
+    reward
 }
 
 /// The direction `theta` of move `(d_row, d_col)` in the plane, rows growing downwards:

@@ -320,3 +320,75 @@ fn gvin_edges_follow_the_corner_rule_on_a_hand_made_maze() {
     assert_eq!(edge(north, 0, 0), 0.0, "N off the grid");
     assert_eq!(edge(east, 0, 1), 0.0, "nothing leaves a wall");
 }
+
+#[test]
+fn the_positive_goal_init_starts_the_reward_at_zero_on_free_cells_and_above_zero_on_the_goal() {
+    let mut g = Lcg::new(11);
+    let (walls, agent, goal) = random_maze(N, &mut g);
+    let wall = walls.iter().position(|&w| w).expect("a wall in the maze");
+    let free = (0..N * N)
+        .find(|&i| !walls[i] && i != goal)
+        .expect("a free cell");
+    let obs = one_observation(N, &walls, agent, goal);
+    let mut drawn_below_zero = 0;
+    for seed in 0..16 {
+        let drawn = GvinConfig::new(N, 8).with_seed(seed).init(&Device::flex());
+        let started = GvinConfig::new(N, 8)
+            .with_seed(seed)
+            .with_positive_goal_init(true)
+            .init(&Device::flex());
+        let [w_walls, w_goal] = to_vec(drawn.reward.weight.val())[..] else {
+            panic!("f_R has two weights")
+        };
+        let bias = to_vec(drawn.reward.bias.as_ref().unwrap().val())[0];
+        assert_eq!(
+            to_vec(started.reward.weight.val()),
+            vec![w_walls, w_goal.abs()],
+            "seed {seed}: the walls' weight as drawn, the goal's made non-negative"
+        );
+        assert_eq!(
+            to_vec(started.reward.bias.as_ref().unwrap().val()),
+            vec![0.0]
+        );
+        // Everything else is the drawn network's.
+        assert_eq!(
+            to_vec(started.w.val()),
+            to_vec(drawn.w.val()),
+            "seed {seed}"
+        );
+        assert_eq!(
+            to_vec(started.fc.weight.val()),
+            to_vec(drawn.fc.weight.val())
+        );
+        assert_eq!(
+            to_vec(started.critic.weight.val()),
+            to_vec(drawn.critic.weight.val())
+        );
+        // On the maze: 0 on a free cell, |w_goal| > 0 on the goal, w_walls on a wall.
+        let r = to_vec(started.maps(obs.clone()).reward); // [1, N, N]
+        assert_eq!((r[free], r[goal], r[wall]), (0.0, w_goal.abs(), w_walls));
+        assert!(r[goal] > 0.0, "seed {seed}");
+        let r_drawn = to_vec(drawn.maps(obs.clone()).reward);
+        assert!((r_drawn[goal] - (bias + w_goal)).abs() < 1e-6);
+        drawn_below_zero += usize::from(r_drawn[goal] < 0.0);
+    }
+    assert!(
+        drawn_below_zero > 0,
+        "weak test: no seed drew a goal reward below 0"
+    );
+    // The edited parameters still train.
+    let device = Device::flex().autodiff();
+    let started = GvinConfig::new(N, 8)
+        .with_positive_goal_init(true)
+        .init(&device);
+    assert!(started.reward.weight.val().is_require_grad());
+    assert!(
+        started
+            .reward
+            .bias
+            .as_ref()
+            .unwrap()
+            .val()
+            .is_require_grad()
+    );
+}

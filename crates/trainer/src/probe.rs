@@ -42,7 +42,8 @@
 //!   orders states as the optimal one does.
 //! - **Scale** (every agent): beside the `R^2`s, the largest `|feature|` of each feature
 //!   set over the test states and the policy's mean entropy there, and for GVIN the L1
-//!   norm, the sum and the peak share of each row of its operator ([`OperatorRows`]). A
+//!   norm, the sum and the peak share of each row of its operator ([`OperatorRows`]) and
+//!   its reward signal on a free cell, the goal and a wall ([`CellRewards`]). A
 //!   planner whose values grow geometrically with its iterations (a GVIN row of positive
 //!   entries summing past `1 / gamma`; `xlvin_planners::GvinConfig::bounded_operator`
 //!   rules it out) shows as a read-out orders of magnitude above the rewards' scale, and
@@ -610,6 +611,11 @@ pub struct ProbeScores {
     /// actions: `ln A`; a deterministic policy: 0).
     #[serde(default)]
     pub entropy: f64,
+    /// GVIN only: its reward signal on each kind of cell ([`CellRewards`]); `None` for
+    /// every other network. For the random network built with the run's seed, these are
+    /// the run's initial rewards.
+    #[serde(default)]
+    pub cell_rewards: Option<CellRewards>,
 }
 
 /// The probe of `dim`-wide features: `(held-out R^2, in-sample R^2)`.
@@ -701,6 +707,7 @@ pub fn probe_policy(
         latent_max_abs: max_abs(&ftest.latent),
         executor_max_abs: ftest.executor.as_deref().map(max_abs),
         entropy: ftest.entropy.iter().sum::<f64>() / ftest.entropy.len().max(1) as f64,
+        cell_rewards: cell_rewards(net)?,
     };
     let dims = FeatureDims {
         latent: ftrain.latent_dim,
@@ -749,6 +756,49 @@ pub struct MazeProbe {
     /// other agent.
     #[serde(default)]
     pub operator_rows: Option<OperatorRows>,
+}
+
+/// A GVIN's reward signal `r = f_R([walls, goal])` (`xlvin_planners::GvinMaps::reward`) on
+/// each kind of cell. `f_R` is a 1x1 convolution, so `r` takes one value per kind: its
+/// bias on a free cell, plus the goal channel's weight on the goal, plus the walls'
+/// weight on a wall.
+///
+/// The sign matters: GVIN scores a move that is not an edge of the maze's graph 0 (`P_ij =
+/// 0` off the edges), so where `r + gamma v` is below 0 on free cells, an illegal move
+/// beats every legal one, and a Q channel of positive weights values a cell higher the
+/// fewer legal moves it has.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CellRewards {
+    /// `r` on a free cell that is not the goal.
+    pub free: f64,
+    /// `r` on the goal cell.
+    pub goal: f64,
+    /// `r` on a wall cell.
+    pub wall: f64,
+}
+
+/// The reward signal of `net`'s GVIN on each kind of cell ([`CellRewards`]); `None` for
+/// any other network.
+pub fn cell_rewards(net: &ProbedNet) -> anyhow::Result<Option<CellRewards>> {
+    let ProbedNet::Planner(Planner::Gvin(gvin)) = net else {
+        return Ok(None);
+    };
+    let weight = to_f64(gvin.reward.weight.val().reshape([1, -1]))?; // [1, 2]
+    let [wall, goal] = weight[..] else {
+        anyhow::bail!("f_R has {} weights, expected 2 (walls, goal)", weight.len());
+    };
+    let bias = match &gvin.reward.bias {
+        Some(b) => to_f64(b.val().reshape([1, -1]))?
+            .first()
+            .copied()
+            .unwrap_or(0.0),
+        None => 0.0,
+    };
+    Ok(Some(CellRewards {
+        free: bias,
+        goal: bias + goal,
+        wall: bias + wall,
+    }))
 }
 
 /// The rows `P[a]` of a GVIN's operator (`xlvin_planners::GvinMaps::operator`), one

@@ -7,16 +7,16 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use burn::tensor::Device;
+use burn::tensor::{Device, Tensor, TensorData};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use xlvin_maze::solve::value_from_distance;
 use xlvin_maze::{Cell, Dataset, Entry, Grid, Maze, MazeEnvConfig, Moves, Split, bfs_distance};
-use xlvin_planners::{GvinConfig, Planner};
+use xlvin_planners::{GvinConfig, Planner, VinConfig};
 use xlvin_testkit::set;
 use xlvin_trainer::probe::{
-    LinearFit, ProbeError, ProbedNet, held_out_r_squared, operator_rows, probe_maze, probe_policy,
-    r_squared, value_states,
+    LinearFit, ProbeError, ProbedNet, cell_rewards, held_out_r_squared, operator_rows, probe_maze,
+    probe_policy, r_squared, value_states,
 };
 use xlvin_trainer::{ConfigDir, ExperimentConfig, RunOptions, run_experiment};
 mod common;
@@ -368,6 +368,13 @@ fn tiny_grid_planner_runs_are_probed_on_their_read_out_value_map_and_critic() {
             );
             assert_eq!(s.executor_max_abs.is_some(), value.is_some(), "{probe:?}");
         }
+        for s in [&probe.trained, &probe.random] {
+            assert_eq!(
+                s.cell_rewards.is_some(),
+                agent == "gvin",
+                "{agent}: {probe:?}"
+            );
+        }
         let rows = probe.operator_rows.as_ref();
         let widths = rows.map(|r| (r.norms.len(), r.sums.len(), r.peaks.len()));
         assert_eq!(
@@ -476,4 +483,35 @@ fn agents_without_an_encoder_latent_are_refused_by_name() {
     let err = probe_maze(&run, &file, &ConfigDir::workspace(), 0, &Device::flex()).unwrap_err();
     let msg = format!("{err:#}");
     assert!(msg.contains("agent ppo") && msg.contains("latent"), "{msg}");
+}
+
+#[test]
+fn the_probe_reads_a_gvins_reward_signal_on_free_goal_and_wall_cells_from_its_weights() {
+    // f_R = [walls, goal] . [-0.5, 2.0] + 0.25: a free cell earns the bias alone.
+    let mut gvin = GvinConfig::new(8, 8).init(&Device::flex());
+    gvin.reward.weight = set(gvin.reward.weight, vec![-0.5, 2.0]);
+    gvin.reward.bias = gvin.reward.bias.map(|b| set(b, vec![0.25]));
+    let net = ProbedNet::Planner(Planner::Gvin(gvin));
+    let r = cell_rewards(&net).unwrap().unwrap();
+    assert_eq!((r.free, r.goal, r.wall), (0.25, 2.25, -0.25));
+    // The same numbers as the planner's own reward map on a maze with a wall and a goal.
+    let ProbedNet::Planner(Planner::Gvin(gvin)) = &net else {
+        unreachable!()
+    };
+    let mut obs = vec![0.0f32; 3 * 64];
+    obs[5] = 1.0; // a wall at cell 5
+    obs[64] = 1.0; // the agent at cell 0
+    obs[128 + 63] = 1.0; // the goal at cell 63
+    let maps = gvin.maps(Tensor::from_data(
+        TensorData::new(obs, [1, 192]),
+        &Device::flex(),
+    ));
+    let map: Vec<f32> = maps.reward.into_data().try_to_vec().unwrap(); // [1, 8, 8]
+    assert_eq!(
+        (map[0] as f64, map[63] as f64, map[5] as f64),
+        (r.free, r.goal, r.wall)
+    );
+    // Any other network has none.
+    let vin = ProbedNet::Planner(Planner::Vin(VinConfig::new(8, 8).init(&Device::flex())));
+    assert!(cell_rewards(&vin).unwrap().is_none());
 }
