@@ -105,8 +105,8 @@ pub struct GvinConfig {
     /// as drawn, like every other layer's). GVIN scores a move that is not an edge 0, so
     /// its max over Q channels is value iteration's only while the values of legal moves
     /// are not below 0; an untrained reward below 0 at the goal makes the goal's cell the
-    /// least valued, and on 8x8 and 16x16 every seed drawn so was a run that stalled
-    /// (docs/maze-results.md, "What decides a GVIN run: the sign of its goal's reward").
+    /// least valued, and no detached 8x8 GVIN whose goal reward was drawn at -0.26 or less
+    /// passed 4 levels (12 seeds; docs/maze-results.md, "What decides a GVIN run").
     #[serde(default)]
     pub positive_goal_init: bool,
     /// Seed of the initial weights.

@@ -57,13 +57,18 @@ pub enum MazeEntrant {
     /// `gvin` with its critic's gradient stopped at the read-out
     /// (`xlvin_planners::GvinConfig::detach_critic`; this project's ablation).
     GvinDetached,
+    /// `gvin-detached` with its reward started above 0 at the goal and its operator's rows
+    /// bounded to 1.5 (`xlvin_planners::GvinConfig::positive_goal_init`,
+    /// `bounded_operator`, `operator_bound`; this project's remedy for GVIN's two
+    /// failures, docs/maze-results.md).
+    GvinGoalBounded,
     /// Gated Path Planning Network (Lee et al. 2018).
     Gppn,
 }
 
 impl MazeEntrant {
     /// Every entrant, in report order.
-    pub const ALL: [MazeEntrant; 10] = [
+    pub const ALL: [MazeEntrant; 11] = [
         Self::PpoLatent,
         Self::XlvinR,
         Self::XlvinMdp,
@@ -73,6 +78,7 @@ impl MazeEntrant {
         Self::Vin,
         Self::Gvin,
         Self::GvinDetached,
+        Self::GvinGoalBounded,
         Self::Gppn,
     ];
 
@@ -88,13 +94,15 @@ impl MazeEntrant {
             Self::Vin => "vin",
             Self::Gvin => "gvin",
             Self::GvinDetached => "gvin-detached",
+            Self::GvinGoalBounded => "gvin-goal-bounded",
             Self::Gppn => "gppn",
         }
     }
 
     /// The trainer's agent behind the entrant (`xlvin-mdp` is `xlvin-r` with another
     /// executor, the `-agent-goal` entrants their agent with another encoder read-out,
-    /// `gvin-detached` GVIN with another critic wiring).
+    /// `gvin-detached` GVIN with another critic wiring, `gvin-goal-bounded` with that and
+    /// another initial reward and a bounded operator).
     pub fn agent(self) -> AgentKind {
         match self {
             Self::PpoLatent | Self::PpoLatentAgentGoal => AgentKind::PpoLatent,
@@ -102,7 +110,7 @@ impl MazeEntrant {
                 AgentKind::XlvinR
             }
             Self::Vin => AgentKind::Vin,
-            Self::Gvin | Self::GvinDetached => AgentKind::Gvin,
+            Self::Gvin | Self::GvinDetached | Self::GvinGoalBounded => AgentKind::Gvin,
             Self::Gppn => AgentKind::Gppn,
         }
     }
@@ -758,6 +766,37 @@ mod tests {
     }
 
     #[test]
+    fn the_gvin_remedy_entrant_is_the_detached_gvin_with_the_goal_start_and_the_row_bound() {
+        let o = opts(Path::new("/r"));
+        for size in MAZE_SIZES {
+            let cell = MazeCell {
+                entrant: MazeEntrant::GvinGoalBounded,
+                size,
+            };
+            let model = load_cell(&o, cell).unwrap().model;
+            let get = |key: &str| model.get(key).cloned();
+            assert_eq!(get("detach_critic"), Some(toml::Value::Boolean(true)));
+            assert_eq!(get("positive_goal_init"), Some(toml::Value::Boolean(true)));
+            assert_eq!(get("bounded_operator"), Some(toml::Value::Boolean(true)));
+            assert_eq!(get("operator_bound"), Some(toml::Value::Float(1.5)));
+            assert_eq!(
+                get("k"),
+                load_cell(
+                    &o,
+                    MazeCell {
+                        entrant: MazeEntrant::Gvin,
+                        size
+                    }
+                )
+                .unwrap()
+                .model
+                .get("k")
+                .cloned()
+            );
+        }
+    }
+
+    #[test]
     fn the_protocol_line_names_the_levels_and_the_budget_the_configs_train_under() {
         let cell = MazeCell {
             entrant: MazeEntrant::Vin,
@@ -782,8 +821,8 @@ mod tests {
         // xlvin-mdp-agent-goal (both sizes) another.
         assert_eq!(plan.setup.len(), 2);
         assert!(plan.setup.iter().all(|c| c.args[0] == "pretrain-executor"));
-        assert_eq!(plan.runs.len(), 2 * 10 * 2);
-        assert!(plan.runs[..20].iter().all(|(_, s, _)| *s == 0));
+        assert_eq!(plan.runs.len(), 2 * 11 * 2);
+        assert!(plan.runs[..22].iter().all(|(_, s, _)| *s == 0));
         let (cell, _, cmd) = &plan.runs[6];
         assert_eq!(
             *cell,
@@ -803,7 +842,7 @@ mod tests {
     fn unknown_agents_and_sizes_without_configs_are_named() {
         let err = "gvn".parse::<MazeEntrant>().unwrap_err().to_string();
         assert!(
-            err.contains("gvn") && err.contains("gvin, gvin-detached, gppn"),
+            err.contains("gvn") && err.contains("gvin, gvin-detached, gvin-goal-bounded, gppn"),
             "{err}"
         );
         let mut o = opts(Path::new("/r"));
