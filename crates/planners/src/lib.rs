@@ -66,7 +66,11 @@
 //! `max(1, sum_m |P[a, m]|)`, which makes the backup a `gamma`-contraction for any
 //! weights, as value iteration's is; `GvinConfig::operator_bound` `b` lets a row keep an
 //! L1 norm up to `b` instead (`max(1, sum_m |P[a, m]| / b)`), capping the values' growth
-//! at `(b gamma)^K` rather than ruling it out.
+//! at `(b gamma)^K` rather than ruling it out. A move that is not an edge scores 0, so
+//! the max over Q channels is value iteration's only while the legal moves' values are
+//! not below 0; `GvinConfig::positive_goal_init` starts `r` at 0 on free cells and above 0
+//! on the goal (bias 0, the goal weight's magnitude), where a drawn `r` can start the
+//! goal as the least valued cell.
 //!
 //! # GPPN
 //! With `x = [1 - walls, goal]` (the reference's map design has 1 = free):
