@@ -100,7 +100,7 @@
 //!   and the stack are allocated at construction; stepping and unseeded resets allocate
 //!   nothing (a dhat test). The first seeded reset loads the ROM; later ones restore a
 //!   snapshot of the loaded emulator (loading takes about a second in ALE 0.6).
-//! - **Fidelity is measured**, not assumed: [`reference`] replays the recordings and
+//! - **Fidelity is measured**, not assumed: [`reference`](mod@reference) replays the recordings and
 //!   `cargo xtask replay-reference` reports them.
 #![deny(missing_docs)]
 

@@ -514,7 +514,7 @@ fn row_batches<'a>(
 
 /// The encoder latent and the root's executor output of `policy` for `obs`
 /// `[n, obs_dim]` (flat), batched: many observations per tensor op, in chunks that keep
-/// the expanded trees at about [`NODES_PER_CHUNK`] nodes.
+/// the expanded trees at about `NODES_PER_CHUNK` nodes.
 pub fn policy_features(
     policy: &XlvinPolicy,
     obs: &[f32],

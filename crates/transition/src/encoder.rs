@@ -328,7 +328,7 @@ impl CnnEncoder {
     /// `obs`: `[b, C*H*W]` (channel-major) -> `[b, latent]`.
     ///
     /// When every convolution has stride 1 (the maze encoder), they run as im2col and one
-    /// matrix product each, channel-last ([`conv_im2col`]): Flex's direct convolution and
+    /// matrix product each, channel-last (`conv_im2col`): Flex's direct convolution and
     /// its transposed-convolution backward cost ~5x more on the maze's 8x8 and 16x16 maps.
     /// Strided convolutions (the Atari encoder) use burn's `Conv2d::forward`.
     pub fn forward(&self, obs: Tensor<2>) -> Tensor<2> {
