@@ -769,30 +769,14 @@ mod tests {
     fn the_gvin_remedy_entrant_is_the_detached_gvin_with_the_goal_start_and_the_row_bound() {
         let o = opts(Path::new("/r"));
         for size in MAZE_SIZES {
-            let cell = MazeCell {
-                entrant: MazeEntrant::GvinGoalBounded,
-                size,
-            };
-            let model = load_cell(&o, cell).unwrap().model;
-            let get = |key: &str| model.get(key).cloned();
+            let model = |entrant| load_cell(&o, MazeCell { entrant, size }).unwrap().model;
+            let remedy = model(MazeEntrant::GvinGoalBounded);
+            let get = |key: &str| remedy.get(key).cloned();
             assert_eq!(get("detach_critic"), Some(toml::Value::Boolean(true)));
             assert_eq!(get("positive_goal_init"), Some(toml::Value::Boolean(true)));
             assert_eq!(get("bounded_operator"), Some(toml::Value::Boolean(true)));
             assert_eq!(get("operator_bound"), Some(toml::Value::Float(1.5)));
-            assert_eq!(
-                get("k"),
-                load_cell(
-                    &o,
-                    MazeCell {
-                        entrant: MazeEntrant::Gvin,
-                        size
-                    }
-                )
-                .unwrap()
-                .model
-                .get("k")
-                .cloned()
-            );
+            assert_eq!(get("k"), model(MazeEntrant::Gvin).get("k").cloned());
         }
     }
 
