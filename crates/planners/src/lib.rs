@@ -39,7 +39,10 @@
 //! reference code's iteration count: `K` max-poolings and `K + 1` Q maps, the last one
 //! read. With `W_r` the centre tap and `W_v[a]` = `gamma` at the neighbour of move `a`, one
 //! iteration is exactly one Bellman backup `v_{t+1}(s) = max_a r(s) + gamma v_t(s + d_a)`
-//! (tested against a hand-written value iteration).
+//! (tested against a hand-written value iteration). `VinConfig::bounded_operator` divides
+//! each kernel `W_v[a]` by `max(1, sum |W_v[a]| / b)` (`b` = `VinConfig::operator_bound`,
+//! default 1): value iteration's kernels have norm `gamma`, so it stays representable,
+//! and `|v_K| <= max |W_r * r| sum_{j < K} b^j` for any weights.
 //!
 //! # GVIN
 //! The maze as a graph: a node per cell, an edge `i -> i + d_m` for every move `m` of the

@@ -6,6 +6,8 @@ use burn::config::Config;
 use burn::nn::conv::Conv2d;
 use burn::nn::{Linear, LinearConfig};
 use burn::prelude::*;
+use burn::tensor::module::conv2d;
+use burn::tensor::ops::ConvOptions;
 use serde::{Deserialize, Serialize};
 use xlvin_ppo::{ActorCritic, PolicyOutput};
 use xlvin_transition::init::seeded;
@@ -23,13 +25,16 @@ fn d_hidden() -> usize {
 fn d_q() -> usize {
     VinConfig::DEFAULT_Q_CHANNELS
 }
+fn d_operator_bound() -> f32 {
+    VinConfig::DEFAULT_OPERATOR_BOUND
+}
 
 /// Configuration of a [`Vin`].
 ///
 /// Serde (and so TOML) takes a table with `size` and `actions` and any of the other keys;
 /// missing keys take the defaults below, unknown keys are an error. [`Config`] (burn's
 /// JSON `save`/`load`) is implemented on the same serde form.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VinConfig {
     /// Maze side `N` (observations are `[b, 3 N^2]`).
@@ -47,6 +52,23 @@ pub struct VinConfig {
     /// code for grid worlds).
     #[serde(default = "d_q")]
     pub q_channels: usize,
+    /// Whether each Q channel's `W_v` kernel is scaled to an L1 norm of at most
+    /// [`VinConfig::operator_bound`], `W_v[a] / max(1, sum |W_v[a]| / b)` (default `false`:
+    /// `W_v` as trained, as the VIN paper). Value iteration's `W_v[a]` is `gamma` times a
+    /// transition distribution, of norm `gamma <= 1`, so with `b = 1` exact value
+    /// iteration stays representable, and `|v_t| <= t max |W_r * r|` for any weights. The
+    /// untrained VIN is the same network either way (`W_v` starts at zero); what the bound
+    /// stops is training growing a kernel past `b`, after which `v_K` can grow
+    /// geometrically in `K`. On 8x8 it stopped that growth and cost levels
+    /// (docs/maze-results.md, "VIN's value maps"). This crate's option, after
+    /// [`GvinConfig::bounded_operator`](crate::GvinConfig::bounded_operator); off in the
+    /// shipped configs.
+    #[serde(default)]
+    pub bounded_operator: bool,
+    /// The largest L1 norm `b` a `W_v` kernel may keep when [`VinConfig::bounded_operator`]
+    /// is on (default 1). Ignored when the bound is off.
+    #[serde(default = "d_operator_bound")]
+    pub operator_bound: f32,
     /// Seed of the initial weights.
     #[serde(default)]
     pub seed: u64,
@@ -64,6 +86,8 @@ impl VinConfig {
     pub const DEFAULT_HIDDEN_CHANNELS: usize = 150;
     /// Default `l_q` = 10.
     pub const DEFAULT_Q_CHANNELS: usize = 10;
+    /// Default `b` = 1, the norm of value iteration's `W_v[a]` at `gamma = 1`.
+    pub const DEFAULT_OPERATOR_BOUND: f32 = 1.0;
 
     /// A VIN for `size x size` mazes with `actions` actions and the default `K`, `l_h`,
     /// `l_q` and seed 0.
@@ -74,6 +98,8 @@ impl VinConfig {
             k: Self::DEFAULT_K,
             hidden_channels: Self::DEFAULT_HIDDEN_CHANNELS,
             q_channels: Self::DEFAULT_Q_CHANNELS,
+            bounded_operator: false,
+            operator_bound: Self::DEFAULT_OPERATOR_BOUND,
             seed: 0,
         }
     }
@@ -96,6 +122,19 @@ impl VinConfig {
         self
     }
 
+    /// With each `W_v` kernel bounded to an L1 norm of [`VinConfig::operator_bound`]
+    /// (`true`) or as trained (`false`).
+    pub fn with_bounded_operator(mut self, bounded_operator: bool) -> Self {
+        self.bounded_operator = bounded_operator;
+        self
+    }
+
+    /// With another bound `b` on the L1 norm of a `W_v` kernel.
+    pub fn with_operator_bound(mut self, operator_bound: f32) -> Self {
+        self.operator_bound = operator_bound;
+        self
+    }
+
     /// With another weight seed.
     pub fn with_seed(mut self, seed: u64) -> Self {
         self.seed = seed;
@@ -107,13 +146,22 @@ impl VinConfig {
         crate::grid::CHANNELS * self.size * self.size
     }
 
-    /// Checks that every size is at least 1; the message names the first bad setting.
+    /// Checks that every size is at least 1 and the bound is a positive number; the
+    /// message names the first bad setting.
     pub fn validate(&self) -> Result<(), PlannerError> {
         at_least_one("vin", "size", self.size)?;
         at_least_one("vin", "actions", self.actions)?;
         at_least_one("vin", "k", self.k)?;
         at_least_one("vin", "hidden_channels", self.hidden_channels)?;
-        at_least_one("vin", "q_channels", self.q_channels)
+        at_least_one("vin", "q_channels", self.q_channels)?;
+        if !(self.operator_bound.is_finite() && self.operator_bound > 0.0) {
+            return Err(PlannerError::Config(format!(
+                "vin.operator_bound = {} must be a positive number (the largest L1 norm \
+                 of a bounded W_v kernel)",
+                self.operator_bound
+            )));
+        }
+        Ok(())
     }
 
     /// Builds the VIN on `device` (an autodiff device to train it).
@@ -140,6 +188,8 @@ impl VinConfig {
             critic: LinearConfig::new(l_q, 1).init(device),
             size: self.size,
             k: self.k,
+            bounded_operator: self.bounded_operator,
+            operator_bound: self.operator_bound,
         };
         let mut vin = seeded(vin, self.seed);
         vin.w.weight = zeros(vin.w.weight);
@@ -173,7 +223,8 @@ pub struct Vin {
     /// `W_r`: 3x3 convolution `1 -> l_q`, no bias, the reward's part of every Q update.
     pub q: Conv2d,
     /// `W_v`: 3x3 convolution `1 -> l_q`, no bias, the value's part of every Q update;
-    /// initialised to zero (the reference code's `self.w`).
+    /// initialised to zero (the reference code's `self.w`). The update applies
+    /// [`Vin::operator`], which is this kernel unless [`VinConfig::bounded_operator`].
     pub w: Conv2d,
     /// The policy: linear `l_q -> actions`, no bias, on the Q vector at the agent's cell.
     pub fc: Linear,
@@ -181,6 +232,10 @@ pub struct Vin {
     pub critic: Linear,
     size: usize,
     k: usize,
+    /// [`VinConfig::bounded_operator`] (not in the record: old checkpoints load).
+    bounded_operator: bool,
+    /// [`VinConfig::operator_bound`] (not in the record).
+    operator_bound: f32,
 }
 
 impl Vin {
@@ -197,6 +252,26 @@ impl Vin {
     /// Number of actions.
     pub fn actions(&self) -> usize {
         self.fc.weight.lazy_shape()[1]
+    }
+
+    /// The `W_v` kernels the value update applies, `[l_q, 1, 3, 3]`: [`Vin::w`]'s weight,
+    /// each channel's kernel scaled to an L1 norm of at most [`VinConfig::operator_bound`]
+    /// with [`VinConfig::bounded_operator`].
+    pub fn operator(&self) -> Tensor<4> {
+        let w = self.w.weight.val(); // [l_q, 1, 3, 3]
+        if !self.bounded_operator {
+            return w;
+        }
+        let [l_q, c, kh, kw] = w.dims();
+        let scale = w
+            .clone()
+            .reshape([l_q, c * kh * kw])
+            .abs()
+            .sum_dim(1)
+            .div_scalar(self.operator_bound)
+            .clamp_min(1.0) // [l_q, 1]
+            .reshape([l_q, 1, 1, 1]);
+        w / scale // [l_q, 1, 3, 3]
     }
 
     /// Reward, value and Q maps of `obs` `[b, 3 N^2]` (see [`VinMaps`]); they depend on
@@ -219,12 +294,22 @@ impl Vin {
         // W_r * r is the same in every iteration: computed once (the reference convolves
         // [r, v] with [W_r, W_v] each time, which is the same sum).
         let q_r = self.q.forward(r.clone()); // [b, l_q, N, N]
+        let w_v = self.operator(); // [l_q, 1, 3, 3]
+        let value_part = |v: Tensor<4>| {
+            // `same_conv`'s 3x3 convolution with `W_v` (padding 1, no bias).
+            conv2d(
+                v,
+                w_v.clone(),
+                None,
+                ConvOptions::new([1, 1], [1, 1], [1, 1], 1),
+            ) // [b, l_q, N, N]
+        };
         let mut v = q_r.clone().max_dim(1); // [b, 1, N, N]  v_1 = max_a W_r * r
         for _ in 1..self.k {
-            let q = q_r.clone() + self.w.forward(v); // [b, l_q, N, N]
+            let q = q_r.clone() + value_part(v); // [b, l_q, N, N]
             v = q.max_dim(1); // [b, 1, N, N]
         }
-        let q = q_r + self.w.forward(v.clone()); // [b, l_q, N, N]  Q_{K+1}
+        let q = q_r + value_part(v.clone()); // [b, l_q, N, N]  Q_{K+1}
         let maps = VinMaps {
             reward: r.reshape([b, n, n]), // [b, N, N]
             value: v.reshape([b, n, n]),  // [b, N, N]

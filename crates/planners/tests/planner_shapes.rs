@@ -342,6 +342,13 @@ fn invalid_configs_are_reported_naming_the_setting() {
         "gvin.operator_bound = 0 must be a positive number (the largest L1 norm of a \
          bounded operator row)"
     );
+    assert_eq!(
+        err(VinConfig::new(8, 8)
+            .with_operator_bound(f32::NAN)
+            .validate()),
+        "vin.operator_bound = NaN must be a positive number (the largest L1 norm of a \
+         bounded W_v kernel)"
+    );
     assert!(VinConfig::new(16, 4).validate().is_ok());
     assert_eq!(VinConfig::new(16, 4).obs_dim(), 768);
 }

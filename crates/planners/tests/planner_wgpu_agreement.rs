@@ -50,6 +50,13 @@ fn vin_gvin_and_gppn_forward_passes_on_wgpu_match_flex() {
     for n in [8, 16] {
         let configs = [
             PlannerConfig::Vin(VinConfig::new(n, 8).with_seed(5)),
+            // Kernels of norm up to 0.9 here: a bound of 0.2 scales most of them.
+            PlannerConfig::Vin(
+                VinConfig::new(n, 8)
+                    .with_seed(5)
+                    .with_bounded_operator(true)
+                    .with_operator_bound(0.2),
+            ),
             PlannerConfig::Gppn(GppnConfig::new(n, 8).with_seed(6)),
             PlannerConfig::Gvin(GvinConfig::new(n, 8).with_seed(7)),
         ];

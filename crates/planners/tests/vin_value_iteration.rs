@@ -13,12 +13,17 @@
 //! centre tap for every action channel; `W_v` (`w`) of channel `a` is `gamma` at the
 //! kernel position of `d_a` (convolutions are cross-correlations: tap `(1 + dr, 1 + dc)`
 //! reads the cell `(row + dr, col + dc)`).
+//!
+//! Those kernels have L1 norm `gamma < 1`, so a VIN with `bounded_operator` computes the
+//! same value iteration; with kernels past the bound it scales each one and caps the
+//! values' growth (`a_bounded_w_v_...` tests).
 
 mod common;
 
 use burn::prelude::*;
 use common::{Lcg, assert_matches_loops, one_observation, random_maze, set, to_vec};
 use xlvin_maze::grid::MOVE_DELTAS;
+use xlvin_planners::VinMaps;
 use xlvin_planners::{Vin, VinConfig};
 use xlvin_ppo::ActorCritic;
 
@@ -33,13 +38,15 @@ fn tap(o: usize, i: usize, c_in: usize, kr: usize, kc: usize) -> usize {
     ((o * c_in + i) * 3 + kr) * 3 + kc
 }
 
-/// A VIN whose iterations are Bellman backups of the grid MDP with `actions` moves.
-fn value_iteration_vin(k: usize, actions: usize) -> Vin {
+/// A VIN whose iterations are Bellman backups of the grid MDP with `actions` moves (with
+/// its `W_v` kernels bounded to norm 1 when `bounded`).
+fn value_iteration_vin(k: usize, actions: usize, bounded: bool) -> Vin {
     let device = Device::flex();
     let mut vin = VinConfig::new(N, actions)
         .with_k(k)
         .with_hidden_channels(3)
         .with_q_channels(actions)
+        .with_bounded_operator(bounded)
         .with_seed(1)
         .init(&device);
     let mut h = vec![0.0; 3 * 2 * 9];
@@ -110,7 +117,11 @@ fn assert_close(what: &str, got: &[f32], want: &[f64]) {
 }
 
 fn check(k: usize, actions: usize, seed: u64) {
-    let vin = value_iteration_vin(k, actions);
+    check_vin(k, actions, seed, false);
+}
+
+fn check_vin(k: usize, actions: usize, seed: u64, bounded: bool) {
+    let vin = value_iteration_vin(k, actions, bounded);
     let mut g = Lcg::new(seed);
     let (walls, agent, goal) = random_maze(N, &mut g);
     let obs = one_observation(N, &walls, agent, goal);
@@ -147,4 +158,95 @@ fn k_vin_iterations_equal_k_steps_of_value_iteration_on_eight_moves() {
 #[test]
 fn k_vin_iterations_equal_k_steps_of_value_iteration_on_four_moves() {
     check(7, 4, 7);
+}
+
+#[test]
+fn a_bounded_w_v_leaves_value_iteration_exact() {
+    for (k, actions, seed) in [(1, 8, 3), (12, 8, 6), (7, 4, 7)] {
+        check_vin(k, actions, seed, true);
+    }
+}
+
+/// Two VINs of the same weights, `W_v` drawn from `U(-3, 3)` (most kernels' L1 norm far
+/// above `b`), one with its kernels bounded to `b`; their maps on one random maze, the
+/// raw and the bounded `W_v`, and `max_a sum |W_r[a]|`.
+fn bounded_and_raw(b: f32, k: usize) -> (VinMaps, VinMaps, Vec<f32>, Vec<f32>, f64) {
+    let device = Device::flex();
+    let config = VinConfig::new(N, 8).with_k(k).with_seed(3);
+    let mut g = Lcg::new(11);
+    let l_q = config.q_channels;
+    let w_v: Vec<f32> = (0..l_q * 9).map(|_| 3.0 * g.signed()).collect();
+    let mut raw = config.clone().init(&device);
+    raw.w.weight = set(raw.w.weight, w_v.clone());
+    let mut bounded = config
+        .with_bounded_operator(true)
+        .with_operator_bound(b)
+        .init(&device);
+    bounded.w.weight = set(bounded.w.weight, w_v);
+    let (walls, agent, goal) = random_maze(N, &mut g);
+    let obs = one_observation(N, &walls, agent, goal);
+    let w_r = to_vec(bounded.q.weight.val()); // [l_q, 1, 3, 3]
+    let w_r_norm = w_r
+        .chunks(9)
+        .map(|kernel| kernel.iter().map(|x| f64::from(x.abs())).sum::<f64>())
+        .fold(0.0, f64::max);
+    (
+        raw.maps(obs.clone()),
+        bounded.maps(obs),
+        to_vec(raw.operator()),
+        to_vec(bounded.operator()),
+        w_r_norm,
+    )
+}
+
+#[test]
+fn a_bounded_w_v_scales_kernels_past_the_bound_and_caps_the_values_growth() {
+    let k = 12;
+    for b in [1.0f32, 1.5] {
+        let (raw_maps, maps, w_raw, w, w_r_norm) = bounded_and_raw(b, k);
+        // Kernel a of the bounded W_v is the raw kernel over max(1, its L1 norm / b).
+        let b = f64::from(b);
+        let mut scaled = 0;
+        for (a, (kernel, got)) in w_raw.chunks(9).zip(w.chunks(9)).enumerate() {
+            let norm: f64 = kernel.iter().map(|x| f64::from(x.abs())).sum();
+            let want: Vec<f64> = kernel
+                .iter()
+                .map(|&x| f64::from(x) / (norm / b).max(1.0))
+                .collect();
+            assert_close(&format!("bounded W_v kernel {a} (b = {b})"), got, &want);
+            scaled += usize::from(norm > b);
+        }
+        let l_q = w_raw.len() / 9;
+        assert!(
+            scaled >= l_q / 2,
+            "only {scaled} of {l_q} kernels exceed norm {b}: weak test"
+        );
+
+        // |v_1| <= max |W_r * r| <= max_a sum |W_r[a]| max |r| =: c and |v_t| <= c + b
+        // |v_{t-1}|, so |v_K| <= c sum_{j < K} b^j; the unbounded VIN of the same weights
+        // is past it.
+        let r_max = to_vec(maps.reward)
+            .iter()
+            .fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
+        let bound = w_r_norm * r_max * (0..k).map(|j| b.powi(j as i32)).sum::<f64>();
+        let v_max = |v: Vec<f32>| v.iter().fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
+        let (v_raw, v) = (v_max(to_vec(raw_maps.value)), v_max(to_vec(maps.value)));
+        assert!(
+            v <= bound * (1.0 + 1e-5),
+            "bounded max |v_K| {v} above the bound {bound} (b = {b})"
+        );
+        assert!(
+            v_raw > 10.0 * bound,
+            "unbounded max |v_K| {v_raw} not past the bound {bound} (b = {b})"
+        );
+    }
+}
+
+#[test]
+fn an_unbounded_vin_applies_its_w_v_as_trained() {
+    let (_, _, w_raw, _, _) = bounded_and_raw(1.0, 2);
+    let device = Device::flex();
+    let mut vin = VinConfig::new(N, 8).with_seed(3).init(&device);
+    vin.w.weight = set(vin.w.weight, w_raw.clone());
+    assert_eq!(to_vec(vin.operator()), w_raw);
 }

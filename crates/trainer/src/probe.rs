@@ -41,9 +41,9 @@
 //!   `V*` across the held-out states, a check that the network's own value function
 //!   orders states as the optimal one does.
 //! - **Scale** (every agent): beside the `R^2`s, the largest `|feature|` of each feature
-//!   set over the test states and the policy's mean entropy there, and for GVIN the L1
-//!   norm, the sum and the peak share of each row of its operator ([`OperatorRows`]) and
-//!   its reward signal on a free cell, the goal and a wall ([`CellRewards`]). A
+//!   set over the test states and the policy's mean entropy there, for GVIN and VIN the
+//!   L1 norm, the sum and the peak share of each row of the operator their value update
+//!   applies ([`OperatorRows`]: GVIN's `P`, VIN's `W_v`), and for GVIN its reward signal on a free cell, the goal and a wall ([`CellRewards`]). A
 //!   planner whose values grow geometrically with its iterations (a GVIN row of positive
 //!   entries summing past `1 / gamma`; `xlvin_planners::GvinConfig::bounded_operator`
 //!   rules it out) shows as a read-out orders of magnitude above the rewards' scale, and
@@ -752,7 +752,7 @@ pub struct MazeProbe {
     pub trained: ProbeScores,
     /// A freshly initialised network of the same config ([`random_policy`]).
     pub random: ProbeScores,
-    /// GVIN only: the rows of the trained operator ([`OperatorRows`]); `None` for every
+    /// GVIN and VIN: the rows of the trained operator ([`OperatorRows`]); `None` for every
     /// other agent.
     #[serde(default)]
     pub operator_rows: Option<OperatorRows>,
@@ -801,13 +801,15 @@ pub fn cell_rewards(net: &ProbedNet) -> anyhow::Result<Option<CellRewards>> {
     }))
 }
 
-/// The rows `P[a]` of a GVIN's operator (`xlvin_planners::GvinMaps::operator`), one
-/// number per Q channel `a`. Every row of the untrained GVIN has norm 1.
+/// The rows `P[a]` of a GVIN's operator (`xlvin_planners::GvinMaps::operator`), or the
+/// 9 taps of a VIN's `W_v[a]` (`xlvin_planners::Vin::operator`), one number per Q channel
+/// `a`. Every row of the untrained GVIN has norm 1, of the untrained VIN 0.
 ///
-/// `norms` bound how much an iteration can amplify the values anywhere (`|q_t| <= norm
-/// (|r| + gamma |v_{t-1}|)`); `sums` are the amplification where every move is legal and
-/// the values equal (an open region): a channel whose sum exceeds `1 / gamma` makes the
-/// values there grow geometrically in `K`.
+/// `norms` bound how much an iteration can amplify the values anywhere (GVIN: `|q_t| <=
+/// norm (|r| + gamma |v_{t-1}|)`; VIN, whose `W_v` carries its discount: `|q_t| <= |W_r *
+/// r| + norm |v_{t-1}|`); `sums` are the amplification where the values are equal (and,
+/// for GVIN, every move legal): a channel whose sum exceeds `1 / gamma` (VIN: 1) makes
+/// the values there grow geometrically in `K`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OperatorRows {
     /// `sum_m |P[a, m]|`.
@@ -822,13 +824,19 @@ pub struct OperatorRows {
     pub peaks: Vec<f64>,
 }
 
-/// The rows of `net`'s GVIN operator ([`xlvin_planners::Gvin::operator`]); `None` for
-/// any other network.
+/// The rows of `net`'s GVIN operator ([`xlvin_planners::Gvin::operator`]), or of its VIN's
+/// `W_v` kernels ([`xlvin_planners::Vin::operator`], one row of 9 taps per Q channel);
+/// `None` for any other network.
 pub fn operator_rows(net: &ProbedNet) -> anyhow::Result<Option<OperatorRows>> {
-    let ProbedNet::Planner(Planner::Gvin(gvin)) = net else {
-        return Ok(None);
+    let operator = match net {
+        ProbedNet::Planner(Planner::Gvin(gvin)) => gvin.operator(), // [l_q, moves]
+        ProbedNet::Planner(Planner::Vin(vin)) => {
+            let w_v = vin.operator(); // [l_q, 1, 3, 3]
+            let [l_q, c, kh, kw] = w_v.dims();
+            w_v.reshape([l_q, c * kh * kw]) // [l_q, 9]
+        }
+        _ => return Ok(None),
     };
-    let operator = gvin.operator(); // [l_q, moves]
     let [l_q, _] = operator.dims();
     let abs = operator.clone().abs(); // [l_q, moves]
     let norms = to_f64(abs.clone().sum_dim(1).reshape([l_q, 1]))?;

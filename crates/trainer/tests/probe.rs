@@ -2,7 +2,7 @@
 //! an intercept against hand values, held-out `R^2` of an unrelated feature, the error
 //! cases, the probe's states and exact values on hand-written mazes, and whole probes of
 //! a tiny XLVIN-R maze run (a random executor saved by hand, a few PPO steps) and of tiny
-//! VIN, GVIN and GPPN runs.
+//! VIN, GVIN and GPPN runs, and the operator rows of hand-set GVIN and VIN weights.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -379,13 +379,15 @@ fn tiny_grid_planner_runs_are_probed_on_their_read_out_value_map_and_critic() {
         let widths = rows.map(|r| (r.norms.len(), r.sums.len(), r.peaks.len()));
         assert_eq!(
             widths,
-            (agent == "gvin").then_some((10, 10, 10)),
+            matches!(agent, "gvin" | "vin").then_some((10, 10, 10)),
             "{agent}: {probe:?}"
         );
+        // A row's entries: GVIN's 8 moves, VIN's 9 taps of W_v.
+        let entries = if agent == "vin" { 9.0 } else { 8.0 };
         for peak in rows.iter().flat_map(|r| &r.peaks) {
             assert!(
-                (1.0 / 8.0 - 1e-9..=1.0 + 1e-9).contains(peak),
-                "{agent}: a peak share outside [1 / moves, 1]: {probe:?}"
+                (1.0 / entries - 1e-9..=1.0 + 1e-9).contains(peak),
+                "{agent}: a peak share outside [1 / entries, 1]: {probe:?}"
             );
         }
         for (norm, sum) in rows.iter().flat_map(|r| r.norms.iter().zip(&r.sums)) {
@@ -472,6 +474,39 @@ fn the_probe_reports_a_gvin_value_map_grown_past_its_rewards_and_the_bound_that_
         v_k(s),
         v_k(1.0)
     );
+}
+
+#[test]
+fn the_probe_reads_a_vins_w_v_kernels_as_operator_rows_bounded_or_not() {
+    // Channel a's kernel: 2 on tap a (of the 9), -1 on tap (a + 1) mod 9, 0 elsewhere:
+    // norm 3, sum 1, peak share 2 / 3. Bounded to 1, each kernel is divided by 3.
+    let taps = |a: usize| {
+        (0..9).map(move |t| match t {
+            t if t == a % 9 => 2.0f32,
+            t if t == (a + 1) % 9 => -1.0,
+            _ => 0.0,
+        })
+    };
+    for (bounded, scale) in [(false, 1.0), (true, 3.0)] {
+        let mut vin = VinConfig::new(8, 8)
+            .with_bounded_operator(bounded)
+            .init(&Device::flex());
+        vin.w.weight = set(vin.w.weight, (0..10).flat_map(taps).collect());
+        let rows = operator_rows(&ProbedNet::Planner(Planner::Vin(vin)))
+            .unwrap()
+            .unwrap();
+        assert_eq!(rows.norms.len(), 10);
+        let close = |got: &[f64], want: f64| got.iter().all(|x| (x - want).abs() < 1e-6);
+        assert!(
+            close(&rows.norms, 3.0 / scale),
+            "bounded {bounded}: {rows:?}"
+        );
+        assert!(
+            close(&rows.sums, 1.0 / scale),
+            "bounded {bounded}: {rows:?}"
+        );
+        assert!(close(&rows.peaks, 2.0 / 3.0), "bounded {bounded}: {rows:?}");
+    }
 }
 
 #[test]
