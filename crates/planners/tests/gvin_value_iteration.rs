@@ -16,7 +16,10 @@
 mod common;
 
 use burn::prelude::*;
-use common::{Lcg, assert_matches_loops, one_observation, random_maze, set, to_vec};
+use common::{
+    Lcg, assert_bounded_values, assert_matches_loops, max_abs, one_observation, random_maze, set,
+    to_vec,
+};
 use xlvin_maze::grid::{Cell, Grid, MOVE_DELTAS};
 use xlvin_planners::gvin::{directional_kernel, move_angle};
 use xlvin_planners::{Gvin, GvinConfig};
@@ -280,20 +283,9 @@ fn check_bounded_rows(b: f32) {
     // (|r| + gamma |v_{t-1}|) <= b (|r| + gamma |v_{t-1}|)), and the unbounded GVIN of the
     // same weights is past it.
     let gamma = f64::from(config.gamma);
-    let r_max = to_vec(maps.reward)
-        .iter()
-        .fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
+    let r_max = max_abs(&to_vec(maps.reward));
     let bound = b * r_max * (0..k).map(|j| (b * gamma).powi(j as i32)).sum::<f64>();
-    let v_max = |v: Vec<f32>| v.iter().fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
-    let (v_raw, v) = (v_max(to_vec(raw_maps.value)), v_max(to_vec(maps.value)));
-    assert!(
-        v <= bound * (1.0 + 1e-5),
-        "bounded max |v_K| {v} above the bound {bound} (b = {b})"
-    );
-    assert!(
-        v_raw > 10.0 * bound,
-        "unbounded max |v_K| {v_raw} not past the bound {bound} (b = {b})"
-    );
+    assert_bounded_values(&to_vec(raw_maps.value), &to_vec(maps.value), bound, b);
 }
 
 #[test]

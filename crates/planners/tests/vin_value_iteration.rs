@@ -21,7 +21,10 @@
 mod common;
 
 use burn::prelude::*;
-use common::{Lcg, assert_matches_loops, one_observation, random_maze, set, to_vec};
+use common::{
+    Lcg, assert_bounded_values, assert_matches_loops, max_abs, one_observation, random_maze, set,
+    to_vec,
+};
 use xlvin_maze::grid::MOVE_DELTAS;
 use xlvin_planners::VinMaps;
 use xlvin_planners::{Vin, VinConfig};
@@ -225,20 +228,9 @@ fn a_bounded_w_v_scales_kernels_past_the_bound_and_caps_the_values_growth() {
         // |v_1| <= max |W_r * r| <= max_a sum |W_r[a]| max |r| =: c and |v_t| <= c + b
         // |v_{t-1}|, so |v_K| <= c sum_{j < K} b^j; the unbounded VIN of the same weights
         // is past it.
-        let r_max = to_vec(maps.reward)
-            .iter()
-            .fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
+        let r_max = max_abs(&to_vec(maps.reward));
         let bound = w_r_norm * r_max * (0..k).map(|j| b.powi(j as i32)).sum::<f64>();
-        let v_max = |v: Vec<f32>| v.iter().fold(0.0f64, |m, x| m.max(f64::from(x.abs())));
-        let (v_raw, v) = (v_max(to_vec(raw_maps.value)), v_max(to_vec(maps.value)));
-        assert!(
-            v <= bound * (1.0 + 1e-5),
-            "bounded max |v_K| {v} above the bound {bound} (b = {b})"
-        );
-        assert!(
-            v_raw > 10.0 * bound,
-            "unbounded max |v_K| {v_raw} not past the bound {bound} (b = {b})"
-        );
+        assert_bounded_values(&to_vec(raw_maps.value), &to_vec(maps.value), bound, b);
     }
 }
 

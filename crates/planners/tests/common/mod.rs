@@ -38,6 +38,26 @@ pub fn assert_matches_loops(planner: &str, what: &str, got: &[f32], want: &[f64]
     }
 }
 
+/// The largest `|x|` of a map, in `f64`.
+pub fn max_abs(map: &[f32]) -> f64 {
+    map.iter().fold(0.0f64, |m, x| m.max(f64::from(x.abs())))
+}
+
+/// Checks that a bounded planner's `v_K` stays within `bound` (to a relative 1e-5) and
+/// that the unbounded planner of the same weights is more than 10 times past it (else the
+/// test would be weak); `b` is the operator bound, for the messages.
+pub fn assert_bounded_values(raw_value: &[f32], value: &[f32], bound: f64, b: f64) {
+    let (v_raw, v) = (max_abs(raw_value), max_abs(value));
+    assert!(
+        v <= bound * (1.0 + 1e-5),
+        "bounded max |v_K| {v} above the bound {bound} (b = {b})"
+    );
+    assert!(
+        v_raw > 10.0 * bound,
+        "unbounded max |v_K| {v_raw} not past the bound {bound} (b = {b})"
+    );
+}
+
 /// A random wall layout (about 30 % walls) with two distinct free cells (agent, goal).
 pub fn random_maze(n: usize, g: &mut Lcg) -> (Vec<bool>, usize, usize) {
     let mut walls: Vec<bool> = (0..n * n).map(|_| g.unit() < 0.3).collect();
