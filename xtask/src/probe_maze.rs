@@ -20,10 +20,11 @@
 //! (`*_fit`: in sample, on the train states; `*_max_abs` the largest `|feature|` over the
 //! test states, `entropy` the policy's mean there; `operator_rows` GVIN's and VIN's only,
 //! the L1 norm, the sum and the share of the norm on the largest entry of each row of
-//! the operator their value update applies (GVIN's `P`, VIN's `W_v` kernels); `cell_rewards` GVIN's only, its reward signal on a free cell, the goal and
-//! a wall, the random network's with `--seed` the run's own being the run's initial
-//! one). A value map that has blown up shows there as a read-out far above the
-//! rewards' scale and an entropy near 0.
+//! the operator their value update applies (GVIN's `P`, VIN's `W_v` kernels);
+//! `cell_rewards` GVIN's only, its reward signal on a free cell, the goal and a wall, the
+//! random network's with `--seed` the run's own being the run's initial one). A value
+//! map that has blown up shows there as a read-out far above the rewards' scale and an
+//! entropy near 0.
 
 use std::path::PathBuf;
 

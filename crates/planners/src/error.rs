@@ -19,3 +19,20 @@ pub(crate) fn at_least_one(planner: &str, field: &str, value: usize) -> Result<(
         Ok(())
     }
 }
+
+/// `Err` naming `field = value` and what the value is (`what`) when `value` is not a
+/// finite positive number.
+pub(crate) fn positive(
+    planner: &str,
+    field: &str,
+    value: f32,
+    what: &str,
+) -> Result<(), PlannerError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(PlannerError::Config(format!(
+            "{planner}.{field} = {value} must be a positive number ({what})"
+        )))
+    }
+}

@@ -1,10 +1,13 @@
-//! What both planners share: the layout of a maze observation, the read-out at the
-//! agent's cell, same-padded convolutions and parameter (re)initialisation.
+//! What the planners share: the layout of a maze observation, the read-out at the
+//! agent's cell, same-padded convolutions, the L1 bound on an operator's rows and
+//! parameter (re)initialisation.
 
 use burn::module::Param;
 use burn::nn::conv::{Conv2d, Conv2dConfig};
 use burn::nn::{Linear, PaddingConfig2d};
 use burn::prelude::*;
+use burn::tensor::module::conv2d;
+use burn::tensor::ops::ConvOptions;
 use rand::Rng;
 use rand::rngs::StdRng;
 use xlvin_ppo::PolicyOutput;
@@ -85,6 +88,20 @@ pub(crate) fn same_conv(
         .with_padding(PaddingConfig2d::Explicit(p, p, p, p))
         .with_bias(bias)
         .init(device)
+}
+
+/// `x` `[b, c_in, N, N]` convolved with `weight` `[c_out, c_in, 3, 3]`, stride 1, zero
+/// padding 1, no bias: [`same_conv`]'s 3x3 convolution with weights given as a tensor,
+/// `[b, c_out, N, N]`.
+pub(crate) fn conv3x3_same(x: Tensor<4>, weight: Tensor<4>) -> Tensor<4> {
+    conv2d(x, weight, None, ConvOptions::new([1, 1], [1, 1], [1, 1], 1))
+}
+
+/// The divisor `max(1, sum_m |rows[i, m]| / bound)` of each row of `rows` `[r, m]`,
+/// `[r, 1]`: the rows divided by it have an L1 norm of at most `bound`, and rows already
+/// within it are unchanged.
+pub(crate) fn row_bound_scale(rows: Tensor<2>, bound: f32) -> Tensor<2> {
+    rows.abs().sum_dim(1).div_scalar(bound).clamp_min(1.0) // [r, 1]
 }
 
 /// `param` with `values` (its shape), on its device and with its gradient requirement.

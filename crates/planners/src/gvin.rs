@@ -10,8 +10,6 @@ use burn::module::Param;
 use burn::nn::conv::Conv2d;
 use burn::nn::{Linear, LinearConfig};
 use burn::prelude::*;
-use burn::tensor::module::conv2d;
-use burn::tensor::ops::ConvOptions;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
@@ -19,12 +17,12 @@ use xlvin_maze::grid::{MOVE_DELTAS, Moves};
 use xlvin_ppo::{ActorCritic, PolicyOutput};
 use xlvin_transition::init::seeded;
 
-use crate::error::{PlannerError, at_least_one};
+use crate::error::{PlannerError, at_least_one, positive};
 use crate::planner::AgentCell;
 
 /// Component number of the kernel weights' generator (`xlvin_seeds::derive(seed, _)`).
 const KERNEL_WEIGHTS: u64 = 1;
-use crate::grid::{heads, planes, read_at, same_conv};
+use crate::grid::{conv3x3_same, heads, planes, read_at, row_bound_scale, same_conv};
 
 fn d_k() -> usize {
     GvinConfig::DEFAULT_K
@@ -242,14 +240,12 @@ impl GvinConfig {
                 self.gamma
             )));
         }
-        if !(self.operator_bound.is_finite() && self.operator_bound > 0.0) {
-            return Err(PlannerError::Config(format!(
-                "gvin.operator_bound = {} must be a positive number (the largest L1 norm \
-                 of a bounded operator row)",
-                self.operator_bound
-            )));
-        }
-        Ok(())
+        positive(
+            "gvin",
+            "operator_bound",
+            self.operator_bound,
+            "the largest L1 norm of a bounded operator row",
+        )
     }
 
     /// Builds the GVIN on `device` (an autodiff device to train it).
@@ -447,12 +443,7 @@ impl Gvin {
         ); // [L, moves]
         let operator = w.matmul(kernel); // [l_q, moves]
         if self.bounded_operator {
-            let scale = operator
-                .clone()
-                .abs()
-                .sum_dim(1)
-                .div_scalar(self.operator_bound)
-                .clamp_min(1.0); // [l_q, 1]
+            let scale = row_bound_scale(operator.clone(), self.operator_bound); // [l_q, 1]
             operator / scale // [l_q, moves]
         } else {
             operator
@@ -550,12 +541,7 @@ impl Shifts {
     /// `out[b, d, i, j] = x[b, 0, (i, j) + d]`, 0 off the grid; `x` `[b, 1, N, N]` ->
     /// `[b, moves, N, N]`.
     fn apply(&self, x: Tensor<4>) -> Tensor<4> {
-        conv2d(
-            x,
-            self.kernel.clone(),
-            None,
-            ConvOptions::new([1, 1], [1, 1], [1, 1], 1),
-        )
+        conv3x3_same(x, self.kernel.clone())
     }
 
     /// The legal moves of every cell (see [`GvinMaps::edges`]) from the `free` and `walls`

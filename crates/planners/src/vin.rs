@@ -6,14 +6,12 @@ use burn::config::Config;
 use burn::nn::conv::Conv2d;
 use burn::nn::{Linear, LinearConfig};
 use burn::prelude::*;
-use burn::tensor::module::conv2d;
-use burn::tensor::ops::ConvOptions;
 use serde::{Deserialize, Serialize};
 use xlvin_ppo::{ActorCritic, PolicyOutput};
 use xlvin_transition::init::seeded;
 
-use crate::error::{PlannerError, at_least_one};
-use crate::grid::{heads, planes, read_at, same_conv, zeros};
+use crate::error::{PlannerError, at_least_one, positive};
+use crate::grid::{conv3x3_same, heads, planes, read_at, row_bound_scale, same_conv, zeros};
 use crate::planner::AgentCell;
 
 fn d_k() -> usize {
@@ -154,14 +152,12 @@ impl VinConfig {
         at_least_one("vin", "k", self.k)?;
         at_least_one("vin", "hidden_channels", self.hidden_channels)?;
         at_least_one("vin", "q_channels", self.q_channels)?;
-        if !(self.operator_bound.is_finite() && self.operator_bound > 0.0) {
-            return Err(PlannerError::Config(format!(
-                "vin.operator_bound = {} must be a positive number (the largest L1 norm \
-                 of a bounded W_v kernel)",
-                self.operator_bound
-            )));
-        }
-        Ok(())
+        positive(
+            "vin",
+            "operator_bound",
+            self.operator_bound,
+            "the largest L1 norm of a bounded W_v kernel",
+        )
     }
 
     /// Builds the VIN on `device` (an autodiff device to train it).
@@ -263,14 +259,8 @@ impl Vin {
             return w;
         }
         let [l_q, c, kh, kw] = w.dims();
-        let scale = w
-            .clone()
-            .reshape([l_q, c * kh * kw])
-            .abs()
-            .sum_dim(1)
-            .div_scalar(self.operator_bound)
-            .clamp_min(1.0) // [l_q, 1]
-            .reshape([l_q, 1, 1, 1]);
+        let kernels = w.clone().reshape([l_q, c * kh * kw]); // [l_q, 9]
+        let scale = row_bound_scale(kernels, self.operator_bound).reshape([l_q, 1, 1, 1]);
         w / scale // [l_q, 1, 3, 3]
     }
 
@@ -295,21 +285,12 @@ impl Vin {
         // [r, v] with [W_r, W_v] each time, which is the same sum).
         let q_r = self.q.forward(r.clone()); // [b, l_q, N, N]
         let w_v = self.operator(); // [l_q, 1, 3, 3]
-        let value_part = |v: Tensor<4>| {
-            // `same_conv`'s 3x3 convolution with `W_v` (padding 1, no bias).
-            conv2d(
-                v,
-                w_v.clone(),
-                None,
-                ConvOptions::new([1, 1], [1, 1], [1, 1], 1),
-            ) // [b, l_q, N, N]
-        };
         let mut v = q_r.clone().max_dim(1); // [b, 1, N, N]  v_1 = max_a W_r * r
         for _ in 1..self.k {
-            let q = q_r.clone() + value_part(v); // [b, l_q, N, N]
+            let q = q_r.clone() + conv3x3_same(v, w_v.clone()); // [b, l_q, N, N]
             v = q.max_dim(1); // [b, 1, N, N]
         }
-        let q = q_r + value_part(v.clone()); // [b, l_q, N, N]  Q_{K+1}
+        let q = q_r + conv3x3_same(v.clone(), w_v); // [b, l_q, N, N]  Q_{K+1}
         let maps = VinMaps {
             reward: r.reshape([b, n, n]), // [b, N, N]
             value: v.reshape([b, n, n]),  // [b, N, N]

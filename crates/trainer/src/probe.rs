@@ -43,12 +43,12 @@
 //! - **Scale** (every agent): beside the `R^2`s, the largest `|feature|` of each feature
 //!   set over the test states and the policy's mean entropy there, for GVIN and VIN the
 //!   L1 norm, the sum and the peak share of each row of the operator their value update
-//!   applies ([`OperatorRows`]: GVIN's `P`, VIN's `W_v`), and for GVIN its reward signal on a free cell, the goal and a wall ([`CellRewards`]). A
-//!   planner whose values grow geometrically with its iterations (a GVIN row of positive
-//!   entries summing past `1 / gamma`; `xlvin_planners::GvinConfig::bounded_operator`
-//!   rules it out) shows as a read-out orders of magnitude above the rewards' scale, and
-//!   where its policy
-//!   follows the read-out, as an entropy near 0.
+//!   applies ([`OperatorRows`]: GVIN's `P`, VIN's `W_v`), and for GVIN its reward signal
+//!   on a free cell, the goal and a wall ([`CellRewards`]). A planner whose values grow
+//!   geometrically with its iterations (a GVIN row of positive entries summing past
+//!   `1 / gamma`; `xlvin_planners::GvinConfig::bounded_operator` rules it out) shows as a
+//!   read-out orders of magnitude above the rewards' scale, and where its policy follows
+//!   the read-out, as an entropy near 0.
 
 use std::path::Path;
 use std::sync::Arc;
