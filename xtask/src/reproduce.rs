@@ -57,7 +57,8 @@ pub struct Args {
     /// Agents (comma-separated); default ppo, ppo-latent, xlvin-r, xlvin-cp, atreec
     /// (classic-control), ppo, ppo-latent, xlvin-r, xlvin-cp (cartpole-protocol),
     /// ppo-latent, xlvin-r, xlvin-mdp, ppo-latent-agent-goal, xlvin-r-agent-goal,
-    /// xlvin-mdp-agent-goal, vin, gvin, gvin-detached, gvin-goal-bounded, gppn (mazes).
+    /// xlvin-mdp-agent-goal, vin, vin-detached, gvin, gvin-detached, gvin-goal-bounded,
+    /// gppn (mazes).
     #[arg(long, value_delimiter = ',')]
     pub agents: Option<Vec<String>>,
     /// mazes: maze sizes (comma-separated); default 8,16.

@@ -43,6 +43,8 @@
 //! each kernel `W_v[a]` by `max(1, sum |W_v[a]| / b)` (`b` = `VinConfig::operator_bound`,
 //! default 1): value iteration's kernels have norm `gamma`, so it stays representable,
 //! and `|v_K| <= max |W_r * r| sum_{j < K} b^j` for any weights.
+//! `VinConfig::detach_critic` stops the critic's gradient at the Q vector, as GVIN's
+//! option does: the same forward pass, the planner trained by the policy loss alone.
 //!
 //! # GVIN
 //! The maze as a graph: a node per cell, an edge `i -> i + d_m` for every move `m` of the

@@ -67,6 +67,15 @@ pub struct VinConfig {
     /// is on (default 1). Ignored when the bound is off.
     #[serde(default = "d_operator_bound")]
     pub operator_bound: f32,
+    /// Whether the critic reads the Q vector with its gradient stopped (default `false`:
+    /// the critic and the policy share the planner, as for GPPN). With `true` the value
+    /// loss trains the critic's linear map alone and the planner learns from the policy
+    /// loss only; the forward pass is the same numbers either way. This crate's option,
+    /// after [`GvinConfig::detach_critic`](crate::GvinConfig::detach_critic), which
+    /// helped GVIN on 8x8 (docs/maze-results.md, "What breaks GVIN"); off in the shipped
+    /// configs.
+    #[serde(default)]
+    pub detach_critic: bool,
     /// Seed of the initial weights.
     #[serde(default)]
     pub seed: u64,
@@ -98,6 +107,7 @@ impl VinConfig {
             q_channels: Self::DEFAULT_Q_CHANNELS,
             bounded_operator: false,
             operator_bound: Self::DEFAULT_OPERATOR_BOUND,
+            detach_critic: false,
             seed: 0,
         }
     }
@@ -130,6 +140,12 @@ impl VinConfig {
     /// With another bound `b` on the L1 norm of a `W_v` kernel.
     pub fn with_operator_bound(mut self, operator_bound: f32) -> Self {
         self.operator_bound = operator_bound;
+        self
+    }
+
+    /// With the critic's gradient stopped at the Q vector (or not).
+    pub fn with_detach_critic(mut self, detach_critic: bool) -> Self {
+        self.detach_critic = detach_critic;
         self
     }
 
@@ -186,6 +202,7 @@ impl VinConfig {
             k: self.k,
             bounded_operator: self.bounded_operator,
             operator_bound: self.operator_bound,
+            detach_critic: self.detach_critic,
         };
         let mut vin = seeded(vin, self.seed);
         vin.w.weight = zeros(vin.w.weight);
@@ -224,7 +241,8 @@ pub struct Vin {
     pub w: Conv2d,
     /// The policy: linear `l_q -> actions`, no bias, on the Q vector at the agent's cell.
     pub fc: Linear,
-    /// The critic (this crate's addition): linear `l_q -> 1` on the same Q vector.
+    /// The critic (this crate's addition): linear `l_q -> 1` on the same Q vector (with
+    /// its gradient stopped there under [`VinConfig::detach_critic`]).
     pub critic: Linear,
     size: usize,
     k: usize,
@@ -232,6 +250,8 @@ pub struct Vin {
     bounded_operator: bool,
     /// [`VinConfig::operator_bound`] (not in the record).
     operator_bound: f32,
+    /// [`VinConfig::detach_critic`] (not in the record).
+    detach_critic: bool,
 }
 
 impl Vin {
@@ -317,7 +337,7 @@ impl Vin {
 
     /// The policy and the critic on the read-out `psi` `[b, l_q]`.
     fn heads(&self, psi: Tensor<2>) -> PolicyOutput {
-        heads(psi, &self.fc, &self.critic, false)
+        heads(psi, &self.fc, &self.critic, self.detach_critic)
     }
 }
 

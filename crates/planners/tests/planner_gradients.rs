@@ -50,14 +50,18 @@ impl<M: Module> ParamTensors for M {
     }
 }
 
+/// A small VIN for 8x8 mazes: K = 4, 16 hidden channels.
+fn small_vin(seed: u64) -> VinConfig {
+    VinConfig::new(8, 8)
+        .with_k(4)
+        .with_hidden_channels(16)
+        .with_seed(seed)
+}
+
 #[test]
 fn every_vin_parameter_gets_a_gradient_including_the_zero_initialised_value_weights() {
     let device = Device::flex().autodiff();
-    let vin = VinConfig::new(8, 8)
-        .with_k(4)
-        .with_hidden_channels(16)
-        .with_seed(1)
-        .init(&device);
+    let vin = small_vin(1).init(&device);
     // h (weight, bias), r, q, w, fc, critic (weight, bias).
     assert_eq!(vin.num_params_tensors(), 8);
     assert_every_parameter_learns(&vin, 8, &device);
@@ -135,37 +139,59 @@ fn saturated_lstm_gates_give_finite_gradients() {
     );
 }
 
-#[test]
-fn a_gvin_with_a_detached_critic_trains_only_the_critic_on_the_value_loss() {
-    let device = Device::flex().autodiff();
-    let obs = random_obs(8, 4, 3, &device);
-    let config = GvinConfig::new(8, 8).with_k(4).with_seed(2);
-    let shared = config.clone().init(&device);
-    let detached = config.with_detach_critic(true).init(&device);
+/// With the critic detached, `detached` computes the same numbers as `shared`, the value
+/// reaches the critic's two parameters alone, and the policy reaches every other one.
+fn assert_a_detached_critic_trains_only_the_critic_on_the_value_loss<M: ActorCritic>(
+    shared: &M,
+    detached: &M,
+    obs: Tensor<2>,
+) {
     // The same numbers either way: only the gradient's path differs.
     let (a, b) = (shared.forward(obs.clone()), detached.forward(obs.clone()));
     assert_eq!(a.value.into_data(), b.value.into_data());
     assert_eq!(a.logits.into_data(), b.logits.into_data());
-    let value_paths = |model: &xlvin_planners::Gvin| {
+    let value_paths = |model: &M| {
         let grads = model.forward(obs.clone()).value.sum().backward();
         let (mut with_grad, _) = grad_paths(model, &grads);
         with_grad.sort();
         with_grad
     };
     let critic = ["critic.bias".to_string(), "critic.weight".to_string()];
-    assert_eq!(value_paths(&detached), critic);
-    let shared_paths = value_paths(&shared);
+    assert_eq!(value_paths(detached), critic);
+    let shared_paths = value_paths(shared);
     assert!(
         shared_paths.len() > 2 && critic.iter().all(|p| shared_paths.contains(p)),
         "{shared_paths:?}"
     );
     // The policy loss still reaches every parameter but the critic's.
-    let out = detached.forward(obs.clone());
+    let out = detached.forward(obs);
     let grads = out.logits.sum_dim(1).powf_scalar(2.0).sum().backward();
-    let (with_grad, all) = grad_paths(&detached, &grads);
+    let (with_grad, all) = grad_paths(detached, &grads);
     let planner: Vec<&String> = all.iter().filter(|p| !p.starts_with("critic")).collect();
     assert!(
         planner.iter().all(|p| with_grad.contains(p)),
         "{with_grad:?} of {all:?}"
+    );
+}
+
+#[test]
+fn a_gvin_with_a_detached_critic_trains_only_the_critic_on_the_value_loss() {
+    let device = Device::flex().autodiff();
+    let config = GvinConfig::new(8, 8).with_k(4).with_seed(2);
+    assert_a_detached_critic_trains_only_the_critic_on_the_value_loss(
+        &config.clone().init(&device),
+        &config.with_detach_critic(true).init(&device),
+        random_obs(8, 4, 3, &device),
+    );
+}
+
+#[test]
+fn a_vin_with_a_detached_critic_trains_only_the_critic_on_the_value_loss() {
+    let device = Device::flex().autodiff();
+    let config = small_vin(3);
+    assert_a_detached_critic_trains_only_the_critic_on_the_value_loss(
+        &config.clone().init(&device),
+        &config.with_detach_critic(true).init(&device),
+        random_obs(8, 4, 3, &device),
     );
 }

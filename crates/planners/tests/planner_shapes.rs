@@ -442,6 +442,9 @@ fn toml_tables_need_only_size_and_actions_and_reject_unknown_keys() {
     let gvin: GvinConfig = toml::from_str("size = 8\nactions = 8\ndetach_critic = true").unwrap();
     assert_eq!(gvin, GvinConfig::new(8, 8).with_detach_critic(true));
     assert!(!GvinConfig::new(8, 8).detach_critic);
+    let vin: VinConfig = toml::from_str("size = 8\nactions = 8\ndetach_critic = true").unwrap();
+    assert_eq!(vin, VinConfig::new(8, 8).with_detach_critic(true));
+    assert!(!VinConfig::new(8, 8).detach_critic);
     let planner: PlannerConfig = toml::from_str("kind = \"vin\"\nsize = 8\nactions = 8").unwrap();
     assert_eq!(planner, PlannerConfig::Vin(VinConfig::new(8, 8)));
     assert!(

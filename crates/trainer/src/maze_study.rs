@@ -52,6 +52,9 @@ pub enum MazeEntrant {
     XlvinMdpAgentGoal,
     /// Value Iteration Network (Tamar et al. 2016).
     Vin,
+    /// `vin` with its critic's gradient stopped at the read-out
+    /// (`xlvin_planners::VinConfig::detach_critic`; this project's ablation).
+    VinDetached,
     /// Generalized Value Iteration Network (Niu et al. 2018).
     Gvin,
     /// `gvin` with its critic's gradient stopped at the read-out
@@ -68,7 +71,7 @@ pub enum MazeEntrant {
 
 impl MazeEntrant {
     /// Every entrant, in report order.
-    pub const ALL: [MazeEntrant; 11] = [
+    pub const ALL: [MazeEntrant; 12] = [
         Self::PpoLatent,
         Self::XlvinR,
         Self::XlvinMdp,
@@ -76,6 +79,7 @@ impl MazeEntrant {
         Self::XlvinRAgentGoal,
         Self::XlvinMdpAgentGoal,
         Self::Vin,
+        Self::VinDetached,
         Self::Gvin,
         Self::GvinDetached,
         Self::GvinGoalBounded,
@@ -92,6 +96,7 @@ impl MazeEntrant {
             Self::XlvinRAgentGoal => "xlvin-r-agent-goal",
             Self::XlvinMdpAgentGoal => "xlvin-mdp-agent-goal",
             Self::Vin => "vin",
+            Self::VinDetached => "vin-detached",
             Self::Gvin => "gvin",
             Self::GvinDetached => "gvin-detached",
             Self::GvinGoalBounded => "gvin-goal-bounded",
@@ -101,15 +106,15 @@ impl MazeEntrant {
 
     /// The trainer's agent behind the entrant (`xlvin-mdp` is `xlvin-r` with another
     /// executor, the `-agent-goal` entrants their agent with another encoder read-out,
-    /// `gvin-detached` GVIN with another critic wiring, `gvin-goal-bounded` with that and
-    /// another initial reward and a bounded operator).
+    /// `vin-detached` and `gvin-detached` VIN and GVIN with another critic wiring,
+    /// `gvin-goal-bounded` with that and another initial reward and a bounded operator).
     pub fn agent(self) -> AgentKind {
         match self {
             Self::PpoLatent | Self::PpoLatentAgentGoal => AgentKind::PpoLatent,
             Self::XlvinR | Self::XlvinMdp | Self::XlvinRAgentGoal | Self::XlvinMdpAgentGoal => {
                 AgentKind::XlvinR
             }
-            Self::Vin => AgentKind::Vin,
+            Self::Vin | Self::VinDetached => AgentKind::Vin,
             Self::Gvin | Self::GvinDetached | Self::GvinGoalBounded => AgentKind::Gvin,
             Self::Gppn => AgentKind::Gppn,
         }
@@ -781,6 +786,24 @@ mod tests {
     }
 
     #[test]
+    fn the_detached_vin_entrant_is_the_vin_with_its_critic_detached_and_nothing_else() {
+        let o = opts(Path::new("/r"));
+        for size in MAZE_SIZES {
+            let cell = |entrant| load_cell(&o, MazeCell { entrant, size }).unwrap();
+            let (vin, detached) = (cell(MazeEntrant::Vin), cell(MazeEntrant::VinDetached));
+            assert_eq!(detached.agent, AgentKind::Vin);
+            let mut model = detached.model.clone();
+            assert_eq!(
+                model.remove("detach_critic"),
+                Some(toml::Value::Boolean(true))
+            );
+            assert_eq!(model, vin.model);
+            assert_eq!(detached.ppo, vin.ppo);
+            assert_eq!(detached.maze, vin.maze);
+        }
+    }
+
+    #[test]
     fn the_protocol_line_names_the_levels_and_the_budget_the_configs_train_under() {
         let cell = MazeCell {
             entrant: MazeEntrant::Vin,
@@ -805,8 +828,8 @@ mod tests {
         // xlvin-mdp-agent-goal (both sizes) another.
         assert_eq!(plan.setup.len(), 2);
         assert!(plan.setup.iter().all(|c| c.args[0] == "pretrain-executor"));
-        assert_eq!(plan.runs.len(), 2 * 11 * 2);
-        assert!(plan.runs[..22].iter().all(|(_, s, _)| *s == 0));
+        assert_eq!(plan.runs.len(), 2 * 12 * 2);
+        assert!(plan.runs[..24].iter().all(|(_, s, _)| *s == 0));
         let (cell, _, cmd) = &plan.runs[6];
         assert_eq!(
             *cell,
