@@ -54,18 +54,16 @@ pub struct Args {
     /// Environments (comma-separated Gymnasium ids); default all four.
     #[arg(long, value_delimiter = ',')]
     pub envs: Option<Vec<String>>,
-    /// Agents (comma-separated); default ppo, ppo-latent, xlvin-r, xlvin-cp, atreec
-    /// (classic-control), ppo, ppo-latent, xlvin-r, xlvin-cp (cartpole-protocol),
-    /// ppo-latent, xlvin-r, xlvin-mdp, ppo-latent-agent-goal, xlvin-r-agent-goal,
-    /// xlvin-mdp-agent-goal, vin, vin-detached, gvin, gvin-detached, gvin-goal-bounded,
-    /// gppn (mazes).
-    #[arg(long, value_delimiter = ',')]
+    /// Agents (comma-separated); the defaults of each table are listed by `--help`
+    /// ([`agents_help`]).
+    #[arg(long, value_delimiter = ',', help = agents_help())]
     pub agents: Option<Vec<String>>,
-    /// mazes: maze sizes (comma-separated); default 8,16.
-    #[arg(long, value_delimiter = ',')]
+    /// mazes: maze sizes (comma-separated); the default is listed by `--help`.
+    #[arg(long, value_delimiter = ',', help = sizes_help())]
     pub sizes: Option<Vec<usize>>,
-    /// Seeds (`0..5`, `0,1,2`); default the configs' (0..5).
-    #[arg(long)]
+    /// Seeds (`0..5`, `0,1,2`); the defaults of each table are listed by `--help`
+    /// ([`seeds_help`]).
+    #[arg(long, help = seeds_help())]
     pub seeds: Option<SeedList>,
     /// Root directory of the runs (default `runs/` in the workspace root).
     #[arg(long)]
@@ -98,6 +96,42 @@ pub struct Args {
     /// Print one JSON object as the last line of stdout.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The protocol study's seeds when `--seeds` is not given.
+const PROTOCOL_SEEDS: std::ops::Range<u64> = 0..20;
+/// The maze experiment's seeds when `--seeds` is not given.
+const MAZE_SEEDS: std::ops::Range<u64> = 0..3;
+
+/// `--agents`' help, built from the default agent lists it names, so it cannot drift
+/// from them.
+fn agents_help() -> String {
+    fn list<'a>(names: impl Iterator<Item = &'a str>) -> String {
+        names.collect::<Vec<_>>().join(", ")
+    }
+    format!(
+        "Agents (comma-separated); default {} (classic-control), {} (cartpole-protocol), {} (mazes)",
+        list(CLASSIC_CONTROL_AGENTS.iter().map(|a| a.as_str())),
+        list(STUDY_AGENTS.iter().map(|a| a.as_str())),
+        list(MazeEntrant::ALL.iter().map(|e| e.as_str())),
+    )
+}
+
+/// `--sizes`' help, built from [`MAZE_SIZES`].
+fn sizes_help() -> String {
+    let sizes: Vec<String> = MAZE_SIZES.iter().map(ToString::to_string).collect();
+    format!(
+        "mazes: maze sizes (comma-separated); default {}",
+        sizes.join(",")
+    )
+}
+
+/// `--seeds`' help, built from the defaults it names.
+fn seeds_help() -> String {
+    format!(
+        "Seeds (`0..5`, `0,1,2`); default the configs' `seeds` (classic-control), {:?} (cartpole-protocol), {:?} (mazes)",
+        PROTOCOL_SEEDS, MAZE_SEEDS
+    )
 }
 
 /// The command line that regenerates the report with these arguments.
@@ -196,7 +230,7 @@ fn protocol(args: Args) -> anyhow::Result<()> {
         seeds: args
             .seeds
             .as_ref()
-            .map_or_else(|| (0..20).collect(), |s| s.0.clone()),
+            .map_or_else(|| PROTOCOL_SEEDS.collect(), |s| s.0.clone()),
         out,
         overrides: args.set.iter().map(ToString::to_string).collect(),
         configs: ConfigDir::workspace(),
@@ -336,7 +370,7 @@ fn mazes(args: Args) -> anyhow::Result<()> {
         seeds: args
             .seeds
             .as_ref()
-            .map_or_else(|| (0..3).collect(), |s| s.0.clone()),
+            .map_or_else(|| MAZE_SEEDS.collect(), |s| s.0.clone()),
         out: plan_out(&args, "mazes")?,
         overrides: args.set.clone(),
         configs: ConfigDir::workspace(),
