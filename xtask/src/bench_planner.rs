@@ -12,14 +12,13 @@
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
-use std::process::Command;
 
 use anyhow::{Context, bail};
 use serde::Serialize;
 use xlvin_agent::bench::{self, Mode, PAPER_SHAPES};
 use xlvin_trainer::BackendChoice;
 
-use crate::util::{print_json_line, workspace_root};
+use crate::util::{print_json_line, run_reference_script};
 
 /// Arguments of `bench-planner`.
 #[derive(Debug, clap::Args)]
@@ -78,7 +77,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.only.is_empty() || args.only.iter().any(|o| o == &format!("{name}_K{depth}"))
     };
     let pytorch = match &args.pytorch {
-        Some(python) => Some(run_pytorch(python, args.threads)?),
+        Some(python) => {
+            let (mut keys, _) = run_reference_script(python, "planner_torch.py", args.threads)?;
+            keys.retain(|k, _| k.contains("_K"));
+            Some(keys)
+        }
         None => None,
     };
     // The dominant product of the largest shape: the transition's [H, H] layer.
@@ -180,39 +183,4 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         print_json_line(&json)?;
     }
     Ok(())
-}
-
-/// Runs the PyTorch reference script and returns its timings by key.
-fn run_pytorch(python: &str, threads: usize) -> anyhow::Result<BTreeMap<String, f64>> {
-    let script = workspace_root().join("xtask/reference/planner_torch.py");
-    eprintln!("bench-planner: running {} with {python}", script.display());
-    let output = Command::new(python)
-        .arg(&script)
-        .args(["--threads", &threads.to_string()])
-        .output()
-        .with_context(|| format!("running {python} {}", script.display()))?;
-    if !output.status.success() {
-        bail!(
-            "{python} {} failed ({}): {}",
-            script.display(),
-            output.status,
-            String::from_utf8_lossy(&output.stderr).trim()
-        );
-    }
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    let line = stdout.lines().last().unwrap_or_default();
-    let value: serde_json::Value = serde_json::from_str(line)
-        .with_context(|| format!("the reference script printed no JSON line: {line:?}"))?;
-    Ok(value
-        .as_object()
-        .map(|o| {
-            o.iter()
-                .filter_map(|(k, v)| {
-                    v.as_f64()
-                        .filter(|_| k.contains("_K"))
-                        .map(|v| (k.clone(), v))
-                })
-                .collect()
-        })
-        .unwrap_or_default())
 }

@@ -6,6 +6,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod bench_atari;
 mod bench_planner;
 mod env_throughput;
 mod eval_executor;
@@ -48,6 +49,8 @@ enum Command {
     ReplayReference(replay::Args),
     /// Time the planner alone at the paper's shapes (optionally beside PyTorch).
     BenchPlanner(bench_planner::Args),
+    /// Time the Atari learner (PPO's Nature CNN, XLVIN-R) per thread count (optionally beside PyTorch).
+    BenchAtari(bench_atari::Args),
     /// Measure environment steps per second with random actions.
     EnvThroughput(env_throughput::Args),
     /// Run Gymnasium's LunarLander heuristic controller and report its returns.
@@ -69,6 +72,7 @@ fn main() {
         Command::ProbeMaze(args) => probe_maze::run(args),
         Command::ReplayReference(args) => replay::run(args),
         Command::BenchPlanner(args) => bench_planner::run(args),
+        Command::BenchAtari(args) => bench_atari::run(args),
         Command::EnvThroughput(args) => env_throughput::run(args),
         Command::LunarHeuristic(args) => lunar::run(args),
         Command::Mazes(args) => mazes::run(args),

@@ -1,6 +1,7 @@
 //! `cargo xtask reproduce classic-control`: the paper's classic-control table;
 //! `cargo xtask reproduce cartpole-protocol`: the protocol study (`xlvin_trainer::study`);
-//! `cargo xtask reproduce mazes`: the continual-maze experiment (`xlvin_trainer::maze_study`).
+//! `cargo xtask reproduce mazes`: the continual-maze experiment (`xlvin_trainer::maze_study`);
+//! `cargo xtask reproduce atari`: the Atari learning curves (`xlvin_trainer::atari_study`).
 //!
 //! For every environment (CartPole-v0, Acrobot-v1, MountainCar-v0, LunarLander-v3) and
 //! agent (PPO, PPO with XLVIN's encoder, XLVIN-R, XLVIN-CP, ATreeC) it runs the low-data layers
@@ -12,9 +13,10 @@
 //! (runs resume from their checkpoints; `--fresh` starts over), so an interrupted
 //! reproduction continues.
 //!
-//! The protocol study and the maze experiment run every (cell, seed) as its own `cargo
-//! xtask train` process:
-//! `--jobs N` at a time (default: the number of cores), or `--plan FILE` writes the
+//! The protocol study, the maze and the Atari experiments run every (cell, seed) as its own
+//! `cargo xtask train` process:
+//! `--jobs N` at a time (default: the number of cores; Atari: 1 run on every core, or the
+//! cores shared among `--jobs` runs through `--threads`), or `--plan FILE` writes the
 //! commands (`FILE`, one independent run per line) and their setup (`FILE.setup.sh`, the
 //! shared pretrainings, run first) for GNU parallel or a Slurm job array;
 //! `--report-only` rebuilds `docs/protocol-study.md` (`docs/maze-results.md`) from the run
@@ -24,6 +26,7 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use xlvin_trainer::atari_study::{self, ATARI_AGENTS, AtariGame, AtariStudyOptions};
 use xlvin_trainer::maze_study::{self, MAZE_SIZES, MazeEntrant, MazeStudyOptions};
 use xlvin_trainer::report::{
     CLASSIC_CONTROL_AGENTS, CLASSIC_CONTROL_ENVS, ReproduceOptions, reproduce_classic_control,
@@ -43,6 +46,8 @@ pub enum Table {
     CartpoleProtocol,
     /// The continual-maze experiment: maze agents x maze sizes (appendix F, Figure 9).
     Mazes,
+    /// The Atari learning curves: agents x games (unclipped training games).
+    Atari,
 }
 
 /// Arguments of `cargo xtask reproduce`.
@@ -61,6 +66,12 @@ pub struct Args {
     /// mazes: maze sizes (comma-separated); the default is listed by `--help`.
     #[arg(long, value_delimiter = ',', help = sizes_help())]
     pub sizes: Option<Vec<usize>>,
+    /// atari: games (comma-separated: freeway, alien, enduro, hero, pong); default all five.
+    #[arg(long, value_delimiter = ',')]
+    pub games: Option<Vec<AtariGame>>,
+    /// atari: worker threads of each run (default: the cores shared among `--jobs`).
+    #[arg(long, value_parser = crate::util::parse_threads)]
+    pub threads: Option<usize>,
     /// Seeds (`0..5`, `0,1,2`); the defaults of each table are listed by `--help`
     /// ([`seeds_help`]).
     #[arg(long, help = seeds_help())]
@@ -69,8 +80,8 @@ pub struct Args {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// The report to write (relative paths from the workspace root); default
-    /// `docs/results.md` (classic-control), `docs/protocol-study.md` (cartpole-protocol) or
-    /// `docs/maze-results.md` (mazes).
+    /// `docs/results.md` (classic-control), `docs/protocol-study.md` (cartpole-protocol),
+    /// `docs/maze-results.md` (mazes) or `docs/atari-results.md` (atari).
     #[arg(long)]
     pub report: Option<PathBuf>,
     /// cartpole-protocol, mazes: runs at once (default: the number of cores).
@@ -102,6 +113,8 @@ pub struct Args {
 const PROTOCOL_SEEDS: std::ops::Range<u64> = 0..20;
 /// The maze experiment's seeds when `--seeds` is not given.
 const MAZE_SEEDS: std::ops::Range<u64> = 0..3;
+/// The Atari experiment's seeds when `--seeds` is not given.
+const ATARI_SEEDS: std::ops::Range<u64> = 1..3;
 
 /// `--agents`' help, built from the default agent lists it names, so it cannot drift
 /// from them.
@@ -110,10 +123,11 @@ fn agents_help() -> String {
         names.collect::<Vec<_>>().join(", ")
     }
     format!(
-        "Agents (comma-separated); default {} (classic-control), {} (cartpole-protocol), {} (mazes)",
+        "Agents (comma-separated); default {} (classic-control), {} (cartpole-protocol), {} (mazes), {} (atari)",
         list(CLASSIC_CONTROL_AGENTS.iter().map(|a| a.as_str())),
         list(STUDY_AGENTS.iter().map(|a| a.as_str())),
         list(MazeEntrant::ALL.iter().map(|e| e.as_str())),
+        list(ATARI_AGENTS.iter().map(|a| a.as_str())),
     )
 }
 
@@ -129,8 +143,8 @@ fn sizes_help() -> String {
 /// `--seeds`' help, built from the defaults it names.
 fn seeds_help() -> String {
     format!(
-        "Seeds (`0..5`, `0,1,2`); default the configs' `seeds` (classic-control), {:?} (cartpole-protocol), {:?} (mazes)",
-        PROTOCOL_SEEDS, MAZE_SEEDS
+        "Seeds (`0..5`, `0,1,2`); default the configs' `seeds` (classic-control), {:?} (cartpole-protocol), {:?} (mazes), {:?} (atari)",
+        PROTOCOL_SEEDS, MAZE_SEEDS, ATARI_SEEDS
     )
 }
 
@@ -140,12 +154,17 @@ fn command_line(args: &Args) -> String {
         Table::ClassicControl => "cargo xtask reproduce classic-control",
         Table::CartpoleProtocol => "cargo xtask reproduce cartpole-protocol",
         Table::Mazes => "cargo xtask reproduce mazes",
+        Table::Atari => "cargo xtask reproduce atari",
     });
     if let Some(e) = &args.envs {
         let _ = write!(cmd, " --envs {}", e.join(","));
     }
     if let Some(a) = &args.agents {
         let _ = write!(cmd, " --agents {}", a.join(","));
+    }
+    if let Some(games) = &args.games {
+        let games: Vec<&str> = games.iter().map(|g| g.as_str()).collect();
+        let _ = write!(cmd, " --games {}", games.join(","));
     }
     if let Some(sizes) = &args.sizes {
         let sizes: Vec<String> = sizes.iter().map(usize::to_string).collect();
@@ -175,11 +194,17 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     match args.table {
         Table::CartpoleProtocol => return protocol(args),
         Table::Mazes => return mazes(args),
+        Table::Atari => return atari(args),
         Table::ClassicControl => {}
     }
-    if args.plan.is_some() || args.jobs.is_some() || args.sizes.is_some() {
+    if args.plan.is_some()
+        || args.jobs.is_some()
+        || args.sizes.is_some()
+        || args.games.is_some()
+        || args.threads.is_some()
+    {
         anyhow::bail!(
-            "--plan and --jobs belong to `reproduce cartpole-protocol` and `reproduce mazes`, --sizes to `reproduce mazes`"
+            "--plan and --jobs belong to the many-run experiments (cartpole-protocol, mazes, atari), --sizes to `reproduce mazes`, --games and --threads to `reproduce atari`"
         );
     }
     let root = workspace_root();
@@ -203,6 +228,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             progress: !args.quiet,
             stop_after: None,
             configs: ConfigDir::workspace(),
+            threads: 1,
         },
         report_only: args.report_only,
     };
@@ -389,6 +415,61 @@ fn mazes(args: Args) -> anyhow::Result<()> {
         );
     }
     maze_study::write_maze_markdown(&report, &report_path, &command_line(&args), &opts.seeds)?;
+    eprintln!("reproduce: wrote {}", report_path.display());
+    if args.json {
+        print_json_line(&report)?;
+    }
+    Ok(())
+}
+
+/// `cargo xtask reproduce atari`.
+fn atari(args: Args) -> anyhow::Result<()> {
+    if args.envs.is_some() || args.fresh || args.sizes.is_some() {
+        anyhow::bail!(
+            "--envs, --sizes and --fresh do not apply to the Atari experiment (--games picks the games; delete a run directory to redo it)"
+        );
+    }
+    if args.jobs == Some(0) {
+        anyhow::bail!("--jobs must be at least 1 (got 0)");
+    }
+    let cores = xlvin_kernels::threads::available();
+    let jobs = args.jobs.unwrap_or(1);
+    let opts = AtariStudyOptions {
+        agents: match &args.agents {
+            Some(a) => agent_kinds(a)?,
+            None => ATARI_AGENTS.to_vec(),
+        },
+        games: args
+            .games
+            .clone()
+            .unwrap_or_else(|| AtariGame::ALL.to_vec()),
+        seeds: args
+            .seeds
+            .as_ref()
+            .map_or_else(|| ATARI_SEEDS.collect(), |s| s.0.clone()),
+        out: plan_out(&args, "atari")?,
+        overrides: args.set.clone(),
+        configs: ConfigDir::workspace(),
+        threads: args.threads.unwrap_or((cores / jobs).max(1)),
+    };
+    let report_path = report_path(&args, "docs/atari-results.md");
+    let plan = atari_study::atari_plan(&opts)?;
+    let args = Args {
+        jobs: Some(jobs),
+        ..args
+    };
+    if execute(&plan, &args)? {
+        return Ok(());
+    }
+    let report = atari_study::atari_report(&opts)?;
+    if report.runs.is_empty() {
+        anyhow::bail!(
+            "no Atari run under {}: nothing to report, {} left as it is",
+            opts.out.display(),
+            report_path.display()
+        );
+    }
+    atari_study::write_atari_markdown(&report, &report_path, &command_line(&args))?;
     eprintln!("reproduce: wrote {}", report_path.display());
     if args.json {
         print_json_line(&report)?;

@@ -67,6 +67,10 @@ pub struct Args {
     /// Stop each run after this many iterations (checkpointed, resumable).
     #[arg(long)]
     pub stop_after: Option<usize>,
+    /// Worker threads of the fused convolution layers and the Atari lanes (default: every
+    /// core). The results do not depend on it, only the speed; `config.json` records it.
+    #[arg(long, value_parser = crate::util::parse_threads)]
+    pub threads: Option<usize>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -131,6 +135,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         progress: !args.quiet,
         stop_after: args.stop_after,
         configs,
+        threads: args
+            .threads
+            .unwrap_or_else(xlvin_kernels::threads::available),
     };
     let summary = run_experiment(&cfg, &opts).context("training")?;
     if summary.runs.iter().all(|r| r.finished) {

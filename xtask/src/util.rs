@@ -1,6 +1,10 @@
 //! Helpers shared by the commands.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{Context, bail};
 
 use serde::Serialize;
 
@@ -16,4 +20,54 @@ pub fn workspace_root() -> PathBuf {
         .parent()
         .map(Path::to_path_buf)
         .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// Parses a `--threads` value: a whole number of at least 1.
+pub fn parse_threads(text: &str) -> Result<usize, String> {
+    match text.parse::<usize>() {
+        Ok(0) => Err("the thread count must be at least 1 (got 0)".into()),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!(
+            "{text:?} is not a thread count (a whole number of at least 1)"
+        )),
+    }
+}
+
+/// Runs the PyTorch reference script `xtask/reference/<script>` with `python` and
+/// `--threads threads`: the numbers of the JSON object on its last stdout line by key, and
+/// its `torch` version string.
+pub fn run_reference_script(
+    python: &str,
+    script: &str,
+    threads: usize,
+) -> anyhow::Result<(BTreeMap<String, f64>, Option<String>)> {
+    let script = workspace_root().join("xtask/reference").join(script);
+    eprintln!("running {} with {python}", script.display());
+    let output = Command::new(python)
+        .arg(&script)
+        .args(["--threads", &threads.to_string()])
+        .output()
+        .with_context(|| format!("running {python} {}", script.display()))?;
+    if !output.status.success() {
+        bail!(
+            "{python} {} failed ({}): {}",
+            script.display(),
+            output.status,
+            String::from_utf8_lossy(&output.stderr).trim()
+        );
+    }
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let line = stdout.lines().last().unwrap_or_default();
+    let value: serde_json::Value = serde_json::from_str(line)
+        .with_context(|| format!("the reference script printed no JSON line: {line:?}"))?;
+    let numbers = value
+        .as_object()
+        .map(|o| {
+            o.iter()
+                .filter_map(|(k, v)| v.as_f64().map(|v| (k.clone(), v)))
+                .collect()
+        })
+        .unwrap_or_default();
+    let torch = value["torch"].as_str().map(str::to_string);
+    Ok((numbers, torch))
 }

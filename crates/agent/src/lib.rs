@@ -56,6 +56,7 @@
 #![deny(missing_docs)]
 
 pub mod bench;
+pub mod bench_atari;
 mod config;
 mod error;
 mod policy;

@@ -25,7 +25,7 @@ use burn::backend::{
 use burn::prelude::*;
 use burn::tensor::DType;
 use burn_flex::FlexTensor;
-use xlvin_transition::flex_kernel::contiguous;
+use xlvin_kernels::contiguous;
 
 /// The inputs of one cell step.
 #[derive(ExtensionType)]

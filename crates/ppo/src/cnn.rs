@@ -124,13 +124,27 @@ pub struct NatureCnnActorCritic {
 
 impl NatureCnnActorCritic {
     /// The trunk's features: `obs` `[b, frames * size * size]` -> `[b, hidden]`.
+    ///
+    /// On Flex every layer with its ReLU is one fused operation spread over the worker
+    /// threads (`xlvin_kernels::conv`, the `1 / 255` scale folded into the first); on
+    /// other backends burn's `Conv2d` and `Linear`. The two agree to float rounding.
     pub fn features(&self, obs: Tensor<2>) -> Tensor<2> {
         let [b, _] = obs.dims();
-        let mut x: Tensor<4> = (obs * self.scale).reshape([b, self.frames, self.size, self.size]);
+        let frames: Tensor<4> = obs.reshape([b, self.frames, self.size, self.size]);
+        if let Some(x) = self.fused_features(&frames) {
+            return x;
+        }
+        let mut x = frames * self.scale;
         for conv in &self.convs {
             x = relu(conv.forward(x)); // [b, c_l, side_l, side_l]
         }
         relu(self.fc.forward(x.flatten(1, 3))) // [b, hidden]
+    }
+
+    /// [`NatureCnnActorCritic::features`] as fused layers, or `None` off Flex.
+    fn fused_features(&self, frames: &Tensor<4>) -> Option<Tensor<2>> {
+        let x = xlvin_kernels::conv::conv_stack_relu(&self.convs, frames, self.scale)?; // [b, c, side, side]
+        xlvin_kernels::conv::linear_relu(&self.fc, &x.flatten(1, 3)) // [b, hidden]
     }
 }
 

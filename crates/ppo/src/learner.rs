@@ -102,6 +102,10 @@ pub struct Learner<M: ActorCritic> {
     lanes_live: bool,
     /// Scratch: current observations as the next forward's input.
     scratch_obs: Vec<f32>,
+    /// The step regime steps its lanes in parallel ([`Learner::set_parallel_lanes`]).
+    parallel_lanes: bool,
+    /// Scratch: the actions of one time step, per lane.
+    scratch_actions: Vec<usize>,
 }
 
 impl<M: ActorCritic> Learner<M> {
@@ -173,7 +177,18 @@ impl<M: ActorCritic> Learner<M> {
                 seed,
             },
             lanes_live: false,
+            parallel_lanes: false,
+            scratch_actions: Vec::with_capacity(lanes),
         })
+    }
+
+    /// Steps the step regime's lanes in parallel on `xlvin_kernels`' worker threads
+    /// (`xlvin_kernels::threads::set_threads`) instead of one after another. The run's
+    /// numbers are the same either way (the lanes' environments are independent and the
+    /// actions are drawn before the lanes step, in lane order, as before); only the time
+    /// changes: worth it where a step is expensive (an Atari emulator), not for CartPole.
+    pub fn set_parallel_lanes(&mut self, parallel: bool) {
+        self.parallel_lanes = parallel;
     }
 
     /// The configuration.
@@ -457,12 +472,20 @@ impl<M: ActorCritic> Learner<M> {
             self.scratch_obs.clear();
             self.scratch_obs.extend_from_slice(self.pool.observations());
             let (log_probs, values) = self.act(policy, lanes)?;
-            for lane in 0..lanes {
-                let i = t * lanes + lane;
-                let lp = &log_probs[lane * a_n..(lane + 1) * a_n];
-                let s = self.record_step(i, lane, lp, values[lane], rng.random::<f64>())?;
+            let lane_steps = if self.parallel_lanes {
+                self.step_lanes_in_parallel(t, &log_probs, &values, rng)?
+            } else {
+                let mut lane_steps = Vec::with_capacity(lanes);
+                for lane in 0..lanes {
+                    let i = t * lanes + lane;
+                    let lp = &log_probs[lane * a_n..(lane + 1) * a_n];
+                    lane_steps.push(self.record_step(i, lane, lp, values[lane], rng.random())?);
+                }
+                lane_steps
+            };
+            for (lane, s) in lane_steps.into_iter().enumerate() {
                 // The rollout's last step cuts every lane's trajectory.
-                self.buffer.ends[i] |= t + 1 == steps;
+                self.buffer.ends[t * lanes + lane] |= t + 1 == steps;
                 if let Some(ep) = s.episode {
                     episodes.push(ep);
                     self.pool.reset(lane, None)?;
@@ -490,15 +513,54 @@ impl<M: ActorCritic> Learner<M> {
         let s = self
             .pool
             .step(lane, a, &mut self.buffer.next_obs[i * d..(i + 1) * d])?;
+        self.record_outcome(i, a, lp[a], value, &s);
+        Ok(s)
+    }
+
+    /// Records in slot `i` (whose observations are stored) the action `a` taken, its
+    /// log-probability, the value and the step's outcome `s`.
+    fn record_outcome(&mut self, i: usize, a: usize, log_prob: f32, value: f32, s: &LaneStep) {
         self.buffer.actions[i] = a;
-        self.buffer.log_probs[i] = lp[a];
+        self.buffer.log_probs[i] = log_prob;
         self.buffer.values[i] = value;
         self.buffer.rewards[i] = s.reward as f32;
         self.buffer.terminated[i] = s.terminated;
         self.buffer.truncated[i] = s.truncated;
         self.buffer.ends[i] = s.terminated || s.truncated;
         self.buffer.valid[i] = true;
-        Ok(s)
+    }
+
+    /// Time step `t` of the step regime with every lane stepped at once
+    /// ([`EnvPool::step_all`]): the actions drawn first, in lane order, then the lanes
+    /// stepped, then each transition recorded as [`Learner::record_step`] records it.
+    fn step_lanes_in_parallel(
+        &mut self,
+        t: usize,
+        log_probs: &[f32],
+        values: &[f32],
+        rng: &mut StdRng,
+    ) -> Result<Vec<LaneStep>, PpoError> {
+        let (lanes, d, a_n) = (
+            self.buffer.lanes,
+            self.buffer.obs_dim,
+            self.pool.num_actions(),
+        );
+        let rows = t * lanes * d..(t + 1) * lanes * d;
+        self.scratch_actions.clear();
+        for lane in 0..lanes {
+            let lp = &log_probs[lane * a_n..(lane + 1) * a_n];
+            self.scratch_actions
+                .push(sample_categorical(lp, rng.random::<f64>()));
+        }
+        self.buffer.obs[rows.clone()].copy_from_slice(self.pool.observations());
+        let steps = self
+            .pool
+            .step_all(&self.scratch_actions, &mut self.buffer.next_obs[rows])?;
+        for (lane, s) in steps.iter().enumerate() {
+            let (i, a) = (t * lanes + lane, self.scratch_actions[lane]);
+            self.record_outcome(i, a, log_probs[lane * a_n + a], values[lane], s);
+        }
+        Ok(steps)
     }
 
     /// The episode regime: exactly `quota` whole episodes, each reset with its own seed.

@@ -154,29 +154,94 @@ impl EnvPool {
         next_obs: &mut [f32],
     ) -> Result<LaneStep, PpoError> {
         let d = self.obs_dim;
-        let s = self.envs[lane].step(Action::Discrete(action))?;
-        if s.observation.len() != d || next_obs.len() != d {
+        step_lane(
+            LaneState {
+                env: &mut self.envs[lane],
+                obs: &mut self.obs[lane * d..(lane + 1) * d],
+                ep_return: &mut self.ep_return[lane],
+                ep_len: &mut self.ep_len[lane],
+            },
+            action,
+            next_obs,
+        )
+    }
+
+    /// Steps every lane with its action (`actions[lane]`), the lanes in parallel on
+    /// `xlvin_kernels`' worker threads, lane `l`'s resulting observation into
+    /// `next_obs[l * obs_dim..]`; the same as [`EnvPool::step`] lane after lane (the lanes'
+    /// environments are independent), only faster where a step costs more than handing it
+    /// to a thread (an emulator, not CartPole).
+    pub fn step_all(
+        &mut self,
+        actions: &[usize],
+        next_obs: &mut [f32],
+    ) -> Result<Vec<LaneStep>, PpoError> {
+        let (d, n) = (self.obs_dim, self.envs.len());
+        if actions.len() != n || next_obs.len() != n * d {
             return Err(PpoError::Shape(format!(
-                "step observation of {} values, expected {d}",
-                s.observation.len()
+                "step_all: {} actions and {} observation values for {n} lanes of {d}",
+                actions.len(),
+                next_obs.len()
             )));
         }
-        next_obs.copy_from_slice(s.observation);
-        self.obs[lane * d..(lane + 1) * d].copy_from_slice(s.observation);
-        self.ep_return[lane] += s.reward;
-        self.ep_len[lane] += 1;
-        let episode = (s.terminated || s.truncated).then(|| EpisodeStats {
-            r#return: self.ep_return[lane],
-            length: self.ep_len[lane],
-            terminated: s.terminated,
-        });
-        Ok(LaneStep {
-            reward: s.reward,
-            terminated: s.terminated,
-            truncated: s.truncated,
-            episode,
-        })
+        let lanes: Vec<_> = self
+            .envs
+            .iter_mut()
+            .zip(self.obs.chunks_exact_mut(d))
+            .zip(self.ep_return.iter_mut().zip(self.ep_len.iter_mut()))
+            .zip(actions.iter().zip(next_obs.chunks_exact_mut(d)))
+            .map(|(((env, obs), (ep_return, ep_len)), (&a, next))| {
+                (
+                    LaneState {
+                        env,
+                        obs,
+                        ep_return,
+                        ep_len,
+                    },
+                    a,
+                    next,
+                )
+            })
+            .collect();
+        xlvin_kernels::threads::map(lanes, |(lane, a, next)| step_lane(lane, a, next))
+            .into_iter()
+            .collect()
     }
+}
+
+/// One lane's environment and running episode.
+struct LaneState<'a> {
+    env: &'a mut Box<dyn Env + Send>,
+    obs: &'a mut [f32],
+    ep_return: &'a mut f64,
+    ep_len: &'a mut usize,
+}
+
+/// [`EnvPool::step`] on one lane's state.
+fn step_lane(lane: LaneState, action: usize, next_obs: &mut [f32]) -> Result<LaneStep, PpoError> {
+    let d = lane.obs.len();
+    let s = lane.env.step(Action::Discrete(action))?;
+    if s.observation.len() != d || next_obs.len() != d {
+        return Err(PpoError::Shape(format!(
+            "step observation of {} values, expected {d}",
+            s.observation.len()
+        )));
+    }
+    next_obs.copy_from_slice(s.observation);
+    lane.obs.copy_from_slice(s.observation);
+    *lane.ep_return += s.reward;
+    *lane.ep_len += 1;
+    let episode = (s.terminated || s.truncated).then_some(EpisodeStats {
+        r#return: *lane.ep_return,
+        length: *lane.ep_len,
+        terminated: s.terminated,
+    });
+    Ok(LaneStep {
+        reward: s.reward,
+        terminated: s.terminated,
+        truncated: s.truncated,
+        episode,
+    })
 }
 
 /// Preallocated rollout storage, `steps x lanes` slots, time-major (`t * lanes + lane`).

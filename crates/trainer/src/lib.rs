@@ -39,6 +39,7 @@
 
 pub mod agent;
 pub mod atari;
+pub mod atari_study;
 pub mod atreec;
 pub mod backend;
 pub mod config;

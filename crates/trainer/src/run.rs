@@ -58,6 +58,10 @@ pub struct RunOptions {
     pub stop_after: Option<usize>,
     /// Where config files named by runs (executor pretraining configs) are found.
     pub configs: ConfigDir,
+    /// Worker threads of the fused layers and of the Atari lanes
+    /// (`xlvin_kernels::threads`; at least 1). No result depends on it, only the speed;
+    /// `config.json` records it.
+    pub threads: usize,
 }
 
 impl Default for RunOptions {
@@ -69,6 +73,7 @@ impl Default for RunOptions {
             progress: true,
             stop_after: None,
             configs: ConfigDir::workspace(),
+            threads: 1,
         }
     }
 }
@@ -225,16 +230,39 @@ struct MetricsLine<'a> {
     stats: &'a UpdateStats,
 }
 
-fn config_json(cfg: &ExperimentConfig, seed: u64) -> Value {
+fn config_json(cfg: &ExperimentConfig, seed: u64, threads: usize) -> Value {
     json!({
         "agent": cfg.agent.as_str(),
         "env": cfg.env,
         "seed": seed,
         "backend": cfg.backend.as_str(),
         "backend_resolved": cfg.backend.resolve().as_str(),
+        "threads": threads,
+        "threads_history": [threads],
         "xlvin_trainer_version": env!("CARGO_PKG_VERSION"),
         "config": cfg,
     })
+}
+
+/// On a resume, carries the thread counts of the earlier invocations (`old`'s
+/// `threads_history`, or its `threads`) into `new`'s `threads_history`, and says so when
+/// this invocation's count differs from the last one. The count changes no result
+/// (`xlvin_kernels::threads`), so a resume may change it; it is never changed silently.
+fn record_threads(old: &Value, new: &mut Value, dir: &Path) {
+    let mut history: Vec<Value> = match (old.get("threads_history"), old.get("threads")) {
+        (Some(Value::Array(h)), _) => h.clone(),
+        (_, Some(t)) => vec![t.clone()],
+        _ => Vec::new(),
+    };
+    let now = new["threads"].clone();
+    if let Some(last) = history.last().filter(|&last| *last != now) {
+        eprintln!(
+            "{}: resuming with {now} threads where the run last used {last} (the thread count changes no result, only the speed; recorded in config.json's threads_history)",
+            dir.display()
+        );
+    }
+    history.push(now);
+    new["threads_history"] = Value::Array(history);
 }
 
 fn write_json(path: &Path, value: &impl Serialize) -> anyhow::Result<()> {
@@ -349,7 +377,7 @@ impl RunFiles {
         dir: &Path,
         opts: &RunOptions,
     ) -> anyhow::Result<Self> {
-        let cfg_json = config_json(cfg, seed);
+        let mut cfg_json = config_json(cfg, seed, opts.threads);
         let config_path = dir.join(run_dir::CONFIG);
         let checkpoint = dir.join(run_dir::CHECKPOINT);
         let resuming = opts.resume
@@ -386,6 +414,7 @@ impl RunFiles {
                     );
                 }
             }
+            record_threads(&old, &mut cfg_json, dir);
         }
         write_json(&config_path, &cfg_json)?;
         Ok(Self {
@@ -652,7 +681,10 @@ fn run_with<M: ActorCritic, P: Protocol<M>>(
 ) -> anyhow::Result<SeedSummary> {
     let seed = files.seed;
     let dir = files.dir.as_path();
+    xlvin_kernels::threads::set_threads(opts.threads)?;
     let mut learner = Learner::new(model, envs, cfg.ppo.clone(), seed, device)?;
+    // An emulator step costs far more than handing it to a thread; a CartPole step does not.
+    learner.set_parallel_lanes(matches!(env, EnvSource::Atari(_)));
     train_loop(&mut learner, &mut protocol, &files, cfg, env, seed, opts)?;
 
     let progress = learner.progress();

@@ -81,6 +81,55 @@ fn a_seeded_ppo_run_on_freeway_trains_resumes_and_records_every_game_unclipped()
     assert!(greedy.mean >= 0.0);
 }
 
+/// The lines of a run's `metrics.jsonl` without their timings.
+fn metrics_without_timings(dir: &std::path::Path) -> Vec<Value> {
+    lines(&dir.join("metrics.jsonl"))
+        .into_iter()
+        .map(|mut m| {
+            let o = m.as_object_mut().unwrap();
+            o.remove("elapsed_s");
+            o.remove("steps_per_s");
+            m
+        })
+        .collect()
+}
+
+#[test]
+fn two_threads_and_parallel_lanes_change_no_number_and_a_resume_records_the_thread_count() {
+    // The same interrupted-then-resumed run twice: on one thread throughout, and on two
+    // threads (fused layers and lanes in parallel) resumed on one.
+    let cfg = freeway("ppo", "");
+    let run = |out: &std::path::Path, first: usize| {
+        let opts = RunOptions {
+            out_dir: out.to_path_buf(),
+            progress: false,
+            stop_after: Some(2),
+            threads: first,
+            ..RunOptions::default()
+        };
+        assert!(!run_experiment(&cfg, &opts).unwrap().runs[0].finished);
+        let resumed = RunOptions {
+            resume: true,
+            stop_after: None,
+            threads: 1,
+            ..opts
+        };
+        PathBuf::from(&run_experiment(&cfg, &resumed).unwrap().runs[0].run_dir)
+    };
+    let one = run(&tmp("atari-threads-1"), 1);
+    let two = run(&tmp("atari-threads-2"), 2);
+    assert_eq!(metrics_without_timings(&one), metrics_without_timings(&two));
+    assert_eq!(
+        lines(&one.join("games.jsonl")),
+        lines(&two.join("games.jsonl"))
+    );
+    assert!(!lines(&two.join("games.jsonl")).is_empty());
+    let config: Value =
+        serde_json::from_str(&std::fs::read_to_string(two.join("config.json")).unwrap()).unwrap();
+    assert_eq!(config["threads"], 1);
+    assert_eq!(config["threads_history"], serde_json::json!([2, 1]));
+}
+
 #[test]
 fn the_same_encoder_baseline_runs_on_the_nature_cnn_encoder() {
     let cfg = freeway("ppo-latent", "latent = 16");

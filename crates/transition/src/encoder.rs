@@ -330,19 +330,16 @@ impl CnnEncoder {
     /// When every convolution has stride 1 (the maze encoder), they run as im2col and one
     /// matrix product each, channel-last (`conv_im2col`): Flex's direct convolution and
     /// its transposed-convolution backward cost ~5x more on the maze's 8x8 and 16x16 maps.
-    /// Strided convolutions (the Atari encoder) use burn's `Conv2d::forward`.
+    /// Strided convolutions (the Atari encoder) run on Flex as the fused layers of
+    /// `xlvin_kernels::conv` (the fully connected layer too), elsewhere as burn's
+    /// `Conv2d::forward`.
     pub fn forward(&self, obs: Tensor<2>) -> Tensor<2> {
         let [b, _] = obs.dims();
         let readout = self.agent_goal.zip(self.coords.as_ref());
         let markers =
             readout.map(|(channels, coords)| (self.markers(obs.clone(), channels), coords));
-        let obs = if self.scale == 1.0 {
-            obs
-        } else {
-            obs * self.scale
-        };
         let x: Tensor<4> = obs.reshape([b, self.in_channels, self.height, self.width]);
-        let map = self.feature_map(x); // [b, c, h, w]
+        let (map, fused) = self.feature_map(x); // [b, c, h, w]
         let mut x = match markers {
             None => map.flatten(1, 3), // [b, c*h*w]
             Some((markers, coords)) => {
@@ -354,26 +351,40 @@ impl CnnEncoder {
             }
         };
         if let Some(fc) = &self.fc {
-            x = relu(fc.forward(x)); // [b, hidden]
+            let fused_fc = fused
+                .then(|| xlvin_kernels::conv::linear_relu(fc, &x))
+                .flatten();
+            x = fused_fc.unwrap_or_else(|| relu(fc.forward(x))); // [b, hidden]
         }
         self.head.forward(x) // [b, k]
     }
 
-    /// The convolutions with their ReLUs: `[b, C, H, W]` -> `[b, c, h, w]`.
-    fn feature_map(&self, x: Tensor<4>) -> Tensor<4> {
+    /// The convolutions with their ReLUs on the unscaled images: `[b, C, H, W]` ->
+    /// `[b, c, h, w]`, and whether they ran as the fused layers of `xlvin_kernels::conv`
+    /// (then the fully connected layer does too).
+    fn feature_map(&self, x: Tensor<4>) -> (Tensor<4>, bool) {
+        let scaled = |x: Tensor<4>| if self.scale == 1.0 { x } else { x * self.scale };
         if self.convs.iter().all(im2col_applies) {
-            let mut y = x.permute([0, 2, 3, 1]); // [b, h, w, c]
+            let mut y = scaled(x).permute([0, 2, 3, 1]); // [b, h, w, c]
             for conv in &self.convs {
                 y = relu(conv_im2col(conv, y)); // [b, h_l, w_l, c_l]
             }
-            y.permute([0, 3, 1, 2]) // [b, c, h, w]
+            (y.permute([0, 3, 1, 2]), false) // [b, c, h, w]
+        } else if let Some(map) = self.fused_feature_map(&x) {
+            (map, true)
         } else {
-            let mut x = x;
+            let mut x = scaled(x);
             for conv in &self.convs {
                 x = relu(conv.forward(x)); // [b, c_l, h_l, w_l]
             }
-            x
+            (x, false)
         }
+    }
+
+    /// The strided convolutions (the Atari encoder) as fused layers on Flex, the scale
+    /// folded into the first; `None` off Flex.
+    fn fused_feature_map(&self, x: &Tensor<4>) -> Option<Tensor<4>> {
+        xlvin_kernels::conv::conv_stack_relu(&self.convs, x, self.scale) // [b, c, h, w]
     }
 
     /// The agent's and the goal's marker channels of the (unscaled) flat observations:
@@ -653,7 +664,7 @@ mod tests {
         let obs: Tensor<2> = Tensor::from_data(TensorData::new(obs, [1, 3 * n * n]), &device);
         let got = enc.forward(obs.clone());
         // By hand: the conv features at (1, 3) and (4, 0), then the offset (3/5, -3/5).
-        let map = enc.feature_map(obs.reshape([1, 3, n, n])); // [1, 32, n, n]
+        let (map, _) = enc.feature_map(obs.reshape([1, 3, n, n])); // [1, 32, n, n]
         let at = |r: usize, c: usize| -> Vec<f32> {
             xlvin_testkit::to_vec(map.clone().slice([0..1, 0..32, r..r + 1, c..c + 1]))
         };

@@ -34,8 +34,8 @@ use burn::tensor::DType;
 use burn_flex::FlexTensor;
 use std::sync::Arc;
 
-use crate::flex_kernel::contiguous;
 use kernel::{Dims, Params};
+use xlvin_kernels::contiguous;
 
 #[cfg(test)]
 pub(crate) use kernel::CHUNK_ROWS;

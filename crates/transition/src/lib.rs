@@ -43,7 +43,6 @@
 
 pub mod encoder;
 mod error;
-pub mod flex_kernel;
 mod fused;
 pub mod init;
 pub mod loss;

@@ -13,7 +13,7 @@
 //! enabled where the CPU has them ([`simd`]).
 
 use pulp::{Simd, WithSimd};
-use xlvin_transition::flex_kernel::simd;
+use xlvin_kernels::simd;
 
 /// `e^x` (Cephes' `expf`): `x` clamped to `[-87, 88]`, `x = n ln 2 + r` with `|r| <= ln 2
 /// / 2`, `e^r` by a degree-7 polynomial, `2^n` through the exponent bits. Relative error

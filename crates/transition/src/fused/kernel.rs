@@ -22,7 +22,8 @@
 
 use pulp::{Simd, WithSimd};
 
-use crate::flex_kernel::simd;
+use xlvin_kernels::matmul::{matmul, rows, transposed};
+use xlvin_kernels::simd;
 
 /// Children per chunk: 512 rows of `H = 128` are 256 KiB per activation buffer. Chosen with
 /// `cargo xtask bench-planner` on the 2-core machine (maze K = 4 forward + backward, best of
@@ -153,86 +154,6 @@ impl Scratch {
             r2: vec![0.0; rows * hd],
             d: vec![0.0; if backward { rows * hd } else { 0 }],
         }
-    }
-}
-
-/// A read-only matrix view: element `(i, j)` at `data[i * rs + j * cs]`.
-#[derive(Clone, Copy)]
-struct View<'a> {
-    data: &'a [f32],
-    rs: usize,
-    cs: usize,
-}
-
-/// A row-major matrix.
-fn rows(data: &[f32], cols: usize) -> View<'_> {
-    View {
-        data,
-        rs: cols,
-        cs: 1,
-    }
-}
-
-/// The transpose of a row-major matrix with `cols` columns.
-fn transposed(data: &[f32], cols: usize) -> View<'_> {
-    View {
-        data,
-        rs: 1,
-        cs: cols,
-    }
-}
-
-/// `dst = lhs x rhs`, or `dst += lhs x rhs` with `accumulate`: `lhs` `[m, kk]`, `rhs`
-/// `[kk, n]`, `dst` row-major `[m, n]` (its first `m * n` elements).
-///
-/// Panics if a view is too short for its shape (a bug in this module, never bad input:
-/// the shapes come from tensors checked by the caller).
-#[allow(unsafe_code)]
-fn matmul(m: usize, n: usize, kk: usize, dst: &mut [f32], accumulate: bool, lhs: View, rhs: View) {
-    if m == 0 || n == 0 {
-        return;
-    }
-    assert!(
-        dst.len() >= m * n,
-        "matmul: dst holds {} < {m} x {n}",
-        dst.len()
-    );
-    if kk == 0 {
-        if !accumulate {
-            dst[..m * n].fill(0.0);
-        }
-        return;
-    }
-    let last = |v: View, r: usize, c: usize| (r - 1) * v.rs + (c - 1) * v.cs;
-    assert!(last(lhs, m, kk) < lhs.data.len(), "matmul: lhs too short");
-    assert!(last(rhs, kk, n) < rhs.data.len(), "matmul: rhs too short");
-    // SAFETY: every element gemm reads or writes is inside its slice: `dst` (m x n with row
-    // stride n, column stride 1) by the assertion on its length; `lhs` (m x kk) and `rhs`
-    // (kk x n) by the assertions on their last reachable index (strides are non-negative,
-    // so the last element is the furthest one). `dst` is a unique borrow and cannot
-    // overlap the shared borrows `lhs` and `rhs`.
-    unsafe {
-        gemm::gemm(
-            m,
-            n,
-            kk,
-            dst.as_mut_ptr(),
-            1,
-            n as isize,
-            accumulate,
-            lhs.data.as_ptr(),
-            lhs.cs as isize,
-            lhs.rs as isize,
-            rhs.data.as_ptr(),
-            rhs.cs as isize,
-            rhs.rs as isize,
-            1.0,
-            1.0,
-            false,
-            false,
-            false,
-            gemm::Parallelism::None,
-        );
     }
 }
 
