@@ -245,23 +245,11 @@ pub fn ensure_executor(
     if xlvin_executor::io::has_processor(&dir) {
         return Ok(dir);
     }
-    // Two processes missing the same executor at once (two `reproduce` runs side by side)
-    // would pretrain into one directory together and mix its files: the first takes an
-    // exclusive lock beside the directory, the second waits for it and then finds the
-    // processor.
-    let lock_path = {
-        let mut name = dir.clone().into_os_string();
-        name.push(".lock"); // `executor-random.lock` beside `executor-random/`
-        PathBuf::from(name)
-    };
-    if let Some(parent) = lock_path.parent() {
-        std::fs::create_dir_all(parent)
-            .with_context(|| format!("creating {}", parent.display()))?;
-    }
-    let lock = std::fs::File::create(&lock_path)
-        .with_context(|| format!("creating {}", lock_path.display()))?;
-    lock.lock()
-        .with_context(|| format!("locking {}", lock_path.display()))?;
+    // Two processes missing the same executor at once (two runs of a study side by side)
+    // would pretrain into one directory together and mix its files: the first takes the
+    // directory's lock, the second waits for it and then finds the processor.
+    let _lock =
+        crate::lock::wait_for(&dir, "waiting for another process to pretrain the executor")?;
     if xlvin_executor::io::has_processor(&dir) {
         return Ok(dir);
     }

@@ -323,6 +323,11 @@ pub fn read_run(
         // Runs made before the thread count was recorded ran on one thread.
         _ => vec![1],
     };
+    // A run still being written may end in a half-written line; one that no process holds
+    // must have logs in order.
+    if crate::lock::owner(&dir).is_none() {
+        run_dir::check_logs(&dir)?;
+    }
     let last = last_line(&dir.join(run_dir::METRICS))?;
     let env_steps = last
         .as_ref()

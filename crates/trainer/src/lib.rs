@@ -48,6 +48,8 @@ pub mod envs;
 pub mod error;
 pub mod eval;
 pub mod experiment;
+pub mod fault;
+pub mod lock;
 pub mod maze_study;
 pub mod planners;
 pub mod plot;

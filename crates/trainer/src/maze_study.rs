@@ -352,12 +352,9 @@ pub fn cell_result(
     let mut summaries = Vec::new();
     for &seed in seeds {
         let dir = run_dir::seed_dir(&root, seed);
-        let summary = match run_dir::read_summary(&dir) {
-            Ok(s) if s.finished => s,
-            _ => {
-                missing.push(seed);
-                continue;
-            }
+        let Some(summary) = run_dir::read_finished(&dir)? else {
+            missing.push(seed);
+            continue;
         };
         let curriculum = summary.curriculum.clone().with_context(|| {
             format!(

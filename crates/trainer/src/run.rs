@@ -294,7 +294,12 @@ pub(crate) fn truncate_jsonl(path: &Path, key: &str, limit: u64) -> anyhow::Resu
     if !text.is_empty() {
         text.push('\n');
     }
-    fs::write(path, text).with_context(|| format!("rewriting {}", path.display()))
+    // Through a temporary file: a process killed while rewriting leaves the old file.
+    let mut tmp = path.as_os_str().to_os_string();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
+    fs::rename(&tmp, path).with_context(|| format!("rewriting {}", path.display()))
 }
 
 fn append(path: &Path) -> anyhow::Result<BufWriter<File>> {
@@ -343,23 +348,71 @@ fn log_iteration(
 fn save_checkpoint<M: ActorCritic>(
     learner: &Learner<M>,
     protocol: &impl Protocol<M>,
+    evals: Option<&UpdateEvals>,
     dir: &Path,
 ) -> anyhow::Result<()> {
-    let tmp = dir.join("checkpoint.tmp");
-    let fin = dir.join(run_dir::CHECKPOINT);
+    let (tmp, fin, old) = checkpoint_paths(dir);
     if tmp.exists() {
         fs::remove_dir_all(&tmp)?;
     }
     learner.save_checkpoint(&tmp)?;
     protocol.save(&tmp)?;
-    if fin.exists() {
-        fs::remove_dir_all(&fin)?;
+    if let Some(e) = evals {
+        e.save_into(&tmp)?;
     }
-    fs::rename(&tmp, &fin).with_context(|| format!("moving checkpoint into {}", fin.display()))
+    // The swap: the old checkpoint aside, the new one in, the old one gone. Killed at any
+    // point, a whole checkpoint remains under one of the two names ([`recover_checkpoint`]).
+    if fin.exists() {
+        if old.exists() {
+            fs::remove_dir_all(&old)?;
+        }
+        fs::rename(&fin, &old).with_context(|| format!("moving {} aside", fin.display()))?;
+    }
+    crate::fault::point("checkpoint");
+    fs::rename(&tmp, &fin).with_context(|| format!("moving checkpoint into {}", fin.display()))?;
+    if old.exists() {
+        fs::remove_dir_all(&old)?;
+    }
+    if let Some(e) = evals {
+        e.publish(&fin)?;
+    }
+    Ok(())
+}
+
+/// The checkpoint being written, the checkpoint, and the one it replaces.
+fn checkpoint_paths(dir: &Path) -> (PathBuf, PathBuf, PathBuf) {
+    (
+        dir.join("checkpoint.tmp"),
+        dir.join(run_dir::CHECKPOINT),
+        dir.join("checkpoint.old"),
+    )
+}
+
+/// Finishes or undoes a checkpoint swap that a killed process left half done: the
+/// previous checkpoint back in place when the new one never arrived; a partial new one
+/// removed.
+fn recover_checkpoint(dir: &Path) -> anyhow::Result<()> {
+    let (tmp, fin, old) = checkpoint_paths(dir);
+    if !fin.exists() && old.exists() {
+        eprintln!(
+            "{}: the last checkpoint swap was cut short: restoring the previous checkpoint",
+            dir.display()
+        );
+        fs::rename(&old, &fin).with_context(|| format!("restoring {}", fin.display()))?;
+    }
+    for partial in [tmp, old] {
+        if partial.exists() {
+            fs::remove_dir_all(&partial)
+                .with_context(|| format!("removing {}", partial.display()))?;
+        }
+    }
+    Ok(())
 }
 
 /// The files of a run directory as [`run_seed`] writes them.
 struct RunFiles {
+    /// Held for as long as this process writes the directory ([`crate::lock`]).
+    _lock: crate::lock::DirLock,
     dir: PathBuf,
     seed: u64,
     checkpoint: PathBuf,
@@ -380,20 +433,24 @@ impl RunFiles {
         let mut cfg_json = config_json(cfg, seed, opts.threads);
         let config_path = dir.join(run_dir::CONFIG);
         let checkpoint = dir.join(run_dir::CHECKPOINT);
+        // Before anything in `dir` is read or written: a second process launched on the
+        // same run (a requeued array task) fails here, naming the owner.
+        let lock = crate::lock::try_own(dir)?;
+        recover_checkpoint(dir)?;
         let resuming = opts.resume
             && checkpoint
                 .join(xlvin_ppo::learner::CHECKPOINT_STATE)
                 .exists();
         if config_path.exists() && !resuming {
             if opts.overwrite {
-                fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
+                clear_run_dir(dir)?;
             } else if opts.resume {
                 // Interrupted before its first checkpoint: nothing to keep, start over.
                 eprintln!(
                     "{} has no checkpoint to resume from: starting it over",
                     dir.display()
                 );
-                fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
+                clear_run_dir(dir)?;
             } else {
                 return Err(TrainerError::RunExists(dir.display().to_string()).into());
             }
@@ -418,6 +475,7 @@ impl RunFiles {
         }
         write_json(&config_path, &cfg_json)?;
         Ok(Self {
+            _lock: lock,
             dir: dir.to_path_buf(),
             seed,
             checkpoint,
@@ -448,6 +506,24 @@ impl RunFiles {
         }
         Ok((append(&self.metrics)?, append(&self.episodes)?))
     }
+}
+
+/// Removes everything in the run directory `dir` but its lock file, which this process
+/// holds (removing it would let another process lock a new one).
+fn clear_run_dir(dir: &Path) -> anyhow::Result<()> {
+    for entry in fs::read_dir(dir).with_context(|| format!("reading {}", dir.display()))? {
+        let path = entry?.path();
+        if path.file_name() == Some(std::ffi::OsStr::new(crate::lock::LOCK)) {
+            continue;
+        }
+        if path.is_dir() {
+            fs::remove_dir_all(&path)
+        } else {
+            fs::remove_file(&path)
+        }
+        .with_context(|| format!("removing {}", path.display()))?;
+    }
+    Ok(())
 }
 
 /// The training progress: a bar on a terminal that can redraw it, else (with `progress`)
@@ -508,9 +584,13 @@ fn train_loop<M: ActorCritic>(
         if opts.stop_after.is_some_and(|s| done_here >= s) {
             break;
         }
-        let report = learner.iterate_with(|model, stats| match evals.as_mut() {
-            Some(e) => e.after_update(model, stats, &device),
-            None => Ok(()),
+        crate::fault::point("rollout");
+        let report = learner.iterate_with(|model, stats| {
+            crate::fault::point("update");
+            match evals.as_mut() {
+                Some(e) => e.after_update(model, stats, &device),
+                None => Ok(()),
+            }
         })?;
         if let Some(e) = evals.as_mut() {
             e.end_iteration(report.env_steps)?;
@@ -526,7 +606,7 @@ fn train_loop<M: ActorCritic>(
         done_here += 1;
         let it = learner.progress().iteration;
         if it.is_multiple_of(cfg.run.checkpoint_every) || run_over(learner, protocol) {
-            save_checkpoint(learner, protocol, &files.dir)?;
+            save_checkpoint(learner, protocol, evals.as_ref(), &files.dir)?;
         }
         let ret = if recent.is_empty() {
             f64::NAN
@@ -551,7 +631,7 @@ fn train_loop<M: ActorCritic>(
     if run_over(learner, protocol) {
         bar.finish();
     } else {
-        save_checkpoint(learner, protocol, &files.dir)?;
+        save_checkpoint(learner, protocol, evals.as_ref(), &files.dir)?;
         bar.abandon_with_message(format!(
             "stopped at iteration {}",
             learner.progress().iteration

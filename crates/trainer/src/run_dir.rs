@@ -101,6 +101,31 @@ fn read_jsonl<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T
     Ok(out)
 }
 
+/// [`read_jsonl`] of a log that a killed process may have cut: a last line that does not
+/// parse is left out (a resume drops it too); any other bad line is an error.
+fn read_jsonl_cut<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let text = fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = Vec::with_capacity(lines.len());
+    for (i, line) in lines.iter().enumerate() {
+        match serde_json::from_str(line) {
+            Ok(v) => out.push(v),
+            Err(_) if i + 1 == lines.len() && !text.ends_with('\n') => {}
+            Err(e) => {
+                return Err(anyhow::Error::new(e).context(format!(
+                    "{} line {}",
+                    path.display(),
+                    i + 1
+                )));
+            }
+        }
+    }
+    Ok(out)
+}
+
 /// The best of `evals`: the first one with the largest mean (`None` when empty).
 pub fn best_update(evals: &[UpdateEvalLine]) -> Option<UpdateEvalLine> {
     evals
@@ -189,6 +214,82 @@ pub fn read_config(dir: &Path) -> anyhow::Result<(ExperimentConfig, u64)> {
 /// The [`SUMMARY`] of a run directory.
 pub fn read_summary(dir: &Path) -> anyhow::Result<SeedSummary> {
     read_json(&dir.join(SUMMARY))
+}
+
+/// The [`SUMMARY`] of a run directory that says it finished, its logs checked
+/// ([`check_logs`]); `None` when the run has no summary yet or did not finish. A run whose
+/// logs are out of order or duplicated is an error naming it, never averaged in.
+pub fn read_finished(dir: &Path) -> anyhow::Result<Option<SeedSummary>> {
+    if !dir.join(SUMMARY).exists() {
+        return Ok(None);
+    }
+    let summary = read_summary(dir)?;
+    if !summary.finished {
+        return Ok(None);
+    }
+    check_logs(dir)?;
+    Ok(Some(summary))
+}
+
+/// Checks that a run directory's logs are what one process writing them in order leaves:
+/// [`METRICS`] numbers its updates 0, 1, 2, ... once each, [`UPDATE_EVALS`] names
+/// increasing updates, and [`EPISODES`] never goes back in iterations or steps. Two
+/// processes appending to one run (a requeued job beside the first) break all three.
+pub fn check_logs(dir: &Path) -> anyhow::Result<()> {
+    #[derive(Deserialize)]
+    struct Update {
+        update: u64,
+    }
+    #[derive(Deserialize)]
+    struct Episode {
+        iteration: u64,
+        env_steps: u64,
+    }
+    let bad = |file: &str, line: usize, what: String| {
+        anyhow::anyhow!(
+            "{}: {file} line {line} {what}: its logs are out of order or duplicated (two processes wrote it?); rerun it with --overwrite",
+            dir.display()
+        )
+    };
+    for (i, m) in read_jsonl_cut::<Update>(&dir.join(METRICS))?
+        .iter()
+        .enumerate()
+    {
+        if m.update != i as u64 {
+            return Err(bad(
+                METRICS,
+                i + 1,
+                format!("is update {}, not {i}", m.update),
+            ));
+        }
+    }
+    let evals = read_jsonl_cut::<Update>(&dir.join(UPDATE_EVALS))?;
+    for (i, pair) in evals.windows(2).enumerate() {
+        if pair[1].update <= pair[0].update {
+            return Err(bad(
+                UPDATE_EVALS,
+                i + 2,
+                format!(
+                    "is update {} after update {}",
+                    pair[1].update, pair[0].update
+                ),
+            ));
+        }
+    }
+    let episodes = read_jsonl_cut::<Episode>(&dir.join(EPISODES))?;
+    for (i, pair) in episodes.windows(2).enumerate() {
+        if pair[1].iteration < pair[0].iteration || pair[1].env_steps < pair[0].env_steps {
+            return Err(bad(
+                EPISODES,
+                i + 2,
+                format!(
+                    "goes back to iteration {} (step {}) after iteration {} (step {})",
+                    pair[1].iteration, pair[1].env_steps, pair[0].iteration, pair[0].env_steps
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The [`EVAL`] of a run directory.

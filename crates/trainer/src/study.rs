@@ -562,12 +562,9 @@ pub fn cell_result(out: &Path, cell: Cell, seeds: &[u64]) -> anyhow::Result<Cell
     let mut curve_sum: BTreeMap<usize, (f64, usize)> = BTreeMap::new();
     for &seed in seeds {
         let dir = run_dir::seed_dir(&root, seed);
-        let summary = match run_dir::read_summary(&dir) {
-            Ok(s) if s.finished => s,
-            _ => {
-                missing.push(seed);
-                continue;
-            }
+        let Some(summary) = run_dir::read_finished(&dir)? else {
+            missing.push(seed);
+            continue;
         };
         done.push(seed);
         if let Some(g) = summary.greedy {

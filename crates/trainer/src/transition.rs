@@ -256,6 +256,15 @@ pub fn ensure_transition(
     if has_transition(dir) {
         return Ok(dir.to_path_buf());
     }
+    // Several runs of a study share one transition directory: the first to miss it builds
+    // it under its lock, the others wait and then find it built.
+    let _lock = crate::lock::wait_for(
+        dir,
+        "waiting for another process to pretrain the transition model",
+    )?;
+    if has_transition(dir) {
+        return Ok(dir.to_path_buf());
+    }
     let Some(hidden) = mlp_hidden(expected) else {
         bail!(
             "transition_weights: shared pretraining builds MLP encoders, the agent's encoder is a CNN"

@@ -13,8 +13,12 @@
 //!   *best* is the selection bias of taking a maximum over noisy evaluations.
 //!
 //! Files (see [`crate::run_dir`]): `evals.jsonl` (one [`UpdateEvalLine`] per evaluation),
-//! `best/model.bpk` + `best/best.json` (rewritten whenever an evaluation beats the best so
-//! far), `eval_best.json` ([`BestEval`], at the end). Before re-evaluating, the saved
+//! `best/model.bpk` + `best/best.json` (the best as of the last checkpoint),
+//! `eval_best.json` ([`BestEval`], at the end). A best found since the last checkpoint
+//! waits in `best.pending/`; each checkpoint takes the best so far into itself
+//! (`checkpoint/best/`) and then publishes it as `best/`, and a resume restores `best/`
+//! from the checkpoint, so that the best weights always match the evaluations that the
+//! resumed run keeps, wherever the process was killed. Before re-evaluating, the saved
 //! weights are evaluated once more on the evaluation seeds and must reproduce the recorded
 //! mean exactly, so a stale or mismatched `best/` is an error rather than a silent number.
 //!
@@ -67,16 +71,18 @@ impl UpdateEvals {
             return Ok(None);
         }
         let path = dir.join(run_dir::UPDATE_EVALS);
+        remove_dir(&dir.join(STAGED))?;
         let best = if resuming {
             crate::run::truncate_jsonl(&path, "update", updates_done as u64)?;
+            let checkpoint = dir.join(run_dir::CHECKPOINT);
+            // Runs checkpointed before the best went into the checkpoint keep their `best/`.
+            if checkpoint.join(run_dir::BEST).exists() {
+                publish_best(dir, &checkpoint)?;
+            }
             run_dir::best_update(&run_dir::read_update_evals(dir)?)
         } else {
             File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-            let best_dir = dir.join(run_dir::BEST);
-            if best_dir.exists() {
-                fs::remove_dir_all(&best_dir)
-                    .with_context(|| format!("removing {}", best_dir.display()))?;
-            }
+            remove_dir(&dir.join(run_dir::BEST))?;
             None
         };
         Ok(Some(Self {
@@ -122,9 +128,9 @@ impl UpdateEvals {
         Ok(())
     }
 
-    /// Writes `model` into `best/model.bpk` (through a temporary file).
+    /// Writes `model` into `best.pending/model.bpk` (through a temporary file).
     fn save_best_weights<M: ActorCritic>(&self, model: &M) -> anyhow::Result<()> {
-        let best_dir = self.dir.join(run_dir::BEST);
+        let best_dir = self.dir.join(STAGED);
         fs::create_dir_all(&best_dir)
             .with_context(|| format!("creating {}", best_dir.display()))?;
         let tmp = best_dir.join("model.tmp.bpk");
@@ -151,15 +157,75 @@ impl UpdateEvals {
             writeln!(out, "{}", serde_json::to_string(&line)?)?;
         }
         out.flush()?;
+        crate::fault::point("evaluation");
         if let Some(mut best) = self.pending_best.take() {
             best.env_steps = env_steps;
-            let info = self.dir.join(run_dir::BEST).join(run_dir::BEST_INFO);
+            let info = self.dir.join(STAGED).join(run_dir::BEST_INFO);
             fs::write(&info, serde_json::to_string_pretty(&best)? + "\n")
                 .with_context(|| format!("writing {}", info.display()))?;
             self.best = Some(best);
         }
         Ok(())
     }
+
+    /// Copies the best so far (found since the last checkpoint, else the published one)
+    /// into the checkpoint being written at `checkpoint`.
+    pub fn save_into(&self, checkpoint: &Path) -> anyhow::Result<()> {
+        let staged = self.dir.join(STAGED);
+        let published = self.dir.join(run_dir::BEST);
+        let source = if staged.join(run_dir::BEST_INFO).exists() {
+            staged
+        } else if published.join(run_dir::BEST_INFO).exists() {
+            published
+        } else {
+            return Ok(());
+        };
+        copy_files(&source, &checkpoint.join(run_dir::BEST))
+    }
+
+    /// Once `checkpoint` is in place: publishes its best as `best/` and drops
+    /// `best.pending/`.
+    pub fn publish(&self, checkpoint: &Path) -> anyhow::Result<()> {
+        if checkpoint.join(run_dir::BEST).exists() {
+            publish_best(&self.dir, checkpoint)?;
+        }
+        remove_dir(&self.dir.join(STAGED))
+    }
+}
+
+/// Where a best found since the last checkpoint waits for the next one.
+const STAGED: &str = "best.pending";
+
+/// `dir/best` := `checkpoint/best`, through `dir/best.tmp` (a process killed in between
+/// leaves the checkpoint's copy, which the resume publishes again).
+fn publish_best(dir: &Path, checkpoint: &Path) -> anyhow::Result<()> {
+    let tmp = dir.join("best.tmp");
+    remove_dir(&tmp)?;
+    copy_files(&checkpoint.join(run_dir::BEST), &tmp)?;
+    let best = dir.join(run_dir::BEST);
+    remove_dir(&best)?;
+    fs::rename(&tmp, &best).with_context(|| format!("moving {} into place", best.display()))
+}
+
+/// Copies the files of `from` (no subdirectories) into a new directory `to`.
+fn copy_files(from: &Path, to: &Path) -> anyhow::Result<()> {
+    fs::create_dir_all(to).with_context(|| format!("creating {}", to.display()))?;
+    for entry in fs::read_dir(from).with_context(|| format!("reading {}", from.display()))? {
+        let path = entry?.path();
+        if path.is_file() {
+            let target = to.join(path.file_name().expect("a file has a name"));
+            fs::copy(&path, &target)
+                .with_context(|| format!("copying {} to {}", path.display(), target.display()))?;
+        }
+    }
+    Ok(())
+}
+
+fn remove_dir(dir: &Path) -> anyhow::Result<()> {
+    if dir.exists() {
+        fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
+    }
+    Ok(())
 }
 
 /// At the end of a finished run in `dir` whose `evals.jsonl` holds `evals`: loads the best
