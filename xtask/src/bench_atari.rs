@@ -72,7 +72,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.backend.resolve(),
     );
     let mut results: BTreeMap<String, Entry> = BTreeMap::new();
-    let mut order = Vec::new();
     let mut pytorch_version = None;
     for &threads in &args.threads {
         let pytorch = match &args.pytorch {
@@ -132,7 +131,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                         _ => String::new(),
                     }
                 );
-                order.push(key.clone());
                 results.insert(key, entry);
             }
         }
@@ -144,8 +142,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     json.insert("matmul_gmacs_per_s_t1".into(), gmacs.into());
     json.insert("actions".into(), bench_atari::ACTIONS.into());
     json.insert("xlvin_depth".into(), bench_atari::XLVIN_DEPTH.into());
-    for key in &order {
-        json.insert(key.clone(), results[key].value.into());
+    for (key, entry) in &results {
+        json.insert(key.clone(), entry.value.into());
     }
     json.insert("detail".into(), serde_json::to_value(&results)?);
     if let Some(v) = pytorch_version {

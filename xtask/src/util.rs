@@ -25,7 +25,7 @@ pub fn workspace_root() -> PathBuf {
 /// Parses a `--threads` value: a whole number of at least 1.
 pub fn parse_threads(text: &str) -> Result<usize, String> {
     match text.parse::<usize>() {
-        Ok(0) => Err("the thread count must be at least 1 (got 0)".into()),
+        Ok(0) => Err(xlvin_kernels::threads::ThreadsError::Zero.to_string()),
         Ok(n) => Ok(n),
         Err(_) => Err(format!(
             "{text:?} is not a thread count (a whole number of at least 1)"

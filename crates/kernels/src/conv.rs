@@ -14,8 +14,6 @@
 
 mod kernel;
 
-use std::sync::Arc;
-
 use burn::backend::autodiff::{
     Autodiff,
     checkpoint::{base::Checkpointer, strategy::CheckpointStrategy},
@@ -247,11 +245,12 @@ impl FusedLayerOps for Flex {
     }
 }
 
-/// What the backward pass needs: the inputs and the output.
+/// What the backward pass needs: the inputs and the output (Flex's tensors share their
+/// storage when cloned).
 #[derive(Clone, Debug)]
 struct Saved {
     host: Host,
-    y: Arc<FlexTensor>,
+    y: FlexTensor,
 }
 
 /// The backward step of a fused layer.
@@ -312,13 +311,7 @@ impl<C: CheckpointStrategy> FusedLayerOps for Autodiff<Flex, C> {
         match LayerBackward.prepare::<C>(nodes).compute_bound().stateful() {
             OpsKind::Tracked(prep) => {
                 let y = host.forward();
-                prep.finish(
-                    Saved {
-                        host,
-                        y: Arc::new(y.clone()),
-                    },
-                    y,
-                )
+                prep.finish(Saved { host, y: y.clone() }, y)
             }
             OpsKind::UnTracked(prep) => prep.finish(host.forward()),
         }

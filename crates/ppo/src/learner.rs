@@ -472,27 +472,38 @@ impl<M: ActorCritic> Learner<M> {
             self.scratch_obs.clear();
             self.scratch_obs.extend_from_slice(self.pool.observations());
             let (log_probs, values) = self.act(policy, lanes)?;
-            let lane_steps = if self.parallel_lanes {
-                self.step_lanes_in_parallel(t, &log_probs, &values, rng)?
+            if self.parallel_lanes {
+                let lane_steps = self.step_lanes_in_parallel(t, &log_probs, &values, rng)?;
+                for (lane, s) in lane_steps.into_iter().enumerate() {
+                    self.end_lane_step(t, lane, s, episodes)?;
+                }
             } else {
-                let mut lane_steps = Vec::with_capacity(lanes);
                 for lane in 0..lanes {
                     let i = t * lanes + lane;
                     let lp = &log_probs[lane * a_n..(lane + 1) * a_n];
-                    lane_steps.push(self.record_step(i, lane, lp, values[lane], rng.random())?);
-                }
-                lane_steps
-            };
-            for (lane, s) in lane_steps.into_iter().enumerate() {
-                // The rollout's last step cuts every lane's trajectory.
-                self.buffer.ends[t * lanes + lane] |= t + 1 == steps;
-                if let Some(ep) = s.episode {
-                    episodes.push(ep);
-                    self.pool.reset(lane, None)?;
+                    let s = self.record_step(i, lane, lp, values[lane], rng.random::<f64>())?;
+                    self.end_lane_step(t, lane, s, episodes)?;
                 }
             }
         }
         self.buffer.used_steps = steps;
+        Ok(())
+    }
+
+    /// After lane `lane`'s step at time `t` of the step regime: the rollout's last step cuts
+    /// its trajectory, and a finished episode is counted and its lane reset.
+    fn end_lane_step(
+        &mut self,
+        t: usize,
+        lane: usize,
+        s: LaneStep,
+        episodes: &mut Vec<EpisodeStats>,
+    ) -> Result<(), PpoError> {
+        self.buffer.ends[t * self.buffer.lanes + lane] |= t + 1 == self.buffer.steps;
+        if let Some(ep) = s.episode {
+            episodes.push(ep);
+            self.pool.reset(lane, None)?;
+        }
         Ok(())
     }
 

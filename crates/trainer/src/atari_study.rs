@@ -30,7 +30,7 @@ use crate::config::{AgentKind, ConfigDir, ExperimentConfig, Override};
 use crate::plot::{CurvePoint, STEPS, moving_average, plot_comparison};
 use crate::report::ANALYSIS_MARKER;
 use crate::run_dir;
-use crate::study::{PlanCommand, StudyPlan};
+use crate::study::{PlanCommand, StudyPlan, thousands};
 
 /// The games of the experiment: the paper's four and Pong, the community's check that a
 /// PPO on Atari learns at all.
@@ -453,18 +453,6 @@ pub fn atari_report(opts: &AtariStudyOptions) -> anyhow::Result<AtariReport> {
         seconds_per_million,
         projected_hours,
     })
-}
-
-fn thousands(n: u64) -> String {
-    let s = n.to_string();
-    let mut out = String::new();
-    for (i, c) in s.chars().enumerate() {
-        if i > 0 && (s.len() - i).is_multiple_of(3) {
-            out.push(',');
-        }
-        out.push(c);
-    }
-    out
 }
 
 /// The markdown of the report; `figures` are `(game, path relative to the report)`.

@@ -32,7 +32,7 @@ use crate::continual::LevelLine;
 use crate::plot::{CurvePoint, plot_comparison};
 use crate::report::ANALYSIS_MARKER;
 use crate::run_dir;
-use crate::study::{PlanCommand, StudyPlan, mean_se};
+use crate::study::{PlanCommand, StudyPlan, mean_se, thousands};
 
 /// The agents of the maze experiment, each a shipped config per maze size.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
@@ -485,19 +485,6 @@ pub fn protocol(cfg: &ExperimentConfig) -> String {
         "{levels}, {budget}, a level given up after {} episodes",
         thousands(maze.max_episodes_per_level)
     )
-}
-
-/// `1234567` -> `"1,234,567"`.
-fn thousands(n: u64) -> String {
-    let digits = n.to_string();
-    let mut out = String::new();
-    for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i).is_multiple_of(3) {
-            out.push(',');
-        }
-        out.push(c);
-    }
-    out
 }
 
 /// Rebuilds the report from the run directories under `opts.out`.

@@ -39,7 +39,7 @@ use crate::envs::EnvSource;
 use crate::error::TrainerError;
 use crate::eval::{EvalOutcome, evaluate_policy};
 use crate::plot::{CurvePoint, plot_learning_curve, plot_update_evals};
-use crate::run_dir;
+use crate::run_dir::{self, remove_dir_if_exists};
 use crate::update_eval::{UpdateEvals, reevaluate_best};
 
 /// How a run treats its directory and the terminal.
@@ -352,9 +352,7 @@ fn save_checkpoint<M: ActorCritic>(
     dir: &Path,
 ) -> anyhow::Result<()> {
     let (tmp, fin, old) = checkpoint_paths(dir);
-    if tmp.exists() {
-        fs::remove_dir_all(&tmp)?;
-    }
+    remove_dir_if_exists(&tmp)?;
     learner.save_checkpoint(&tmp)?;
     protocol.save(&tmp)?;
     if let Some(e) = evals {
@@ -363,16 +361,12 @@ fn save_checkpoint<M: ActorCritic>(
     // The swap: the old checkpoint aside, the new one in, the old one gone. Killed at any
     // point, a whole checkpoint remains under one of the two names ([`recover_checkpoint`]).
     if fin.exists() {
-        if old.exists() {
-            fs::remove_dir_all(&old)?;
-        }
+        remove_dir_if_exists(&old)?;
         fs::rename(&fin, &old).with_context(|| format!("moving {} aside", fin.display()))?;
     }
     crate::fault::point("checkpoint");
     fs::rename(&tmp, &fin).with_context(|| format!("moving checkpoint into {}", fin.display()))?;
-    if old.exists() {
-        fs::remove_dir_all(&old)?;
-    }
+    remove_dir_if_exists(&old)?;
     if let Some(e) = evals {
         e.publish(&fin)?;
     }
@@ -400,13 +394,8 @@ fn recover_checkpoint(dir: &Path) -> anyhow::Result<()> {
         );
         fs::rename(&old, &fin).with_context(|| format!("restoring {}", fin.display()))?;
     }
-    for partial in [tmp, old] {
-        if partial.exists() {
-            fs::remove_dir_all(&partial)
-                .with_context(|| format!("removing {}", partial.display()))?;
-        }
-    }
-    Ok(())
+    remove_dir_if_exists(&tmp)?;
+    remove_dir_if_exists(&old)
 }
 
 /// The files of a run directory as [`run_seed`] writes them.

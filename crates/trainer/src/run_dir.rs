@@ -1,8 +1,7 @@
 //! Reading run directories back: the file names [`crate::run`] writes and typed readers
 //! of what the reports need, so that a report is rebuilt from run directories alone.
 
-use std::fs::{self, File};
-use std::io::{BufRead, BufReader};
+use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
@@ -88,32 +87,32 @@ pub fn read_update_evals(dir: &Path) -> anyhow::Result<Vec<UpdateEvalLine>> {
 /// Every line of a JSON-lines file as a `T`, in file order (empty when the file does not
 /// exist yet); a bad line is an error naming the file and the line number.
 fn read_jsonl<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
-    if !path.exists() {
-        return Ok(Vec::new());
-    }
-    let file = File::open(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut out = Vec::new();
-    for (i, line) in BufReader::new(file).lines().enumerate() {
-        let v: T = serde_json::from_str(&line?)
-            .with_context(|| format!("{} line {}", path.display(), i + 1))?;
-        out.push(v);
-    }
-    Ok(out)
+    parse_jsonl(path, false)
 }
 
 /// [`read_jsonl`] of a log that a killed process may have cut: a last line that does not
 /// parse is left out (a resume drops it too); any other bad line is an error.
 fn read_jsonl_cut<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
+    parse_jsonl(path, true)
+}
+
+/// [`read_jsonl`], leaving out an unterminated last line that does not parse when
+/// `cut_tail_ok`.
+fn parse_jsonl<T: for<'de> Deserialize<'de>>(
+    path: &Path,
+    cut_tail_ok: bool,
+) -> anyhow::Result<Vec<T>> {
     if !path.exists() {
         return Ok(Vec::new());
     }
     let text = fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let lines: Vec<&str> = text.lines().collect();
-    let mut out = Vec::with_capacity(lines.len());
-    for (i, line) in lines.iter().enumerate() {
+    let cut_tail = cut_tail_ok && !text.is_empty() && !text.ends_with('\n');
+    let n = text.lines().count();
+    let mut out = Vec::with_capacity(n);
+    for (i, line) in text.lines().enumerate() {
         match serde_json::from_str(line) {
             Ok(v) => out.push(v),
-            Err(_) if i + 1 == lines.len() && !text.ends_with('\n') => {}
+            Err(_) if cut_tail && i + 1 == n => {}
             Err(e) => {
                 return Err(anyhow::Error::new(e).context(format!(
                     "{} line {}",
@@ -124,6 +123,14 @@ fn read_jsonl_cut<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<V
         }
     }
     Ok(out)
+}
+
+/// Removes the directory `dir` and everything in it, if it exists.
+pub(crate) fn remove_dir_if_exists(dir: &Path) -> anyhow::Result<()> {
+    if dir.exists() {
+        fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
+    }
+    Ok(())
 }
 
 /// The best of `evals`: the first one with the largest mean (`None` when empty).

@@ -506,6 +506,19 @@ pub fn run_commands(
     Ok(outcomes.into_iter().flatten().collect())
 }
 
+/// `1234567` -> `"1,234,567"`, as the study reports print step counts.
+pub(crate) fn thousands(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
 /// Mean and standard error (sample std / sqrt(n)) of `xs`.
 pub fn mean_se(xs: &[f64]) -> Option<(f64, f64)> {
     let n = xs.len();

@@ -37,7 +37,7 @@ use xlvin_ppo::{ActorCritic, UpdateStats};
 use crate::config::{EvalConfig, ExperimentConfig};
 use crate::envs::EnvSource;
 use crate::eval::{eval_seeds, evaluate_greedy, reeval_seeds};
-use crate::run_dir::{self, BestEval, UpdateEvalLine};
+use crate::run_dir::{self, BestEval, UpdateEvalLine, remove_dir_if_exists};
 
 /// The state of evaluation during one run: which updates to evaluate, the lines of the
 /// current iteration (written once its environment-step count is known) and the best.
@@ -71,7 +71,7 @@ impl UpdateEvals {
             return Ok(None);
         }
         let path = dir.join(run_dir::UPDATE_EVALS);
-        remove_dir(&dir.join(STAGED))?;
+        remove_dir_if_exists(&dir.join(STAGED))?;
         let best = if resuming {
             crate::run::truncate_jsonl(&path, "update", updates_done as u64)?;
             let checkpoint = dir.join(run_dir::CHECKPOINT);
@@ -82,7 +82,7 @@ impl UpdateEvals {
             run_dir::best_update(&run_dir::read_update_evals(dir)?)
         } else {
             File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-            remove_dir(&dir.join(run_dir::BEST))?;
+            remove_dir_if_exists(&dir.join(run_dir::BEST))?;
             None
         };
         Ok(Some(Self {
@@ -189,7 +189,7 @@ impl UpdateEvals {
         if checkpoint.join(run_dir::BEST).exists() {
             publish_best(&self.dir, checkpoint)?;
         }
-        remove_dir(&self.dir.join(STAGED))
+        remove_dir_if_exists(&self.dir.join(STAGED))
     }
 }
 
@@ -200,10 +200,10 @@ const STAGED: &str = "best.pending";
 /// leaves the checkpoint's copy, which the resume publishes again).
 fn publish_best(dir: &Path, checkpoint: &Path) -> anyhow::Result<()> {
     let tmp = dir.join("best.tmp");
-    remove_dir(&tmp)?;
+    remove_dir_if_exists(&tmp)?;
     copy_files(&checkpoint.join(run_dir::BEST), &tmp)?;
     let best = dir.join(run_dir::BEST);
-    remove_dir(&best)?;
+    remove_dir_if_exists(&best)?;
     fs::rename(&tmp, &best).with_context(|| format!("moving {} into place", best.display()))
 }
 
@@ -217,13 +217,6 @@ fn copy_files(from: &Path, to: &Path) -> anyhow::Result<()> {
             fs::copy(&path, &target)
                 .with_context(|| format!("copying {} to {}", path.display(), target.display()))?;
         }
-    }
-    Ok(())
-}
-
-fn remove_dir(dir: &Path) -> anyhow::Result<()> {
-    if dir.exists() {
-        fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
     }
     Ok(())
 }

@@ -7,7 +7,7 @@
 #![cfg(unix)]
 
 use std::os::unix::process::ExitStatusExt;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
 use serde_json::Value;
@@ -41,14 +41,11 @@ every = 1
 checkpoint_every = 1
 "#;
 
+mod common;
+use common::tmp;
+
 /// The child's output root.
 const CHILD_OUT: &str = "XLVIN_FAULT_TEST_OUT";
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("xlvin-faults-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
 
 fn opts(out: &Path) -> RunOptions {
     RunOptions {
@@ -120,13 +117,13 @@ fn best(dir: &Path) -> BestEval {
 
 #[test]
 fn a_run_killed_at_every_kind_of_point_resumes_to_the_uninterrupted_runs_numbers() {
-    let whole = tmp("whole");
+    let whole = tmp("faults-whole");
     run_experiment(&cfg(), &opts(&whole)).unwrap();
     let a = whole.join("ppo-cartpole-v0").join("seed-0");
 
     // Each process dies one iteration or so further on: in a rollout, after an update, after
     // an evaluation's line, in the middle of a checkpoint's swap.
-    let cut = tmp("cut");
+    let cut = tmp("faults-cut");
     let b = cut.join("ppo-cartpole-v0").join("seed-0");
     for fault in ["rollout:2", "update:3", "evaluation:2", "checkpoint:2"] {
         let out = child(&cut, Some(fault));
@@ -188,7 +185,7 @@ fn a_run_killed_at_every_kind_of_point_resumes_to_the_uninterrupted_runs_numbers
 
 #[test]
 fn a_second_process_on_a_run_in_use_is_refused_and_named_and_proceeds_once_it_is_free() {
-    let out = tmp("twice");
+    let out = tmp("faults-twice");
     run_experiment(
         &cfg(),
         &RunOptions {
