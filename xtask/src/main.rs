@@ -33,7 +33,7 @@ struct Cli {
 enum Command {
     /// Train an agent (default: XLVIN-R on CartPole-v0 from 10 trajectories), evaluate, report.
     Train(train::Args),
-    /// Reproduce a table of the paper (classic-control) and write docs/results.md.
+    /// Reproduce a table or study of the paper and write its report (beside its runs, or `--report FILE`).
     Reproduce(reproduce::Args),
     /// Pretrain the GNN executor to run value iteration on synthetic MDPs.
     PretrainExecutor(pretrain::Args),

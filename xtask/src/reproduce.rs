@@ -9,7 +9,7 @@
 //! exactly as `cargo xtask train --agent A --env E` would, plus, for an environment with a
 //! usual-budget layer (`configs/standard/<env>.toml`: LunarLander-v3), a reference `ppo`
 //! row trained with that budget, and writes a markdown report
-//! (default `docs/results.md`); see `xlvin_trainer::report`. Finished seeds are reused
+//! (`runs/classic-control.md` unless `--report` names one); see `xlvin_trainer::report`. Finished seeds are reused
 //! (runs resume from their checkpoints; `--fresh` starts over), so an interrupted
 //! reproduction continues.
 //!
@@ -19,12 +19,17 @@
 //! cores shared among `--jobs` runs through `--threads`), or `--plan FILE` writes the
 //! commands (`FILE`, one independent run per line) and their setup (`FILE.setup.sh`, the
 //! shared pretrainings, run first) for GNU parallel or a Slurm job array;
-//! `--report-only` rebuilds `docs/protocol-study.md` (`docs/maze-results.md`) from the run
-//! directories alone (for classic-control, `docs/results.md` from the finished
-//! experiments).
+//! `--report-only` rebuilds the report from the run directories alone (for classic-control,
+//! from the finished experiments).
+//!
+//! A report goes beside its runs (`<out>/report.md`) unless `--report FILE` names another
+//! file: a committed one under `docs/` is replaced only when it is named, so a scratch
+//! study never overwrites the project's tables.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
+
+use anyhow::Context as _;
 
 use xlvin_trainer::atari_study::{self, ATARI_AGENTS, AtariGame, AtariStudyOptions};
 use xlvin_trainer::maze_study::{self, MAZE_SIZES, MazeEntrant, MazeStudyOptions};
@@ -79,13 +84,15 @@ pub struct Args {
     /// Root directory of the runs (default `runs/` in the workspace root).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// The report to write (relative paths from the workspace root); default
-    /// `docs/results.md` (classic-control), `docs/protocol-study.md` (cartpole-protocol),
-    /// `docs/maze-results.md` (mazes) or `docs/atari-results.md` (atari).
+    /// The report to write (relative paths from the workspace root); default: beside the
+    /// runs, `<out>/report.md` (`<out>/classic-control.md` for classic-control, whose runs
+    /// share `runs/`). A committed report (`docs/results.md`, `docs/protocol-study.md`,
+    /// `docs/maze-results.md`, `docs/atari-results.md`) is replaced only when named here.
     #[arg(long)]
     pub report: Option<PathBuf>,
-    /// cartpole-protocol, mazes: runs at once (default: the number of cores).
-    #[arg(long)]
+    /// cartpole-protocol, mazes, atari: runs at once, at least 1 (default: the number of
+    /// cores; atari: 1).
+    #[arg(long, value_parser = parse_jobs)]
     pub jobs: Option<usize>,
     /// cartpole-protocol, mazes: write the plan (FILE: one run command per line; FILE.setup.sh:
     /// the setup to run first) instead of running it.
@@ -148,6 +155,17 @@ fn seeds_help() -> String {
     )
 }
 
+/// `--jobs`: a whole number of at least 1.
+fn parse_jobs(text: &str) -> Result<usize, String> {
+    match text.parse::<usize>() {
+        Ok(0) => Err("--jobs must be at least 1 (got 0): the number of runs at once".into()),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!(
+            "{text:?} is not a number of runs at once (a whole number of at least 1)"
+        )),
+    }
+}
+
 /// The command line that regenerates the report with these arguments.
 fn command_line(args: &Args) -> String {
     let mut cmd = String::from(match args.table {
@@ -208,6 +226,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
     let root = workspace_root();
+    let out = args.out.clone().unwrap_or_else(|| root.join("runs"));
     let opts = ReproduceOptions {
         envs: args
             .envs
@@ -219,10 +238,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         },
         seeds: args.seeds.as_ref().map(|s| s.0.clone()),
         overrides: args.set.clone(),
-        report: report_path(&args, "docs/results.md"),
+        report: report_path(&args, &out.join("classic-control.md")),
         command: command_line(&args),
         run: RunOptions {
-            out_dir: args.out.clone().unwrap_or_else(|| root.join("runs")),
+            out_dir: out,
             resume: !args.fresh,
             overwrite: args.fresh,
             progress: !args.quiet,
@@ -262,7 +281,7 @@ fn protocol(args: Args) -> anyhow::Result<()> {
         configs: ConfigDir::workspace(),
     };
     study::validate(&opts)?;
-    let report_path = report_path(&args, "docs/protocol-study.md");
+    let report_path = report_path(&args, &opts.out.join("report.md"));
     let plan = study::study_plan(&opts);
     if execute(&plan, &args)? {
         return Ok(());
@@ -307,9 +326,12 @@ fn plan_out(args: &Args, default: &str) -> anyhow::Result<PathBuf> {
 }
 
 /// The report to write: `--report` (relative paths from the workspace root), else
-/// `default`.
-fn report_path(args: &Args, default: &str) -> PathBuf {
-    workspace_root().join(args.report.clone().unwrap_or_else(|| default.into()))
+/// `beside_runs`. A file under `docs/` is thus written only when the user names it.
+fn report_path(args: &Args, beside_runs: &std::path::Path) -> PathBuf {
+    match &args.report {
+        Some(r) => workspace_root().join(r),
+        None => beside_runs.to_path_buf(),
+    }
 }
 
 /// Writes the plan (`--plan FILE`: then returns `true`) or runs its setup and its runs
@@ -317,8 +339,10 @@ fn report_path(args: &Args, default: &str) -> PathBuf {
 fn execute<C>(plan: &StudyPlan<C>, args: &Args) -> anyhow::Result<bool> {
     if let Some(file) = &args.plan {
         let setup = PathBuf::from(format!("{}.setup.sh", file.display()));
-        std::fs::write(&setup, plan.setup_script())?;
-        std::fs::write(file, plan.runs_file())?;
+        for (path, text) in [(file, plan.runs_file()), (&setup, plan.setup_script())] {
+            std::fs::write(path, text)
+                .with_context(|| format!("--plan: cannot write {}", path.display()))?;
+        }
         eprintln!(
             "reproduce: wrote {} ({} setup commands) and {} ({} runs); then `{}`",
             setup.display(),
@@ -401,7 +425,7 @@ fn mazes(args: Args) -> anyhow::Result<()> {
         overrides: args.set.clone(),
         configs: ConfigDir::workspace(),
     };
-    let report_path = report_path(&args, "docs/maze-results.md");
+    let report_path = report_path(&args, &opts.out.join("report.md"));
     let plan = maze_study::maze_plan(&opts)?;
     if execute(&plan, &args)? {
         return Ok(());
@@ -429,9 +453,6 @@ fn atari(args: Args) -> anyhow::Result<()> {
             "--envs, --sizes and --fresh do not apply to the Atari experiment (--games picks the games; delete a run directory to redo it)"
         );
     }
-    if args.jobs == Some(0) {
-        anyhow::bail!("--jobs must be at least 1 (got 0)");
-    }
     let cores = xlvin_kernels::threads::available();
     let jobs = args.jobs.unwrap_or(1);
     let opts = AtariStudyOptions {
@@ -452,7 +473,7 @@ fn atari(args: Args) -> anyhow::Result<()> {
         configs: ConfigDir::workspace(),
         threads: args.threads.unwrap_or((cores / jobs).max(1)),
     };
-    let report_path = report_path(&args, "docs/atari-results.md");
+    let report_path = report_path(&args, &opts.out.join("report.md"));
     let plan = atari_study::atari_plan(&opts)?;
     let args = Args {
         jobs: Some(jobs),

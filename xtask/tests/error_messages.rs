@@ -210,6 +210,51 @@ fn reproduce_refuses_to_replace_a_report_with_an_empty_one() {
 }
 
 #[test]
+fn reproduce_rejects_zero_jobs_before_running_anything() {
+    let dir = tmp("reproduce-jobs0");
+    let err = fails_with(
+        2,
+        &[
+            "reproduce",
+            "cartpole-protocol",
+            "--seeds",
+            "0",
+            "--jobs",
+            "0",
+            "--out",
+            s(&dir.join("runs")),
+        ],
+    );
+    assert!(
+        err.contains("--jobs must be at least 1 (got 0): the number of runs at once"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+}
+
+#[test]
+fn reproduce_names_a_plan_path_it_cannot_write() {
+    let dir = tmp("reproduce-plan");
+    let plan = dir.join("no-such-dir").join("plan.txt");
+    let err = fails(&[
+        "reproduce",
+        "cartpole-protocol",
+        "--seeds",
+        "0",
+        "--agents",
+        "ppo",
+        "--out",
+        s(&dir.join("runs")),
+        "--plan",
+        s(&plan),
+    ]);
+    assert!(
+        err.contains(&format!("error: --plan: cannot write {}", plan.display())),
+        "{err}"
+    );
+}
+
+#[test]
 fn replay_reference_names_a_file_that_is_not_a_recording() {
     let dir = tmp("replay");
     let file = dir.join("ref.json");

@@ -72,6 +72,25 @@ fn a_maze_cell_runs_reports_from_its_directory_and_is_reused_and_planned() {
     let after = std::fs::read_to_string(out.join("vin-maze8x8-quick/seed-0/summary.json")).unwrap();
     assert_eq!(before, after);
 
+    // Without --report the report goes beside the runs, and the one named before is left
+    // as it is.
+    let o = Command::new(XTASK)
+        .args(["reproduce", "mazes", "--agents", "vin", "--sizes", "8"])
+        .args(["--seeds", "0", "--quiet", "--report-only"])
+        .args(["--set", "ppo.regime.total_steps=1024"])
+        .args(["--set", "eval.episodes=5", "--set", "model.k=2"])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let beside = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        beside.contains("| `vin` | `vin-maze8x8-quick` | 1 |"),
+        "{beside}"
+    );
+    assert_eq!(std::fs::read_to_string(&report).unwrap(), md);
+
     // The plan holds the one run command, with every override and the run's output root.
     let plan = root.join("plan.txt");
     mazes(&out, &report, &["--plan", plan.to_str().unwrap()]);

@@ -53,6 +53,27 @@
 //!   from burn's process-global one.
 //!
 //! See `docs/agent.md` for the shapes, the defaults and their sources.
+//!
+//! # Example
+//! ```
+//! use burn::tensor::{Device, Tensor};
+//! use xlvin_agent::{Variant, XlvinConfig};
+//! use xlvin_ppo::ActorCritic;
+//!
+//! let device = Device::flex();
+//! // XLVIN-R for CartPole: 4 inputs, 2 actions, hidden width 64, depth K = 2. `init` builds
+//! // an untrained executor; `init_pretrained(dir, ..)` loads a pretrained one.
+//! let policy = XlvinConfig::classic_control(4, 2, 64)
+//!     .for_variant(Variant::XlvinR)
+//!     .init(&device)?;
+//! let out = policy.forward(Tensor::zeros([5, 4], &device));
+//! assert_eq!(out.logits.dims(), [5, 2]);
+//! # Ok::<(), xlvin_agent::AgentError>(())
+//! ```
+//!
+//! `examples/xlvin_custom_env.rs` pretrains an executor, builds XLVIN-R around it and
+//! trains it with PPO on an environment of its own
+//! (`cargo run --example xlvin_custom_env`).
 #![deny(missing_docs)]
 
 pub mod bench;

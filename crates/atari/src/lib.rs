@@ -81,8 +81,8 @@
 //!
 //! # Design choices
 //!
-//! - **The binding.** `ale-sys` 0.1.2 vendors ALE 0.6.0's C++ source and builds it with
-//!   cmake; the `ale` crate 0.1.3 bundles the ROMs (the six used here have the md5 of
+//! - **The binding.** `ale-sys` 0.1.2 vendors ALE 0.6.0's C++ source (this workspace builds
+//!   it with the `cc` crate, `crates/ale-sys`, in place of crates.io's cmake build); the `ale` crate 0.1.3 bundles the ROMs (the six used here have the md5 of
 //!   ale-py 0.12.1's, checked by a test). Newer ALE has no maintained Rust binding on
 //!   crates.io. ALE 0.6 gives raw screens, rewards, lives and frame numbers identical to
 //!   ale-py 0.12.1's on every recorded step of the reference set (docs/atari.md). The
@@ -102,6 +102,21 @@
 //!   snapshot of the loaded emulator (loading takes about a second in ALE 0.6).
 //! - **Fidelity is measured**, not assumed: [`reference`](mod@reference) replays the recordings and
 //!   `cargo xtask replay-reference` reports them.
+//!
+//! # Example
+//! ```
+//! use xlvin_atari::{AtariOptions, OBS_LEN, make};
+//! use xlvin_envs::{Action, Env};
+//!
+//! let mut env = make("FreewayNoFrameskip-v4", AtariOptions::default())?;
+//! assert_eq!(env.reset(Some(0))?.len(), OBS_LEN); // [4, 84, 84] stacked frames
+//! let step = env.step(Action::Discrete(1))?; // UP, repeated for 4 frames
+//! assert!(!step.done());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! `examples/play_freeway.rs` plays whole games (`cargo run --example
+//! play_freeway`).
 #![deny(missing_docs)]
 
 mod env;

@@ -32,6 +32,23 @@
 //! - **Measured speed, Gymnasium's protocol.** [`throughput`] times random-action stepping
 //!   (one environment or a [`VecEnv`]) by wall clock and by the measuring thread's CPU
 //!   time, the figures `cargo xtask env-throughput` prints.
+//!
+//! # Example
+//! ```
+//! use xlvin_envs::{Action, Env, Space};
+//!
+//! let mut env = xlvin_envs::make("CartPole-v1")?; // with its 500-step TimeLimit
+//! assert_eq!(env.action_space(), &Space::Discrete { n: 2 });
+//! let obs = env.reset(Some(0))?; // Gymnasium's initial state for seed 0
+//! assert_eq!(obs.len(), 4);
+//! let step = env.step(Action::Discrete(1))?; // push right
+//! assert_eq!(step.reward, 1.0);
+//! assert!(!step.terminated && !step.truncated);
+//! # Ok::<(), xlvin_envs::EnvError>(())
+//! ```
+//!
+//! `examples/step_envs.rs` plays CartPole and LunarLander episodes
+//! (`cargo run --example step_envs`).
 #![deny(missing_docs)]
 
 pub mod acrobot;

@@ -49,6 +49,24 @@
 //! burn's device generator in whatever state it is.
 //!
 //! Every model runs on any burn device: Flex and NdArray on the CPU, wgpu on GPUs.
+//!
+//! # Example
+//! ```
+//! use burn::tensor::Device;
+//! use xlvin_executor::{ExecutorModelConfig, GraphBatch, ProcessorConfig};
+//!
+//! let device = Device::flex();
+//! let mdp = xlvin_graph::Mdp::deterministic(2, 2, &[0, 1, 1, 1], vec![0.0, 1.0, 0.0, 0.0])?;
+//! let graphs = GraphBatch::new(&[&mdp], 0.9)?.to_tensors(&device);
+//! // An untrained executor; `pretrain` (or `pretrain_to_dir`) teaches it value iteration.
+//! let model = ExecutorModelConfig::new(ProcessorConfig::new()).init(&device);
+//! let values = model.rollout(&graphs, 3); // v_1..=v_3 of its own rollout, per state
+//! assert_eq!((values.len(), values[0].len()), (3, 2));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! `examples/pretrain_small.rs` pretrains a small executor and checks it against exact
+//! value iteration (`cargo run --example pretrain_small`).
 #![deny(missing_docs)]
 
 pub mod io;

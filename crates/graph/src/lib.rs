@@ -20,6 +20,20 @@
 //! - [`GraphFile`]: the JSON exchange format read by `cargo xtask eval-executor`.
 //!
 //! Values are `f64` here (exact reference); the executor converts to `f32`.
+//!
+//! # Example
+//! ```
+//! use xlvin_graph::{Mdp, ViConfig, value_iteration};
+//!
+//! // Two states, two actions: from state 0, action 1 moves to state 1 with reward 1;
+//! // every other (state, action) stays where it is with reward 0.
+//! let next = [0, 1, 1, 1]; // next[s * A + a]
+//! let mdp = Mdp::deterministic(2, 2, &next, vec![0.0, 1.0, 0.0, 0.0])?;
+//! let vi = value_iteration(&mdp, &ViConfig::default())?; // gamma 0.9, from v_0 = 0
+//! // V*(0) = max(0.9 V*(0), 1 + 0.9 V*(1)) = 1 and V*(1) = 0, reached after one update.
+//! assert_eq!(vi.last(), &[1.0, 0.0]);
+//! # Ok::<(), xlvin_graph::MdpError>(())
+//! ```
 #![deny(missing_docs)]
 
 pub mod generate;

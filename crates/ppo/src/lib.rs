@@ -43,7 +43,21 @@
 //!   *global* gradient norm (burn clips per parameter) and because its checkpoint must load
 //!   on the training device (burn's loads onto the default device, which is the GPU when
 //!   wgpu is compiled in).
-
+//!
+//! # Example
+//! ```
+//! use burn::tensor::{Device, Tensor};
+//! use xlvin_ppo::{ActorCritic, MlpActorCriticConfig};
+//!
+//! let device = Device::flex();
+//! let policy = MlpActorCriticConfig::new(4, 2).with_seed(0).init(&device);
+//! let out = policy.forward(Tensor::zeros([8, 4], &device));
+//! assert_eq!(out.logits.dims(), [8, 2]); // [batch, actions]
+//! assert_eq!(out.value.dims(), [8]);
+//! ```
+//!
+//! Training with [`Learner`] on an environment of your own: `examples/ppo_custom_env.rs`
+//! (`cargo run --example ppo_custom_env`).
 #![deny(missing_docs)]
 // Rollout storage is parallel arrays indexed by slot; index loops say what they mean.
 #![allow(clippy::needless_range_loop)]

@@ -30,6 +30,13 @@
 //! before building the model (`xlvin_executor::pretrain`), which keeps the published
 //! executors reproducible. Everything else that the agents initialise is redrawn from
 //! private generators (`xlvin_transition::init::seeded`), never from burn's.
+//!
+//! # Example
+//! ```
+//! // Run 3's 7th training reset, and its first evaluation episode: disjoint ranges.
+//! assert_eq!(xlvin_seeds::train_env_seed(3, 7), 3_000_007);
+//! assert_eq!(xlvin_seeds::eval_env_seed(3, 0), (1 << 42) + 3_000_000);
+//! ```
 #![deny(missing_docs)]
 
 /// The golden-ratio increment of splitmix64.

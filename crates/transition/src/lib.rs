@@ -39,6 +39,19 @@
 //! - Forward passes panic on mis-shaped tensors (a programming error, as in burn itself);
 //!   the fallible entry points (data collection, pretraining, loading) return
 //!   [`TransitionError`].
+//!
+//! # Example
+//! ```
+//! use burn::tensor::{Device, Tensor};
+//! use xlvin_transition::LatentModelConfig;
+//!
+//! // CartPole-sized: 4 inputs, 2 actions, hidden width 64, latent k = 50.
+//! let device = Device::flex();
+//! let model = LatentModelConfig::mlp(4, 2, 64, 50).with_seed(0).init(&device);
+//! let h = model.encode(Tensor::zeros([3, 4], &device)); // [3, 50]
+//! let next = model.transition.expand_all(h); // [3, 2, 50]: h + T(h, a) for each action
+//! assert_eq!(next.dims(), [3, 2, 50]);
+//! ```
 #![deny(missing_docs)]
 
 pub mod encoder;
