@@ -2,8 +2,8 @@
 //!
 //! An agent walks a grid maze from the start to the goal (the continual-maze task of the
 //! XLVIN paper, seed appendix F; the observation, move set and rewards follow the
-//! authors' maze environment as described in `docs/xlvin-method.md`, marked unconfirmed
-//! there, so they are all configurable).
+//! authors' maze environment as described in `docs/method.md` ("Continual maze"), marked
+//! unconfirmed there, so they are all configurable).
 //!
 //! ## Action space
 //! `Discrete(8)` (or `Discrete(4)` for 4-connected mazes): the moves of

@@ -103,10 +103,9 @@ pub struct GvinConfig {
     /// as drawn, like every other layer's). GVIN scores a move that is not an edge 0, so
     /// its max over Q channels is value iteration's only while the values of legal moves
     /// are not below 0; an untrained reward below 0 at the goal makes the goal's cell the
-    /// least valued, and no detached 8x8 GVIN whose goal reward was drawn at -0.26 or less
-    /// passed 4 levels (12 seeds; docs/maze-results.md, "What decides a GVIN run"). The
-    /// start keeps the drawn weight's magnitude, so a weight drawn near 0 starts the goal
-    /// barely above 0, which training can still invert (2 of 16 runs on seeds 64-71).
+    /// least valued (docs/maze-results.md, "What decides a GVIN run", for what this does to
+    /// training). The start keeps the drawn weight's magnitude, so a weight drawn near 0
+    /// starts the goal barely above 0, which training can still invert.
     #[serde(default)]
     pub positive_goal_init: bool,
     /// Seed of the initial weights.

@@ -2,8 +2,10 @@
 //!
 //! The trainer is generic over the policy ([`crate::run::run_seed`] takes any
 //! [`xlvin_ppo::ActorCritic`]); this module is the only place that knows the concrete
-//! agents. Adding one (e.g. XLVIN-R from `xlvin-agent`) is one [`AgentKind`] variant and one
-//! match arm in [`train_agent`] that parses the `[model]` table and builds the module.
+//! agents. Adding one is an [`AgentKind`] variant and an arm in each of the two matches
+//! over it here: [`check_model_table`] (the `[model]` table checked before any run starts)
+//! and [`build_policy`] (the table parsed and the module built); [`train_agent`] then runs
+//! it like every other agent.
 
 use std::path::{Path, PathBuf};
 
