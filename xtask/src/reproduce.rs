@@ -8,8 +8,8 @@
 //! (`configs/lowdata/<env>.toml` with `configs/agents/<agent>.toml`) for their seeds (5),
 //! exactly as `cargo xtask train --agent A --env E` would, plus, for an environment with a
 //! usual-budget layer (`configs/standard/<env>.toml`: LunarLander-v3), a reference `ppo`
-//! row trained with that budget, and writes a markdown report
-//! (`runs/classic-control.md` unless `--report` names one); see `xlvin_trainer::report`. Finished seeds are reused
+//! row trained with that budget, and writes a markdown report (`runs/classic-control.md`
+//! unless `--report` names one); see `xlvin_trainer::report`. Finished seeds are reused
 //! (runs resume from their checkpoints; `--fresh` starts over), so an interrupted
 //! reproduction continues.
 //!
@@ -92,7 +92,7 @@ pub struct Args {
     pub report: Option<PathBuf>,
     /// cartpole-protocol, mazes, atari: runs at once, at least 1 (default: the number of
     /// cores; atari: 1).
-    #[arg(long, value_parser = parse_jobs)]
+    #[arg(long, value_parser = crate::util::parse_jobs)]
     pub jobs: Option<usize>,
     /// cartpole-protocol, mazes: write the plan (FILE: one run command per line; FILE.setup.sh:
     /// the setup to run first) instead of running it.
@@ -153,17 +153,6 @@ fn seeds_help() -> String {
         "Seeds (`0..5`, `0,1,2`); default the configs' `seeds` (classic-control), {:?} (cartpole-protocol), {:?} (mazes), {:?} (atari)",
         PROTOCOL_SEEDS, MAZE_SEEDS, ATARI_SEEDS
     )
-}
-
-/// `--jobs`: a whole number of at least 1.
-fn parse_jobs(text: &str) -> Result<usize, String> {
-    match text.parse::<usize>() {
-        Ok(0) => Err("--jobs must be at least 1 (got 0): the number of runs at once".into()),
-        Ok(n) => Ok(n),
-        Err(_) => Err(format!(
-            "{text:?} is not a number of runs at once (a whole number of at least 1)"
-        )),
-    }
 }
 
 /// The command line that regenerates the report with these arguments.

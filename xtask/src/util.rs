@@ -22,15 +22,34 @@ pub fn workspace_root() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("."))
 }
 
-/// Parses a `--threads` value: a whole number of at least 1.
-pub fn parse_threads(text: &str) -> Result<usize, String> {
+/// A whole number of at least 1: `zero` is the message for 0, `what` names the number in
+/// the message for text that is not one.
+fn parse_at_least_one(
+    text: &str,
+    what: &str,
+    zero: impl FnOnce() -> String,
+) -> Result<usize, String> {
     match text.parse::<usize>() {
-        Ok(0) => Err(xlvin_kernels::threads::ThreadsError::Zero.to_string()),
+        Ok(0) => Err(zero()),
         Ok(n) => Ok(n),
         Err(_) => Err(format!(
-            "{text:?} is not a thread count (a whole number of at least 1)"
+            "{text:?} is not {what} (a whole number of at least 1)"
         )),
     }
+}
+
+/// Parses a `--threads` value: a whole number of at least 1.
+pub fn parse_threads(text: &str) -> Result<usize, String> {
+    parse_at_least_one(text, "a thread count", || {
+        xlvin_kernels::threads::ThreadsError::Zero.to_string()
+    })
+}
+
+/// Parses a `--jobs` value (runs at once): a whole number of at least 1.
+pub fn parse_jobs(text: &str) -> Result<usize, String> {
+    parse_at_least_one(text, "a number of runs at once", || {
+        "--jobs must be at least 1 (got 0): the number of runs at once".into()
+    })
 }
 
 /// Runs the PyTorch reference script `xtask/reference/<script>` with `python` and

@@ -20,18 +20,11 @@ mod corridor;
 
 use burn::module::Module;
 use burn::tensor::Device;
-use corridor::{Corridor, OBS};
-use xlvin_agent::{Variant, XlvinConfig, XlvinPolicy};
-use xlvin_envs::Env;
+use corridor::{OBS, corridors, greedy_return, ppo_config};
+use xlvin_agent::{Variant, XlvinConfig};
 use xlvin_executor::{PretrainConfig, pretrain, save_processor};
 use xlvin_graph::{GraphKind, RandomDeterministic};
-use xlvin_ppo::{EvalMode, Learner, PpoConfig, Regime, evaluate};
-
-fn corridors(n: usize, first_seed: u64) -> Vec<Box<dyn Env + Send>> {
-    (0..n)
-        .map(|i| Box::new(Corridor::new(first_seed + i as u64)) as Box<dyn Env + Send>)
-        .collect()
-}
+use xlvin_ppo::Learner;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     // 1. The executor: value iteration on 10-state, 2-action random graphs.
@@ -62,38 +55,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // The weights are read from the directory as they are used: keep it until the end.
     let policy = config.init_pretrained(&dir, &device)?;
 
-    // 3. PPO: 8 lanes x 64 steps per rollout, 24 rollouts.
-    let ppo = PpoConfig {
-        regime: Regime::Steps {
-            num_envs: 8,
-            num_steps: 64,
-            total_steps: 24 * 8 * 64,
-        },
-        learning_rate: 1e-3,
-        ..PpoConfig::default()
-    };
-    let eval_seeds: Vec<u64> = (0..20)
-        .map(|i| xlvin_seeds::eval_env_seed(seed, i))
-        .collect();
-    let greedy = |p: &XlvinPolicy| {
-        evaluate(
-            &p.valid(),
-            corridors(4, 1000),
-            &eval_seeds,
-            EvalMode::Greedy,
-            seed,
-            &device,
-        )
-        .map(|r| r.mean)
-    };
-    println!("before training: greedy return {:.3}", greedy(&policy)?);
-    let mut learner = Learner::new(policy, corridors(8, 0), ppo, seed, &device)?;
+    // 3. PPO with the settings of xlvin-ppo's example (8 lanes x 64 steps, 24 rollouts).
+    println!(
+        "before training: greedy return {:.3}",
+        greedy_return(&policy.valid(), seed, &device)?
+    );
+    let mut learner = Learner::new(policy, corridors(8, 0), ppo_config(), seed, &device)?;
     while !learner.is_finished() {
         learner.iterate()?;
     }
     println!(
         "after training:  greedy return {:.3} (optimal: 0.95-0.99)",
-        greedy(learner.model())?
+        greedy_return(&learner.model().valid(), seed, &device)?
     );
     std::fs::remove_dir_all(&dir)?;
     Ok(())

@@ -1,5 +1,5 @@
 //! Raw bindings to the C API of the Arcade Learning Environment 0.6.0
-//! (`ale_py/ale_c_wrapper.h`): ale-sys 0.1.2's API and bindings, unchanged, over ALE built
+//! (`ale_py/ale_c_wrapper.h`): ale-sys 0.1.2's API and bindings (unchanged but for rustfmt), over ALE built
 //! by `build.rs` with the `cc` crate instead of cmake. The root `Cargo.toml` patches
 //! crates.io's `ale-sys` with this crate, so the `ale` crate (whose ROMs `xlvin-atari`
 //! uses) and `xlvin-atari` link this build.

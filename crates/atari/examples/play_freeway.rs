@@ -13,7 +13,7 @@
 use std::error::Error;
 
 use rand::{Rng, SeedableRng, rngs::SmallRng};
-use xlvin_atari::{AtariEnv, AtariOptions, FRAME_LEN, FRAME_SIZE, STACK, game};
+use xlvin_atari::{AtariEnv, AtariOptions, FRAME_SIZE, OBS_LEN, game};
 use xlvin_envs::{Action, Env};
 
 const ID: &str = "FreewayNoFrameskip-v4";
@@ -23,7 +23,7 @@ const ID: &str = "FreewayNoFrameskip-v4";
 fn play(seed: u64, policy: &mut dyn FnMut() -> usize) -> Result<(f64, u64), Box<dyn Error>> {
     let mut env = AtariEnv::new(ID, AtariOptions::default())?;
     let obs = env.reset(Some(seed))?;
-    assert_eq!(obs.len(), STACK * FRAME_LEN); // [4, 84, 84], oldest frame first
+    assert_eq!(obs.len(), OBS_LEN); // [4, 84, 84], oldest frame first
     while !env.step(Action::Discrete(policy()))?.done() {}
     let record = env.last_game().expect("the game ended");
     Ok((record.score, record.steps))

@@ -1,6 +1,7 @@
 //! A corridor of `LEN` cells with the goal at one end, defined outside the environments
 //! crate through the `Env` trait: the shape an environment of your own takes. Shared by
-//! the PPO example here and the XLVIN example of `xlvin-agent`.
+//! the PPO example here and the XLVIN example of `xlvin-agent`, with the training budget
+//! and the greedy evaluation both use ([`ppo_config`], [`greedy_return`]).
 //!
 //! | | |
 //! | --- | --- |
@@ -13,8 +14,10 @@
 //! The optimal return is 0.95 to 0.99 (2 to 6 steps); a policy that ignores the goal's
 //! side (always right, say) reaches it in half the episodes only.
 
+use burn::tensor::Device;
 use rand::{Rng, SeedableRng, rngs::SmallRng};
 use xlvin_envs::{Action, Env, EnvError, Space, Step};
+use xlvin_ppo::{ActorCritic, EvalMode, PpoConfig, PpoError, Regime, evaluate};
 
 /// Cells of the corridor.
 pub const LEN: usize = 8;
@@ -114,4 +117,46 @@ impl Env for Corridor {
     fn max_episode_steps(&self) -> Option<usize> {
         Some(4 * LEN)
     }
+}
+
+/// `n` corridors, the `i`-th first drawing from `first_seed + i`.
+pub fn corridors(n: usize, first_seed: u64) -> Vec<Box<dyn Env + Send>> {
+    (0..n)
+        .map(|i| Box::new(Corridor::new(first_seed + i as u64)) as Box<dyn Env + Send>)
+        .collect()
+}
+
+/// CleanRL's PPO defaults except the budget and the learning rate: 8 lanes x 64 steps per
+/// rollout, 24 rollouts, Adam at 1e-3.
+pub fn ppo_config() -> PpoConfig {
+    PpoConfig {
+        regime: Regime::Steps {
+            num_envs: 8,
+            num_steps: 64,
+            total_steps: 24 * 8 * 64,
+        },
+        learning_rate: 1e-3,
+        ..PpoConfig::default()
+    }
+}
+
+/// The mean greedy return of `policy` (a module without autodiff, e.g. `model.valid()`)
+/// over 20 episodes on evaluation seeds of run `seed`, which no training lane resets with.
+pub fn greedy_return<M: ActorCritic>(
+    policy: &M,
+    seed: u64,
+    device: &Device,
+) -> Result<f64, PpoError> {
+    let seeds: Vec<u64> = (0..20)
+        .map(|i| xlvin_seeds::eval_env_seed(seed, i))
+        .collect();
+    evaluate(
+        policy,
+        corridors(4, 1000),
+        &seeds,
+        EvalMode::Greedy,
+        seed,
+        device,
+    )
+    .map(|r| r.mean)
 }
