@@ -18,27 +18,18 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, bail};
-use xlvin_envs::Env;
 use xlvin_envs::throughput::{self, ThroughputConfig, ThroughputError};
+use xlvin_envs::{Env, EnvFamily};
 
 /// Default timed steps of an Atari id (each agent step emulates 4 frames).
 const ATARI_STEPS: u64 = 20_000;
 /// Default timed steps of the other environments.
 const STEPS: u64 = 2_000_000;
 
-/// Whether `id` names an Atari game (`<Game>NoFrameskip-v4`).
-fn is_atari(id: &str) -> bool {
-    #[cfg(feature = "atari")]
-    if xlvin_atari::game(id).is_some() {
-        return true;
-    }
-    id.ends_with("NoFrameskip-v4")
-}
-
 /// One copy of `id`: an Atari game through `xlvin_atari`, anything else through
 /// `xlvin_envs::make`.
 fn make_env(id: &str) -> Result<Box<dyn Env + Send>, ThroughputError> {
-    if is_atari(id) {
+    if EnvFamily::of(id).is_atari() {
         #[cfg(feature = "atari")]
         return xlvin_atari::make(id, xlvin_atari::AtariOptions::default())
             .map_err(|e| ThroughputError::Make(e.to_string()));
@@ -78,11 +69,13 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let steps = args.steps.unwrap_or(if is_atari(&args.env) {
-        ATARI_STEPS
-    } else {
-        STEPS
-    });
+    let steps = args
+        .steps
+        .unwrap_or(if EnvFamily::of(&args.env).is_atari() {
+            ATARI_STEPS
+        } else {
+            STEPS
+        });
     if args.num_envs == 0 || steps == 0 {
         bail!("--num-envs and --steps must be at least 1");
     }

@@ -1,5 +1,5 @@
 //! `cargo xtask eval-maze`: evaluate a trained maze agent on the mazes of a dataset file
-//! (`xlvin_trainer::continual::eval_maze`).
+//! (`xlvin_studies::eval_maze::eval_maze`).
 //!
 //! `--run` is the `seed-N` directory of a finished maze run (`cargo xtask train --env
 //! Maze8x8-v0 ...`), `--mazes` a dataset JSON file in the format of `cargo xtask mazes`
@@ -41,7 +41,7 @@ pub fn run(args: Args) -> Result<()> {
     let device = args.backend.device()?;
     let configs = ConfigDir::workspace();
     let eval =
-        xlvin_trainer::continual::eval_maze(&args.run, &args.mazes, &configs, args.lanes, &device)?;
+        xlvin_studies::eval_maze::eval_maze(&args.run, &args.mazes, &configs, args.lanes, &device)?;
     eprintln!(
         "{} mazes: success {:.1}%, mean steps {:.2}",
         eval.mazes,

@@ -1,6 +1,6 @@
 //! `cargo xtask probe-maze`: how well a linear map of a trained maze agent's
 //! representations recovers the exact `V*` of held-out mazes, beside a randomly
-//! initialised network of the same shape (`xlvin_trainer::probe::probe_maze`).
+//! initialised network of the same shape (`xlvin_studies::probe::probe_maze`).
 //!
 //! `--run` is the `seed-N` directory of a finished maze run of `ppo-latent`, `xlvin-r`,
 //! `xlvin-cp`, `vin`, `gvin` or `gppn`; `--mazes` a dataset JSON file (`cargo xtask
@@ -29,7 +29,7 @@
 use std::path::PathBuf;
 
 use anyhow::Result;
-use xlvin_trainer::probe::ProbeScores;
+use xlvin_studies::probe::ProbeScores;
 use xlvin_trainer::{BackendChoice, ConfigDir};
 
 use crate::util::print_json_line;
@@ -85,7 +85,7 @@ pub fn run(args: Args) -> Result<()> {
     let device = args.backend.device()?;
     let configs = ConfigDir::workspace();
     let probe =
-        xlvin_trainer::probe::probe_maze(&args.run, &args.mazes, &configs, args.seed, &device)?;
+        xlvin_studies::probe::probe_maze(&args.run, &args.mazes, &configs, args.seed, &device)?;
     eprintln!(
         "{}: V* (gamma {}) of {} train states ({} mazes) -> {} test states ({} mazes)",
         probe.agent,

@@ -1,7 +1,7 @@
 //! `cargo xtask reproduce classic-control`: the paper's classic-control table;
-//! `cargo xtask reproduce cartpole-protocol`: the protocol study (`xlvin_trainer::study`);
-//! `cargo xtask reproduce mazes`: the continual-maze experiment (`xlvin_trainer::maze_study`);
-//! `cargo xtask reproduce atari`: the Atari learning curves (`xlvin_trainer::atari_study`).
+//! `cargo xtask reproduce cartpole-protocol`: the protocol study (`xlvin_studies::study`);
+//! `cargo xtask reproduce mazes`: the continual-maze experiment (`xlvin_studies::maze_study`);
+//! `cargo xtask reproduce atari`: the Atari learning curves (`xlvin_studies::atari_study`).
 //!
 //! For every environment (CartPole-v0, Acrobot-v1, MountainCar-v0, LunarLander-v3) and
 //! agent (PPO, PPO with XLVIN's encoder, XLVIN-R, XLVIN-CP, ATreeC) it runs the low-data layers
@@ -9,7 +9,7 @@
 //! exactly as `cargo xtask train --agent A --env E` would, plus, for an environment with a
 //! usual-budget layer (`configs/standard/<env>.toml`: LunarLander-v3), a reference `ppo`
 //! row trained with that budget, and writes a markdown report (`runs/classic-control.md`
-//! unless `--report` names one); see `xlvin_trainer::report`. Finished seeds are reused
+//! unless `--report` names one); see `xlvin_studies::report`. Finished seeds are reused
 //! (runs resume from their checkpoints; `--fresh` starts over), so an interrupted
 //! reproduction continues.
 //!
@@ -29,14 +29,13 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use anyhow::Context as _;
-
-use xlvin_trainer::atari_study::{self, ATARI_AGENTS, AtariGame, AtariStudyOptions};
-use xlvin_trainer::maze_study::{self, MAZE_SIZES, MazeEntrant, MazeStudyOptions};
-use xlvin_trainer::report::{
+use xlvin_studies::atari_study::{self, ATARI_AGENTS, AtariGame, AtariStudyOptions};
+use xlvin_studies::maze_study::{self, MAZE_SIZES, MazeEntrant, MazeStudyOptions};
+use xlvin_studies::plan::StudyPlan;
+use xlvin_studies::report::{
     CLASSIC_CONTROL_AGENTS, CLASSIC_CONTROL_ENVS, ReproduceOptions, reproduce_classic_control,
 };
-use xlvin_trainer::study::{self, STUDY_AGENTS, StudyOptions, StudyPlan};
+use xlvin_studies::study::{self, STUDY_AGENTS, StudyOptions};
 use xlvin_trainer::{AgentKind, ConfigDir, Override, RunOptions, SeedList};
 
 use crate::util::{print_json_line, workspace_root};
@@ -116,12 +115,9 @@ pub struct Args {
     pub json: bool,
 }
 
-/// The protocol study's seeds when `--seeds` is not given.
-const PROTOCOL_SEEDS: std::ops::Range<u64> = 0..20;
-/// The maze experiment's seeds when `--seeds` is not given.
-const MAZE_SEEDS: std::ops::Range<u64> = 0..3;
-/// The Atari experiment's seeds when `--seeds` is not given.
-const ATARI_SEEDS: std::ops::Range<u64> = 1..3;
+use atari_study::DEFAULT_SEEDS as ATARI_SEEDS;
+use maze_study::DEFAULT_SEEDS as MAZE_SEEDS;
+use study::DEFAULT_SEEDS as PROTOCOL_SEEDS;
 
 /// `--agents`' help, built from the default agent lists it names, so it cannot drift
 /// from them.
@@ -133,7 +129,12 @@ fn agents_help() -> String {
         "Agents (comma-separated); default {} (classic-control), {} (cartpole-protocol), {} (mazes), {} (atari)",
         list(CLASSIC_CONTROL_AGENTS.iter().map(|a| a.as_str())),
         list(STUDY_AGENTS.iter().map(|a| a.as_str())),
-        list(MazeEntrant::ALL.iter().map(|e| e.as_str())),
+        list(
+            MazeEntrant::shipped(&ConfigDir::workspace())
+                .unwrap_or_default()
+                .iter()
+                .map(|e| e.as_str()),
+        ),
         list(ATARI_AGENTS.iter().map(|a| a.as_str())),
     )
 }
@@ -327,11 +328,7 @@ fn report_path(args: &Args, beside_runs: &std::path::Path) -> PathBuf {
 /// `--jobs` at a time (unless `--report-only`); the caller then rebuilds the report.
 fn execute<C>(plan: &StudyPlan<C>, args: &Args) -> anyhow::Result<bool> {
     if let Some(file) = &args.plan {
-        let setup = PathBuf::from(format!("{}.setup.sh", file.display()));
-        for (path, text) in [(file, plan.runs_file()), (&setup, plan.setup_script())] {
-            std::fs::write(path, text)
-                .with_context(|| format!("--plan: cannot write {}", path.display()))?;
-        }
+        let setup = plan.write(file)?;
         eprintln!(
             "reproduce: wrote {} ({} setup commands) and {} ({} runs); then `{}`",
             setup.display(),
@@ -359,33 +356,23 @@ fn execute<C>(plan: &StudyPlan<C>, args: &Args) -> anyhow::Result<bool> {
     let jobs = args
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let t0 = std::time::Instant::now();
-    let show = |what: &'static str| {
-        move |done: usize, total: usize, o: &study::JobOutcome| {
-            let state = match (o.skipped, o.status) {
-                (true, _) => "done before".to_string(),
-                (false, Some(0)) => format!("ok in {:.0} s", o.seconds),
-                (false, s) => format!("FAILED (status {s:?})"),
-            };
-            eprintln!("[{what} {done}/{total}] {state}: {}", o.command);
-            if let Some(tail) = &o.error_tail {
-                eprintln!("{tail}");
-            }
+    let outcome = plan.execute(&exe, jobs, |what, done, total, o| {
+        let state = match (o.skipped, o.status) {
+            (true, _) => "done before".to_string(),
+            (false, Some(0)) => format!("ok in {:.0} s", o.seconds),
+            (false, s) => format!("FAILED (status {s:?})"),
+        };
+        eprintln!("[{what} {done}/{total}] {state}: {}", o.command);
+        if let Some(tail) = &o.error_tail {
+            eprintln!("{tail}");
         }
-    };
-    // The pretrainings are independent processes with their own output directories.
-    let setup = study::run_commands(&exe, &plan.setup, jobs, show("setup"))?;
-    if let Some(bad) = setup.iter().find(|o| o.status != Some(0)) {
-        anyhow::bail!("setup failed: {}", bad.command);
-    }
-    let cmds: Vec<_> = plan.runs.iter().map(|(_, _, c)| c.clone()).collect();
-    let outcomes = study::run_commands(&exe, &cmds, jobs, show("run"))?;
-    let failed = outcomes.iter().filter(|o| o.status != Some(0)).count();
+    })?;
     eprintln!(
-        "reproduce: {} runs ({} done before, {failed} failed) in {:.0} s with {jobs} jobs",
-        outcomes.len(),
-        outcomes.iter().filter(|o| o.skipped).count(),
-        t0.elapsed().as_secs_f64()
+        "reproduce: {} runs ({} done before, {} failed) in {:.0} s with {jobs} jobs",
+        outcome.runs.len(),
+        outcome.skipped(),
+        outcome.failed(),
+        outcome.seconds
     );
     Ok(false)
 }
@@ -401,9 +388,9 @@ fn mazes(args: Args) -> anyhow::Result<()> {
         entrants: match &args.agents {
             Some(a) => a
                 .iter()
-                .map(|a| a.parse::<MazeEntrant>())
+                .map(|a| MazeEntrant::parse(a, &ConfigDir::workspace()))
                 .collect::<anyhow::Result<_>>()?,
-            None => MazeEntrant::ALL.to_vec(),
+            None => MazeEntrant::shipped(&ConfigDir::workspace())?,
         },
         sizes: args.sizes.clone().unwrap_or_else(|| MAZE_SIZES.to_vec()),
         seeds: args

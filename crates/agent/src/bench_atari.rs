@@ -32,7 +32,8 @@ use xlvin_ppo::{ActorCritic, NatureCnnConfig, PpoConfig};
 use crate::bench::{PAPER_SHAPES, planner_macs};
 use crate::config::Variant;
 use crate::error::AgentError;
-use crate::spec::{ATARI_OBS_LEN, AgentSpec};
+use crate::spec::AgentSpec;
+use xlvin_envs::ATARI_OBS_LEN;
 
 /// Actions of the timed networks (the full Atari action set, as the script's `A`).
 pub const ACTIONS: usize = 18;

@@ -87,5 +87,5 @@ mod wiring;
 pub use config::{MAX_DEPTH, Variant, XlvinConfig};
 pub use error::AgentError;
 pub use policy::{PlanOutput, XlvinPolicy};
-pub use spec::{ATARI_OBS_LEN, AgentSpec, MazeReadout, hidden_for, is_atari};
+pub use spec::{AgentSpec, MazeReadout, hidden_for};
 pub use wiring::{EdgeFeatures, HeadInit, Heads};

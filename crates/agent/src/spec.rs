@@ -6,6 +6,7 @@
 //! `H`) is made here too ([`hidden_for`]), so a config names it only to override it.
 
 use serde::{Deserialize, Serialize};
+use xlvin_envs::{ATARI_OBS_LEN, EnvFamily};
 use xlvin_transition::{CnnEncoderConfig, EncoderConfig, LatentModelConfig};
 
 use crate::config::{Variant, XlvinConfig};
@@ -69,21 +70,11 @@ pub enum MazeReadout {
     AgentGoal,
 }
 
-/// Whether `env_id` names one of `xlvin-atari`'s games (`<Game>NoFrameskip-v4`): the
-/// agents read its stacked frames with the Nature-DQN encoder
-/// ([`CnnEncoderConfig::atari`]).
-pub fn is_atari(env_id: &str) -> bool {
-    env_id.ends_with("NoFrameskip-v4")
-}
-
-/// Length of an Atari observation: 4 stacked 84x84 grey frames (`xlvin_atari::OBS_LEN`).
-pub const ATARI_OBS_LEN: usize = 4 * 84 * 84;
-
 /// The hidden width `H` of the encoder (`in -> 2H -> H -> k`) and the transition MLP on
 /// `env_id`: 64 CartPole, 32 Acrobot, 16 MountainCar (authors' code), 128 on mazes
 /// (`Maze{N}x{N}-v0`; the paper), else 64.
 pub fn hidden_for(env_id: &str) -> usize {
-    if env_id.starts_with("Maze") {
+    if EnvFamily::of(env_id).is_maze() {
         defaults::HIDDEN_MAZE
     } else if env_id.starts_with("Acrobot") {
         defaults::HIDDEN_ACROBOT
@@ -170,7 +161,8 @@ impl AgentSpec {
 
     /// The configuration of `variant` on an environment `env_id` with flat observations of
     /// length `obs_dim` and `actions` discrete actions, all weights seeded by `seed`: the
-    /// MLP encoder `obs_dim -> 2H -> H -> k`, or on an Atari game ([`is_atari`]) the
+    /// MLP encoder `obs_dim -> 2H -> H -> k`, or on an Atari game ([`EnvFamily::Atari`], read with the Nature-DQN encoder
+    /// [`CnnEncoderConfig::atari`]) the
     /// Nature-DQN encoder ([`CnnEncoderConfig::atari`]: three convolutions, 512 features,
     /// latent `k`) with a transition of hidden width `H`.
     pub fn config(
@@ -188,7 +180,7 @@ impl AgentSpec {
             )));
         }
         let hidden = self.hidden_for(env_id);
-        let model = if is_atari(env_id) {
+        let model = if EnvFamily::of(env_id).is_atari() {
             if obs_dim != ATARI_OBS_LEN {
                 return Err(AgentError::Config(format!(
                     "{env_id}: an Atari observation is 4 x 84 x 84 = {ATARI_OBS_LEN} values, got {obs_dim}"
@@ -392,7 +384,6 @@ mod tests {
             }
             other => panic!("not the pixel encoder: {other:?}"),
         }
-        assert!(!is_atari("CartPole-v1") && is_atari("PongNoFrameskip-v4"));
         assert_eq!(
             spec.config(Variant::XlvinR, "PongNoFrameskip-v4", 100, 6, 0)
                 .unwrap_err()

@@ -3,6 +3,7 @@
 
 use std::ffi::CString;
 use std::sync::atomic::{AtomicU64, Ordering};
+use xlvin_envs::{ATARI_OBS_LEN, ATARI_OBS_SHAPE};
 
 use xlvin_envs::rng::SeedSequence;
 use xlvin_envs::{Action, Env, EnvError, EpisodeStatus, NumpyRng, Space, Step};
@@ -16,14 +17,16 @@ use crate::preprocess::{AreaResize, FrameStack, max_pool_in_place};
 pub const SCREEN_HEIGHT: usize = 210;
 /// Width of ALE's screen, in pixels.
 pub const SCREEN_WIDTH: usize = 160;
-/// Side of the square frame the screen is resized to (`AtariPreprocessing(screen_size=84)`).
-pub const FRAME_SIZE: usize = 84;
+/// Side of the square frame the screen is resized to (`AtariPreprocessing(screen_size=84)`;
+/// [`xlvin_envs::ATARI_OBS_SHAPE`], the one home of the observation's shape).
+pub const FRAME_SIZE: usize = ATARI_OBS_SHAPE[1];
 /// Pixels of one resized frame.
 pub const FRAME_LEN: usize = FRAME_SIZE * FRAME_SIZE;
 /// Frames in the stacked observation (`FrameStackObservation(4)`).
-pub const STACK: usize = 4;
-/// Length of the flat observation, `STACK * FRAME_SIZE * FRAME_SIZE` = 28,224.
-pub const OBS_LEN: usize = STACK * FRAME_LEN;
+pub const STACK: usize = ATARI_OBS_SHAPE[0];
+/// Length of the flat observation, `STACK * FRAME_SIZE * FRAME_SIZE` = 28,224
+/// ([`xlvin_envs::ATARI_OBS_LEN`]).
+pub const OBS_LEN: usize = ATARI_OBS_LEN;
 /// ale-py 0.12.1 registers every `-v4` id with `max_num_frames_per_episode=108_000`
 /// (30 minutes of play at 60 frames/s; `ale_py/registration.py`) and no `TimeLimit`.
 pub const MAX_EPISODE_FRAMES: u32 = 108_000;

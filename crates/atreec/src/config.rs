@@ -9,6 +9,7 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
+use xlvin_envs::EnvFamily;
 use xlvin_seeds::{component, derive};
 use xlvin_transition::init::seeded;
 use xlvin_transition::{CnnEncoderConfig, EncoderConfig, MlpEncoderConfig};
@@ -161,7 +162,7 @@ impl AtreecConfig {
     /// The model for environment `env_id` with flat observations of length `obs_dim` and
     /// `actions` actions, seeded `seed`, with the encoder [`xlvin_agent::AgentSpec`] gives
     /// XLVIN there by default: the maze CNN on `Maze{n}x{n}-v0` (`obs_dim = 3 n^2`), the
-    /// Nature-DQN encoder on an Atari game ([`xlvin_agent::is_atari`]), else the MLP of
+    /// Nature-DQN encoder on an Atari game ([`xlvin_envs::EnvFamily::Atari`]), else the MLP of
     /// width [`xlvin_agent::hidden_for`]`(env_id)`.
     pub fn for_env(
         env_id: &str,
@@ -169,7 +170,7 @@ impl AtreecConfig {
         actions: usize,
         seed: u64,
     ) -> Result<Self, AtreecError> {
-        let config = if env_id.starts_with("Maze") {
+        let config = if EnvFamily::of(env_id).is_maze() {
             let n = (1..=obs_dim)
                 .find(|n| 3 * n * n >= obs_dim)
                 .filter(|n| 3 * n * n == obs_dim)
@@ -179,11 +180,11 @@ impl AtreecConfig {
                     ))
                 })?;
             Self::maze(n, actions)
-        } else if xlvin_agent::is_atari(env_id) {
-            if obs_dim != xlvin_agent::ATARI_OBS_LEN {
+        } else if EnvFamily::of(env_id).is_atari() {
+            if obs_dim != xlvin_envs::ATARI_OBS_LEN {
                 return Err(AtreecError::Config(format!(
                     "{env_id}: an Atari observation is 4 x 84 x 84 = {} values, got {obs_dim}",
-                    xlvin_agent::ATARI_OBS_LEN
+                    xlvin_envs::ATARI_OBS_LEN
                 )));
             }
             Self::atari(actions)

@@ -76,7 +76,7 @@ fn for_env_builds_the_encoder_that_xlvins_agent_spec_builds_on_each_environment(
         .maze_config(Variant::XlvinR, "Maze16x16-v0", 16, 8, 0)
         .unwrap();
     assert_eq!(json(&ours.encoder), json(&xlvin.model.encoder));
-    let atari = xlvin_agent::ATARI_OBS_LEN;
+    let atari = xlvin_envs::ATARI_OBS_LEN;
     let ours = AtreecConfig::for_env("FreewayNoFrameskip-v4", atari, 3, 0).unwrap();
     let xlvin = spec
         .config(Variant::XlvinR, "FreewayNoFrameskip-v4", atari, 3, 0)

@@ -54,6 +54,7 @@
 pub mod acrobot;
 pub mod cartpole;
 pub mod core;
+pub mod family;
 pub mod lunar_lander;
 pub mod mountain_car;
 pub mod reference;
@@ -66,6 +67,7 @@ pub mod vec_env;
 pub use crate::acrobot::Acrobot;
 pub use crate::cartpole::CartPole;
 pub use crate::core::{Action, Env, EnvError, EpisodeStatus, Space, Step};
+pub use crate::family::{ATARI_OBS_LEN, ATARI_OBS_SHAPE, EnvFamily};
 pub use crate::mountain_car::MountainCar;
 pub use crate::registry::{EnvSpec, make, make_unwrapped, spec};
 pub use crate::rng::NumpyRng;

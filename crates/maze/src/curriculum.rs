@@ -6,43 +6,16 @@
 //! episodes, stop there (the agent may not progress). After each passed level, evaluate
 //! the agent on held-out test mazes and record the success rate.
 //!
-//! Two ways in:
-//! - [`run_curriculum`] drives an agent that implements [`ContinualAgent`] (one episode
-//!   at a time, on an env the driver has reset onto a random train maze of the level);
-//! - [`Curriculum`] is the bookkeeping alone, for trainers that run their own (e.g.
-//!   vectorised) episode loop: call [`Curriculum::record`] with each finished episode's
-//!   outcome and switch levels when it says so.
-//!
-//! An episode succeeds iff the agent stands on the goal when it ends: the driver reads
-//! this from the environment, not from the agent.
+//! [`Curriculum`] is the protocol's bookkeeping, for a trainer that runs its own (e.g.
+//! vectorised) episode loop: call [`Curriculum::record`] with each finished episode's
+//! outcome (success: the agent stands on the goal when it ends) and switch levels when it
+//! says so. `xlvin-trainer`'s `continual` module drives it inside PPO's training loop, with
+//! the held-out evaluation after each passed level.
 
 use crate::dataset::{Dataset, Split};
-use crate::env::{MazeEnv, MazeEnvConfig};
+use crate::env::MazeEnvConfig;
 use crate::error::{MazeError, Result};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
-use xlvin_envs::Env;
-
-/// Errors an agent may return; the driver wraps them in [`MazeError::Agent`].
-pub type AgentError = Box<dyn std::error::Error + Send + Sync>;
-
-/// An agent that can be taken through the continual-maze protocol.
-pub trait ContinualAgent {
-    /// Plays one training episode. `env` has just been reset onto a random train maze of
-    /// the current level (`env.observation()`, `env.difficulty()`); step it until the
-    /// episode ends. The agent may learn from the episode.
-    fn run_episode(&mut self, env: &mut MazeEnv) -> Result<(), AgentError>;
-
-    /// Plays one evaluation episode on a held-out maze (`env` already reset onto it),
-    /// without learning.
-    fn run_eval_episode(&mut self, env: &mut MazeEnv) -> Result<(), AgentError>;
-
-    /// Called after each passed level, once its evaluation is recorded.
-    fn on_level_passed(&mut self, record: &LevelRecord) -> Result<(), AgentError> {
-        let _ = record;
-        Ok(())
-    }
-}
 
 /// Which held-out levels are evaluated after passing level `d`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -155,52 +128,6 @@ pub struct EvalRecord {
     pub successes: usize,
     /// `successes / episodes`.
     pub success_rate: f64,
-}
-
-/// The record of one level.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct LevelRecord {
-    /// The level (difficulty).
-    pub level: u32,
-    /// Passed or given up.
-    pub outcome: LevelOutcome,
-    /// Training episodes on it.
-    pub train_episodes: u64,
-    /// Training episodes that reached the goal.
-    pub train_successes: u64,
-    /// Success rate over the last window when the level ended.
-    pub window_success_rate: f64,
-    /// Evaluations after passing (empty if given up).
-    pub eval: Vec<EvalRecord>,
-}
-
-/// The result of a curriculum run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct CurriculumReport {
-    /// One record per level attempted, in order.
-    pub levels: Vec<LevelRecord>,
-    /// The highest passed level, if any.
-    pub highest_passed: Option<u32>,
-    /// Whether every level was passed.
-    pub completed: bool,
-    /// Training episodes over all levels.
-    pub total_train_episodes: u64,
-}
-
-impl CurriculumReport {
-    /// `(level, success rate on its own held-out mazes)` for every passed level that was
-    /// evaluated (the paper's Figure 9 curve).
-    pub fn held_out_success_by_level(&self) -> Vec<(u32, f64)> {
-        self.levels
-            .iter()
-            .filter_map(|l| {
-                l.eval
-                    .iter()
-                    .find(|e| e.level == l.level)
-                    .map(|e| (l.level, e.success_rate))
-            })
-            .collect()
-    }
 }
 
 /// The protocol's bookkeeping: current level, success window, caps. Serialisable, so a
@@ -363,160 +290,6 @@ impl Curriculum {
         self.episodes = 0;
         self.successes = 0;
     }
-}
-
-/// Runs the protocol with `agent` on `dataset` (see the module docs).
-pub fn run_curriculum(
-    agent: &mut dyn ContinualAgent,
-    dataset: Arc<Dataset>,
-    config: &CurriculumConfig,
-) -> Result<CurriculumReport> {
-    run_curriculum_with_observer(agent, dataset, config, &mut |_| {})
-}
-
-/// Progress of a curriculum run, handed to the observer after every training episode.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ProgressInfo {
-    /// Current level.
-    pub level: u32,
-    /// Training episodes on it so far.
-    pub episodes_on_level: u64,
-    /// Success rate over the window so far.
-    pub window_success_rate: f64,
-    /// The episode's event.
-    pub event: Event,
-}
-
-/// As [`run_curriculum`], calling `observer` after every training episode (e.g. to
-/// drive a progress bar).
-pub fn run_curriculum_with_observer(
-    agent: &mut dyn ContinualAgent,
-    dataset: Arc<Dataset>,
-    config: &CurriculumConfig,
-    observer: &mut dyn FnMut(&ProgressInfo),
-) -> Result<CurriculumReport> {
-    let mut curriculum = Curriculum::from_config(config, &dataset)?;
-    let last = curriculum.last_level();
-    let mut train_env = MazeEnv::from_dataset(
-        Arc::clone(&dataset),
-        Split::Train,
-        Some(config.first_level),
-        config.env,
-    )?;
-    train_env.reset(Some(config.seed))?;
-    let mut eval_env = MazeEnv::from_dataset(Arc::clone(&dataset), Split::Test, None, config.env)?;
-    let mut report = CurriculumReport {
-        levels: Vec::new(),
-        highest_passed: None,
-        completed: false,
-        total_train_episodes: 0,
-    };
-    while let Some(level) = curriculum.level() {
-        if train_env.level() != Some(level) {
-            train_env.set_level(level)?;
-        }
-        train_env.reset(None)?;
-        agent
-            .run_episode(&mut train_env)
-            .map_err(|source| MazeError::Agent {
-                difficulty: level,
-                source,
-            })?;
-        let success = train_env.agent() == train_env.goal();
-        let event = curriculum.record(success);
-        report.total_train_episodes += 1;
-        observer(&ProgressInfo {
-            level,
-            episodes_on_level: curriculum.episodes_on_level(),
-            window_success_rate: curriculum.window_success_rate(),
-            event,
-        });
-        match event {
-            Event::Continue => {}
-            Event::Passed(stats) => {
-                let level = stats.level;
-                let eval_range = match config.eval_levels {
-                    EvalLevels::Passed => level..=level,
-                    EvalLevels::UpToPassed => config.first_level..=level,
-                    EvalLevels::All => config.first_level..=last,
-                };
-                let mut eval = Vec::new();
-                for d in eval_range {
-                    eval.push(evaluate_level(
-                        agent,
-                        &mut eval_env,
-                        &dataset,
-                        d,
-                        config.max_eval_mazes,
-                    )?);
-                }
-                let record = LevelRecord {
-                    level,
-                    outcome: LevelOutcome::Passed,
-                    train_episodes: stats.episodes,
-                    train_successes: stats.successes,
-                    window_success_rate: stats.window_success_rate(),
-                    eval,
-                };
-                agent
-                    .on_level_passed(&record)
-                    .map_err(|source| MazeError::Agent {
-                        difficulty: level,
-                        source,
-                    })?;
-                report.highest_passed = Some(level);
-                report.levels.push(record);
-            }
-            Event::GaveUp(stats) => {
-                report.levels.push(LevelRecord {
-                    level: stats.level,
-                    outcome: LevelOutcome::GaveUp,
-                    train_episodes: stats.episodes,
-                    train_successes: stats.successes,
-                    window_success_rate: stats.window_success_rate(),
-                    eval: Vec::new(),
-                });
-            }
-        }
-    }
-    report.completed = report.highest_passed == Some(last);
-    Ok(report)
-}
-
-/// Plays one evaluation episode on each held-out maze of `level` (in dataset order, at
-/// most `max_mazes`) and returns the success rate.
-pub fn evaluate_level(
-    agent: &mut dyn ContinualAgent,
-    eval_env: &mut MazeEnv,
-    dataset: &Dataset,
-    level: u32,
-    max_mazes: Option<usize>,
-) -> Result<EvalRecord> {
-    let indices = dataset.indices(Split::Test, level);
-    let n = max_mazes.map_or(indices.len(), |m| m.min(indices.len()));
-    if n == 0 {
-        return Err(MazeError::EmptyLevel {
-            split: "test",
-            difficulty: level,
-        });
-    }
-    let mut successes = 0;
-    for &i in &indices[..n] {
-        eval_env.reset_to_entry(i)?;
-        agent
-            .run_eval_episode(eval_env)
-            .map_err(|source| MazeError::Agent {
-                difficulty: level,
-                source,
-            })?;
-        successes += (eval_env.agent() == eval_env.goal()) as usize;
-    }
-    Ok(EvalRecord {
-        level,
-        episodes: n,
-        successes,
-        success_rate: successes as f64 / n as f64,
-    })
 }
 
 #[cfg(test)]

@@ -69,14 +69,6 @@ pub enum MazeError {
     /// An error of the environment interface.
     #[error(transparent)]
     Env(#[from] xlvin_envs::EnvError),
-    /// An agent plugged into the curriculum driver failed.
-    #[error("agent failed on difficulty {difficulty}")]
-    Agent {
-        /// The level being trained or evaluated.
-        difficulty: u32,
-        /// The agent's error.
-        source: Box<dyn std::error::Error + Send + Sync>,
-    },
 }
 
 /// Shorthand for this crate's results.

@@ -21,10 +21,8 @@
 //!   Steps never allocate.
 //! - [`solve`]: the maze MDP, exact value iteration (V*, greedy optimal policy), the
 //!   Bellman residual and the closed form of V* from BFS distances.
-//! - [`curriculum`]: the continual-maze protocol as a driver over a
-//!   [`curriculum::ContinualAgent`] trait and as bare bookkeeping
+//! - [`curriculum`]: the continual-maze protocol's bookkeeping
 //!   ([`curriculum::Curriculum`]) for trainers with their own episode loop.
-//! - [`scripted`]: scripted agents (shortest path; success with probability p).
 //! - [`render`]: ASCII, PNG and an SVG difficulty histogram.
 //!
 //! # Design choices
@@ -74,12 +72,10 @@ pub mod generate;
 pub mod grid;
 pub mod maze;
 pub mod render;
-pub mod scripted;
 pub mod solve;
 
 pub use crate::curriculum::{
-    ContinualAgent, Curriculum, CurriculumConfig, CurriculumReport, EvalLevels, EvalRecord, Event,
-    LevelOutcome, LevelRecord, LevelStats, run_curriculum,
+    Curriculum, CurriculumConfig, EvalLevels, EvalRecord, Event, LevelOutcome, LevelStats,
 };
 pub use crate::dataset::{
     Dataset, DatasetConfig, DatasetOptions, DatasetSummary, Entry, LevelCount, Sampling, Split,

@@ -18,6 +18,15 @@
 use burn::module::{Module, ModuleVisitor, Param};
 use burn::tensor::{Device, Gradients, Tensor, TensorData};
 
+/// An empty scratch directory `xlvin-<name>-<pid>` under the system's temp dir (removed
+/// first if a killed earlier test left it).
+pub fn scratch_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("xlvin-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("creating a scratch directory");
+    dir
+}
+
 /// A tensor's values.
 ///
 /// # Panics

@@ -2,10 +2,11 @@
 //!
 //! The trainer is generic over the policy ([`crate::run::run_seed`] takes any
 //! [`xlvin_ppo::ActorCritic`]); this module is the only place that knows the concrete
-//! agents. Adding one is an [`AgentKind`] variant and an arm in each of the two matches
-//! over it here: [`check_model_table`] (the `[model]` table checked before any run starts)
-//! and [`build_policy`] (the table parsed and the module built); [`train_agent`] then runs
-//! it like every other agent.
+//! agents. Adding one is an [`AgentKind`] variant, an arm of [`PolicyPlan::new`] (its
+//! `[model]` table read over its defaults, [`crate::model_table`], and checked before any
+//! run starts) and the arm of [`build_policy`] that builds the module from that plan;
+//! [`train_agent`] then runs it like every other agent. An ablation of an agent is a config
+//! file, not an agent: its `[model]` table.
 
 use std::path::{Path, PathBuf};
 
@@ -20,7 +21,10 @@ use xlvin_ppo::{Activation, ActorCritic, MlpActorCriticConfig, NatureCnnConfig};
 
 use crate::config::{AgentKind, ExperimentConfig};
 use crate::envs::EnvSource;
-use crate::run::{RunOptions, SeedSummary, run_seed};
+use crate::model_table::{object, overlay, read_over};
+use crate::policy::{PolicyUse, model_info};
+use crate::records::SeedSummary;
+use crate::run::{RunOptions, run_seed};
 use crate::transition::{ensure_transition, load_transition, read_transition_summary};
 
 /// Hidden-layer nonlinearity, as written in configs.
@@ -75,9 +79,7 @@ impl Default for MlpModelConfig {
 impl MlpModelConfig {
     /// Parses the `[model]` table.
     pub fn from_table(table: &toml::Table) -> anyhow::Result<Self> {
-        let cfg: Self = toml::Value::Table(table.clone())
-            .try_into()
-            .context("[model] of agent ppo")?;
+        let cfg: Self = read_over(table, &Self::default(), &[], "", "[model] of agent ppo")?;
         if cfg.hidden.is_empty() || cfg.hidden.contains(&0) {
             anyhow::bail!(
                 "[model] hidden = {:?}: need at least one positive width",
@@ -171,21 +173,22 @@ impl XlvinModelConfig {
     /// Parses the `[model]` table of `agent`: the [`PretrainedParts::keys`] into `parts`,
     /// every other key into the agent's spec (unknown keys are errors).
     pub fn from_table(table: &toml::Table, agent: AgentKind) -> anyhow::Result<Self> {
-        let mut spec_table = table.clone();
-        let mut parts_table = toml::Table::new();
+        let context = format!("[model] of agent {agent}");
+        // One table over both defaults ([`crate::model_table`]), then each part its keys.
+        let mut spec = object(&AgentSpec::default(), &context)?;
+        spec.extend(object(&PretrainedParts::default(), &context)?);
+        let mut spec = overlay(table, spec, &[], "", &context)?;
+        let mut parts = serde_json::Map::new();
         for key in PretrainedParts::keys() {
-            if let Some(v) = spec_table.remove(&key) {
-                parts_table.insert(key, v);
+            if let Some(v) = spec.remove(&key) {
+                parts.insert(key, v);
             }
         }
-        let context = || format!("[model] of agent {agent}");
-        let spec: AgentSpec = toml::Value::Table(spec_table)
-            .try_into()
-            .with_context(context)?;
-        spec.validate().with_context(context)?;
-        let parts: PretrainedParts = toml::Value::Table(parts_table)
-            .try_into()
-            .with_context(context)?;
+        let spec: AgentSpec = serde_json::from_value(Value::Object(spec))
+            .map_err(|e| anyhow::anyhow!("{context}: {e}"))?;
+        spec.validate().with_context(|| context.clone())?;
+        let parts: PretrainedParts = serde_json::from_value(Value::Object(parts))
+            .map_err(|e| anyhow::anyhow!("{context}: {e}"))?;
         if parts.transition_weights.is_some() && parts.transe_pretrain_episodes > 0 {
             anyhow::bail!(
                 "[model] of agent {agent}: transition_weights and transe_pretrain_episodes = {} both pretrain the transition model; set only one",
@@ -293,24 +296,63 @@ pub fn ensure_executor(
     Ok(dir)
 }
 
-/// Checks the `[model]` table of `cfg.agent` against the environment, as
-/// [`train_agent`] reads it, before any run directory is written.
-pub fn check_model_table(cfg: &ExperimentConfig, env: &EnvSource) -> anyhow::Result<()> {
-    let (obs_dim, num_actions) = env.dims()?;
-    let seed = cfg.seeds.first().copied().unwrap_or(0);
-    match (cfg.agent, cfg.agent.variant()) {
-        (AgentKind::Vin | AgentKind::Gvin | AgentKind::Gppn, _) => {
-            crate::planners::check(cfg, env, seed, obs_dim, num_actions)
-        }
-        (AgentKind::Atreec, _) => crate::atreec::check(cfg, env, seed, obs_dim, num_actions),
-        (_, None) if matches!(env, EnvSource::Atari(_)) => {
-            nature_cnn(cfg, num_actions, seed).map(|_| ())
-        }
-        (_, None) => MlpModelConfig::from_table(&cfg.model).map(|_| ()),
-        (_, Some(variant)) => {
-            xlvin_model(cfg, env, variant, obs_dim, num_actions, seed).map(|_| ())
-        }
+/// An agent's policy as its kind, its `[model]` table and its environment define it,
+/// checked: what [`build_policy`] builds. [`PolicyPlan::new`] is the one place that turns an
+/// agent kind and its table into a policy's config; [`check_model_table`] runs it before
+/// any run directory is written, [`build_policy`] builds what it gives.
+#[derive(Debug, Clone)]
+pub enum PolicyPlan {
+    /// `ppo` on an Atari game: the Nature-DQN network.
+    NatureCnn(NatureCnnConfig),
+    /// `ppo` elsewhere: separate MLP actor and critic.
+    Mlp(MlpModelConfig),
+    /// `vin`, `gvin`, `gppn` ([`crate::planners`]).
+    Planner(xlvin_planners::PlannerConfig),
+    /// `atreec` ([`crate::atreec`]).
+    Atreec(xlvin_atreec::AtreecConfig),
+    /// The XLVIN variants and `ppo-latent`.
+    Xlvin {
+        /// The variant.
+        variant: Variant,
+        /// The `[model]` table read.
+        model: XlvinModelConfig,
+        /// The agent's config for this environment and seed.
+        config: Box<XlvinConfig>,
+    },
+}
+
+impl PolicyPlan {
+    /// The plan of `cfg.agent` on `env` for `seed`: its `[model]` table read and checked.
+    pub fn new(cfg: &ExperimentConfig, env: &EnvSource, seed: u64) -> anyhow::Result<Self> {
+        let (obs_dim, num_actions) = env.dims()?;
+        Ok(match (cfg.agent, cfg.agent.variant()) {
+            (AgentKind::Vin | AgentKind::Gvin | AgentKind::Gppn, _) => Self::Planner(
+                crate::planners::config(cfg, env, seed, obs_dim, num_actions)?,
+            ),
+            (AgentKind::Atreec, _) => {
+                Self::Atreec(crate::atreec::config(cfg, env, seed, obs_dim, num_actions)?)
+            }
+            (_, None) if matches!(env, EnvSource::Atari(_)) => {
+                Self::NatureCnn(nature_cnn(cfg, num_actions, seed)?)
+            }
+            (_, None) => Self::Mlp(MlpModelConfig::from_table(&cfg.model)?),
+            (_, Some(variant)) => {
+                let (model, config) = xlvin_model(cfg, env, variant, obs_dim, num_actions, seed)?;
+                Self::Xlvin {
+                    variant,
+                    model,
+                    config: Box::new(config),
+                }
+            }
+        })
     }
+}
+
+/// Checks the `[model]` table of `cfg.agent` against the environment, as
+/// [`train_agent`] reads it ([`PolicyPlan::new`]), before any run directory is written.
+pub fn check_model_table(cfg: &ExperimentConfig, env: &EnvSource) -> anyhow::Result<()> {
+    let seed = cfg.seeds.first().copied().unwrap_or(0);
+    PolicyPlan::new(cfg, env, seed).map(|_| ())
 }
 
 /// The `[model]` table of an XLVIN agent and the agent config it gives for `seed` (on a
@@ -352,36 +394,6 @@ fn xlvin_model(
     Ok((m, xc))
 }
 
-/// What `model.json` records of an agent whose `[model]` is one config (`model`): the
-/// agent, the module built, the environment's sizes. (XLVIN's record adds its pretrained
-/// parts, `build_policy`.)
-pub(crate) fn model_info(
-    cfg: &ExperimentConfig,
-    module: &str,
-    obs_dim: usize,
-    num_actions: usize,
-    model: &impl Serialize,
-) -> Value {
-    json!({
-        "agent": cfg.agent.as_str(),
-        "module": module,
-        "obs_dim": obs_dim,
-        "num_actions": num_actions,
-        "model": model,
-    })
-}
-
-/// What to do with an agent's policy once it is built: train it ([`train_agent`]) or load
-/// trained weights into it and evaluate it (`cargo xtask eval-maze`). The trainer builds
-/// every agent in one place ([`build_policy`]) and hands the concrete module here.
-pub trait PolicyUse {
-    /// What the use returns.
-    type Output;
-    /// Uses `model` (built on the device given to [`build_policy`]); `info` is what
-    /// `model.json` records about it.
-    fn apply<M: ActorCritic>(self, model: M, info: Value) -> anyhow::Result<Self::Output>;
-}
-
 /// Builds the policy of `cfg.agent` on `env` for `seed` on `device` and hands it to `use_`.
 /// With `pretrain` (training), the transition model's pretraining runs or loads first
 /// (skipped when `dir` holds a checkpoint to resume); without it (weights loaded later),
@@ -399,9 +411,8 @@ pub fn build_policy<U: PolicyUse>(
     use_: U,
 ) -> anyhow::Result<U::Output> {
     let (obs_dim, num_actions) = env.dims()?;
-    match cfg.agent {
-        AgentKind::Ppo if matches!(env, EnvSource::Atari(_)) => {
-            let c = nature_cnn(cfg, num_actions, seed)?;
+    let (variant, m, xc) = match PolicyPlan::new(cfg, env, seed)? {
+        PolicyPlan::NatureCnn(c) => {
             let model = c.init(device);
             let info = model_info(
                 cfg,
@@ -412,8 +423,7 @@ pub fn build_policy<U: PolicyUse>(
             );
             return use_.apply(model, info);
         }
-        AgentKind::Ppo => {
-            let m = MlpModelConfig::from_table(&cfg.model)?;
+        PolicyPlan::Mlp(m) => {
             let model = MlpActorCriticConfig::new(obs_dim, num_actions)
                 .with_hidden(m.hidden.clone())
                 .with_activation(m.activation.into())
@@ -422,19 +432,30 @@ pub fn build_policy<U: PolicyUse>(
             let info = model_info(cfg, "xlvin_ppo::MlpActorCritic", obs_dim, num_actions, &m);
             return use_.apply(model, info);
         }
-        AgentKind::Vin | AgentKind::Gvin | AgentKind::Gppn => {
-            return crate::planners::build(cfg, env, seed, obs_dim, num_actions, device, use_);
+        PolicyPlan::Planner(planner) => {
+            let model = planner.init(device);
+            let info = model_info(
+                cfg,
+                "xlvin_planners::Planner",
+                obs_dim,
+                num_actions,
+                &planner,
+            );
+            return use_.apply(model, info);
         }
-        AgentKind::Atreec => {
-            return crate::atreec::build(cfg, env, seed, obs_dim, num_actions, device, use_);
+        PolicyPlan::Atreec(config) => {
+            let model = config
+                .init(device)
+                .with_context(|| format!("building {}", cfg.agent))?;
+            let info = model_info(cfg, "xlvin_atreec::Atreec", obs_dim, num_actions, &config);
+            return use_.apply(model, info);
         }
-        _ => {}
-    }
-    let variant = cfg
-        .agent
-        .variant()
-        .expect("every other agent is an XLVIN variant");
-    let (m, xc) = xlvin_model(cfg, env, variant, obs_dim, num_actions, seed)?;
+        PolicyPlan::Xlvin {
+            variant,
+            model,
+            config,
+        } => (variant, model, *config),
+    };
     let (mut policy, executor) = match variant.executor_graphs() {
         Some(graphs) => {
             let exec_dir = ensure_executor(&m.parts, graphs, opts)?;

@@ -21,6 +21,7 @@ use serde::{Deserialize, Serialize};
 use xlvin_envs::Env;
 
 use crate::error::TrainerError;
+use crate::records::GamesSummary;
 
 /// The `[atari]` table: the environment's settings, each defaulting to xlvin-atari's
 /// (`AtariOptions::training()` for the training lanes, `AtariOptions::default()`, i.e.
@@ -57,19 +58,6 @@ pub const GAMES_FILE: &str = "games.jsonl";
 
 /// Games a [`GamesSummary`] averages over at the end of a run.
 pub const LAST_GAMES: usize = 100;
-
-/// What `summary.json` says of the training games (`games`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct GamesSummary {
-    /// Training games finished (all lanes).
-    pub games: u64,
-    /// Mean unclipped score of the last [`LAST_GAMES`] of them (fewer if fewer finished).
-    pub last_mean_score: Option<f64>,
-    /// How many games that mean is over.
-    pub last_games: usize,
-    /// The best score of a training game.
-    pub best_score: Option<f64>,
-}
 
 #[cfg(feature = "atari")]
 mod enabled {
@@ -195,7 +183,7 @@ mod enabled {
         }
     }
 
-    impl<M: ActorCritic> crate::run::Protocol<M> for GameScores {
+    impl<M: ActorCritic> crate::protocol::Protocol<M> for GameScores {
         fn start(&mut self, checkpoint: Option<&Path>) -> anyhow::Result<()> {
             let Some(ckpt) = checkpoint else {
                 if self.path.exists() {
@@ -331,7 +319,7 @@ mod enabled {
     #[derive(Debug)]
     pub struct GameScores;
 
-    impl<M: xlvin_ppo::ActorCritic> crate::run::Protocol<M> for GameScores {}
+    impl<M: xlvin_ppo::ActorCritic> crate::protocol::Protocol<M> for GameScores {}
 }
 
 pub use enabled::{GameScores, check_id, make_eval, training_lanes};

@@ -8,84 +8,36 @@
 //! [`AtreecConfig::for_env`]) and the run seed, so the table may not set them.
 
 use anyhow::Context;
-use burn::tensor::Device;
 use xlvin_atreec::AtreecConfig;
 
-use crate::agent::PolicyUse;
 use crate::config::ExperimentConfig;
 use crate::envs::EnvSource;
+use crate::model_table::read_over;
 
 /// The keys of [`AtreecConfig`] that the trainer fills in.
 const FILLED: [&str; 3] = ["encoder", "actions", "seed"];
 
 /// The ATreeC config of `cfg` on `env` for `seed`: the environment's default with the
-/// `[model]` table's settings over it.
-fn config(
+/// `[model]` table's settings over it ([`crate::model_table`]).
+pub fn config(
     cfg: &ExperimentConfig,
     env: &EnvSource,
     seed: u64,
     obs_dim: usize,
     num_actions: usize,
 ) -> anyhow::Result<AtreecConfig> {
-    let context = || format!("[model] of agent {}", cfg.agent);
-    let base = AtreecConfig::for_env(env.id(), obs_dim, num_actions, seed).with_context(context)?;
-    let mut value = serde_json::to_value(&base).context("serialising the ATreeC config")?;
-    let fields = value
-        .as_object_mut()
-        .context("an ATreeC config serialises to an object")?;
-    for (key, v) in &cfg.model {
-        if FILLED.contains(&key.as_str()) {
-            anyhow::bail!(
-                "{}: `{key}` comes from the environment and the run seed; remove it",
-                context()
-            );
-        }
-        if !fields.contains_key(key) {
-            let known: Vec<&str> = fields
-                .keys()
-                .map(String::as_str)
-                .filter(|k| !FILLED.contains(k))
-                .collect();
-            anyhow::bail!(
-                "{}: unknown key `{key}` (known: {})",
-                context(),
-                known.join(", ")
-            );
-        }
-        fields.insert(key.clone(), serde_json::to_value(v)?);
-    }
-    let config: AtreecConfig = serde_json::from_value(value).with_context(context)?;
-    config.validate().with_context(context)?;
+    let context = format!("[model] of agent {}", cfg.agent);
+    let base = AtreecConfig::for_env(env.id(), obs_dim, num_actions, seed)
+        .with_context(|| context.clone())?;
+    let config: AtreecConfig = read_over(
+        &cfg.model,
+        &base,
+        &FILLED,
+        "the environment and the run seed",
+        &context,
+    )?;
+    config.validate().with_context(|| context.clone())?;
     Ok(config)
-}
-
-/// Checks the `[model]` table of `atreec` before any run directory is written.
-pub fn check(
-    cfg: &ExperimentConfig,
-    env: &EnvSource,
-    seed: u64,
-    obs_dim: usize,
-    num_actions: usize,
-) -> anyhow::Result<()> {
-    config(cfg, env, seed, obs_dim, num_actions).map(|_| ())
-}
-
-/// Builds the ATreeC agent of `cfg` for `seed` on `device` and hands it to `use_`.
-pub fn build<U: PolicyUse>(
-    cfg: &ExperimentConfig,
-    env: &EnvSource,
-    seed: u64,
-    obs_dim: usize,
-    num_actions: usize,
-    device: &Device,
-    use_: U,
-) -> anyhow::Result<U::Output> {
-    let config = config(cfg, env, seed, obs_dim, num_actions)?;
-    let model = config
-        .init(device)
-        .with_context(|| format!("building {}", cfg.agent))?;
-    let info = crate::agent::model_info(cfg, "xlvin_atreec::Atreec", obs_dim, num_actions, &config);
-    use_.apply(model, info)
 }
 
 #[cfg(test)]

@@ -25,10 +25,12 @@ use xlvin_agent::Variant;
 use xlvin_graph::GraphFamily;
 use xlvin_ppo::PpoConfig;
 
+use xlvin_envs::EnvFamily;
+
 use crate::atari::AtariSection;
 use crate::backend::BackendChoice;
-use crate::envs::MazeSection;
 use crate::error::TrainerError;
+use crate::maze_section::MazeSection;
 
 /// The agents the trainer can train.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -285,19 +287,17 @@ impl ExperimentConfig {
             other => TrainerError::Config(other.to_string()),
         })?;
         // Before any run directory exists (the error names the id and the known ones).
-        crate::envs::check_env_id(&self.env)?;
-        if self.agent.mazes_only() && crate::envs::maze_size(&self.env).is_none() {
-            return Err(TrainerError::Config(crate::envs::needs_maze(
-                self.agent, &self.env,
-            )));
+        check_env_id(&self.env)?;
+        if self.agent.mazes_only() && !EnvFamily::of(&self.env).is_maze() {
+            return Err(TrainerError::Config(needs_maze(self.agent, &self.env)));
         }
-        if self.maze.is_some() && crate::envs::maze_size(&self.env).is_none() {
+        if self.maze.is_some() && !EnvFamily::of(&self.env).is_maze() {
             return Err(TrainerError::Config(format!(
                 "[maze] configures maze environments, and env = {:?} is not one",
                 self.env
             )));
         }
-        if self.atari.is_some() && !xlvin_agent::is_atari(&self.env) {
+        if self.atari.is_some() && !EnvFamily::of(&self.env).is_atari() {
             return Err(TrainerError::Config(format!(
                 "[atari] configures Atari games, and env = {:?} is not one",
                 self.env
@@ -579,9 +579,47 @@ pub fn parse_seeds(s: &str) -> Result<Vec<u64>, TrainerError> {
     Ok(seeds)
 }
 
+/// Checks that `id` names an environment: a registered one, a maze id or an Atari game
+/// (the error lists them).
+pub fn check_env_id(id: &str) -> Result<(), TrainerError> {
+    match EnvFamily::of(id) {
+        EnvFamily::Maze { .. } => return Ok(()),
+        EnvFamily::Atari => return crate::atari::check_id(id),
+        EnvFamily::Gymnasium => {}
+    }
+    xlvin_envs::spec(id).map(|_| ()).map_err(|e| match e {
+        xlvin_envs::EnvError::UnknownEnv(id) => {
+            let known: Vec<&str> = xlvin_envs::registry::ids().collect();
+            TrainerError::Config(format!(
+                "unknown environment id {id:?} (known: {}, the mazes Maze{{N}}x{{N}}-v0: Maze8x8-v0, Maze16x16-v0, and the Atari games <Game>NoFrameskip-v4)",
+                known.join(", ")
+            ))
+        }
+        other => TrainerError::Config(other.to_string()),
+    })
+}
+
+/// The error of a grid planner (`vin`, `gvin`, `gppn`) asked to run on `env`, which is no maze.
+pub fn needs_maze(agent: impl std::fmt::Display, env: &str) -> String {
+    format!(
+        "agent {agent} plans on a grid: it needs a maze env (Maze8x8-v0, Maze16x16-v0), not {env:?}"
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn maze_ids_pass_the_env_check_and_malformed_ones_list_the_known_ids() {
+        assert!(check_env_id("Maze16x16-v0").is_ok());
+        let err = check_env_id("Maze8x9-v0").unwrap_err().to_string();
+        assert!(
+            err.contains("Maze8x8-v0") && err.contains("CartPole-v1"),
+            "{err}"
+        );
+    }
+
     use xlvin_ppo::Regime;
 
     fn ov(s: &str) -> Override {

@@ -24,7 +24,6 @@
 //!   checkpoint (`checkpoint/curriculum.json`), so `--resume` continues the protocol
 //!   exactly where the checkpoint left it.
 
-use std::collections::BTreeMap;
 use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -37,10 +36,9 @@ use xlvin_envs::{Action, Env, EnvError, Space, Step};
 use xlvin_maze::{Curriculum, EvalLevels, EvalRecord, Event, LevelOutcome, MazeEnv, Split};
 use xlvin_ppo::{ActorCritic, EvalMode, LearnerProgress, evaluate};
 
-use crate::agent::{PolicyUse, build_policy};
-use crate::config::{ConfigDir, ExperimentConfig};
-use crate::envs::{EnvSource, MazeSource, load_dataset};
-use crate::run::{Protocol, RunOptions};
+use crate::envs::MazeSource;
+use crate::protocol::Protocol;
+use crate::records::{ContinualSummary, LevelLine};
 use crate::run_dir;
 
 /// File of the per-level records in a run directory.
@@ -222,35 +220,6 @@ pub fn held_out_success<M: ActorCritic>(
     })
 }
 
-/// One ended level, a line of `curriculum.jsonl`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct LevelLine {
-    /// The level (difficulty).
-    pub level: u32,
-    /// Passed or given up.
-    pub outcome: LevelOutcome,
-    /// Training episodes on it.
-    pub train_episodes: u64,
-    /// Of which reached the goal.
-    pub train_successes: u64,
-    /// Success rate over the final window.
-    pub window_success_rate: f64,
-    /// Environment steps of training on it (counted from the end of the iteration in which
-    /// the previous level ended, so an iteration that spans two levels counts for the one
-    /// that ends in it).
-    pub env_steps: u64,
-    /// Training seconds on it (the same convention).
-    pub train_s: f64,
-    /// The iteration in which it ended (1-based: iterations done).
-    pub iteration: usize,
-    /// Environment steps of the whole run when it ended.
-    pub total_env_steps: u64,
-    /// Held-out evaluations after a pass (empty when given up).
-    pub eval: Vec<EvalRecord>,
-    /// Seconds spent in those evaluations.
-    pub eval_s: f64,
-}
-
 /// The protocol's state saved with every checkpoint.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 struct SavedState {
@@ -287,20 +256,6 @@ pub struct Continual {
     lines: Vec<LevelLine>,
     level_start_steps: u64,
     level_start_s: f64,
-}
-
-/// What a continual run reports in its `summary.json`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ContinualSummary {
-    /// The ended levels, in order.
-    pub levels: Vec<LevelLine>,
-    /// The highest passed level, if any.
-    pub highest_passed: Option<u32>,
-    /// Every level passed.
-    pub completed: bool,
-    /// The level being trained when the run ended without passing or giving it up (PPO's
-    /// step budget ran out), if any.
-    pub unfinished_level: Option<u32>,
 }
 
 impl Continual {
@@ -481,170 +436,4 @@ impl<M: ActorCritic> Protocol<M> for Continual {
     fn summary(&self) -> Option<ContinualSummary> {
         Some(Continual::summary(self))
     }
-}
-
-/// What `cargo xtask eval-maze` reports: greedy success of a trained agent on every maze of
-/// a dataset file, one episode per maze.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct MazeEval {
-    /// Mazes played (every entry of the file, both splits).
-    pub mazes: usize,
-    /// Fraction that reached the goal.
-    pub success: f64,
-    /// Success per difficulty (keys are the difficulties, as strings for JSON).
-    pub by_difficulty: BTreeMap<String, f64>,
-    /// Mean episode length over all mazes (a failed maze counts its full step limit or the
-    /// step at which it ended).
-    pub mean_steps: f64,
-}
-
-/// A finished maze run opened for use on the mazes of another dataset file (what
-/// [`eval_maze`] and the value probe, [`crate::probe`], share).
-#[derive(Debug)]
-pub struct MazeRun {
-    /// The run's resolved config.
-    pub cfg: ExperimentConfig,
-    /// The run's seed.
-    pub seed: u64,
-    /// Its environment source as trained.
-    pub env: EnvSource,
-    /// The maze source it trained on.
-    pub trained: Arc<MazeSource>,
-    /// The trained weights (`model.bpk`).
-    pub weights: PathBuf,
-    /// The dataset file's mazes (checked non-empty, of the run's size and moves).
-    pub dataset: xlvin_maze::Dataset,
-    /// Options that find the run's pretrained parts (its output directory) and configs.
-    pub opts: RunOptions,
-}
-
-/// Opens the finished maze run `run` (a `seed-N` directory: `config.json`, `model.bpk`)
-/// and the dataset file `mazes` (`cargo xtask mazes` format), checking that the run trained
-/// on a maze of the file's size and moves. Config files and pretrained executors are found
-/// as for training (`configs`; executors under the run's output directory).
-pub fn open_maze_run(run: &Path, mazes: &Path, configs: &ConfigDir) -> anyhow::Result<MazeRun> {
-    let (cfg, seed) = run_dir::read_config(run)
-        .with_context(|| format!("{} is not a run directory (seed-N)", run.display()))?;
-    let env = EnvSource::new(&cfg, configs)?;
-    let Some(trained) = env.maze().cloned() else {
-        anyhow::bail!(
-            "{} trained {} on {}, not on a maze",
-            run.display(),
-            cfg.agent,
-            cfg.env
-        );
-    };
-    let weights = run.join(run_dir::MODEL);
-    if !weights.is_file() {
-        anyhow::bail!(
-            "{} has no {}: the run has not finished",
-            run.display(),
-            run_dir::MODEL
-        );
-    }
-    let dataset = load_dataset(mazes)?;
-    if dataset.is_empty() {
-        anyhow::bail!("{}: the file holds no mazes", mazes.display());
-    }
-    if (dataset.size(), dataset.moves()) != (trained.dataset.size(), trained.dataset.moves()) {
-        anyhow::bail!(
-            "{} holds {m}x{m} mazes with {} moves; the agent in {} was trained on {n}x{n} mazes with {} moves",
-            mazes.display(),
-            dataset.moves().n_actions(),
-            run.display(),
-            trained.dataset.moves().n_actions(),
-            m = dataset.size(),
-            n = trained.size
-        );
-    }
-    let out_dir = run
-        .parent()
-        .and_then(Path::parent)
-        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-    let opts = RunOptions {
-        out_dir,
-        progress: false,
-        configs: configs.clone(),
-        ..RunOptions::default()
-    };
-    Ok(MazeRun {
-        cfg,
-        seed,
-        env,
-        trained,
-        weights,
-        dataset,
-        opts,
-    })
-}
-
-/// Loads the trained agent of the run directory `run` (a `seed-N` directory of a finished
-/// maze run: `config.json`, `model.bpk`) and evaluates it greedily on every maze of the
-/// dataset file `mazes` (`cargo xtask mazes` format), on `lanes` lanes on `device`
-/// ([`open_maze_run`]).
-pub fn eval_maze(
-    run: &Path,
-    mazes: &Path,
-    configs: &ConfigDir,
-    lanes: usize,
-    device: &Device,
-) -> anyhow::Result<MazeEval> {
-    let MazeRun {
-        cfg,
-        seed,
-        env,
-        trained,
-        weights,
-        dataset,
-        opts,
-    } = open_maze_run(run, mazes, configs)?;
-    let source = MazeSource {
-        dataset: Arc::new(dataset),
-        origin: mazes.display().to_string(),
-        ..(*trained).clone()
-    };
-    struct Eval<'a> {
-        weights: &'a Path,
-        source: &'a MazeSource,
-        lanes: usize,
-        device: &'a Device,
-    }
-    impl PolicyUse for Eval<'_> {
-        type Output = MazeEval;
-        fn apply<M: ActorCritic>(
-            self,
-            model: M,
-            _info: serde_json::Value,
-        ) -> anyhow::Result<MazeEval> {
-            let policy = model
-                .try_load_file(self.weights)
-                .map_err(|e| anyhow::anyhow!("loading {}: {e:?}", self.weights.display()))?
-                .valid();
-            let all: Vec<usize> = (0..self.source.dataset.len()).collect();
-            let report = maze_success(&policy, self.source, &all, self.lanes, self.device)?;
-            let mut per: BTreeMap<u32, (usize, usize)> = BTreeMap::new();
-            for (&i, &t) in all.iter().zip(&report.terminated) {
-                let d = self.source.dataset.entries()[i].maze.difficulty();
-                let e = per.entry(d).or_default();
-                e.0 += t as usize;
-                e.1 += 1;
-            }
-            Ok(MazeEval {
-                mazes: all.len(),
-                success: report.terminated_fraction(),
-                by_difficulty: per
-                    .into_iter()
-                    .map(|(d, (s, n))| (d.to_string(), s as f64 / n as f64))
-                    .collect(),
-                mean_steps: report.mean_length,
-            })
-        }
-    }
-    let eval = Eval {
-        weights: &weights,
-        source: &source,
-        lanes,
-        device,
-    };
-    build_policy(&cfg, &env, seed, run, device, &opts, false, eval)
 }

@@ -14,7 +14,8 @@ use xlvin_ppo::eval::mean_std;
 use crate::agent::train_agent;
 use crate::config::ExperimentConfig;
 use crate::envs::EnvSource;
-use crate::run::{EvalSummary, RunOptions, SeedSummary, seed_dir};
+use crate::records::{EvalSummary, SeedSummary};
+use crate::run::{RunOptions, seed_dir};
 use crate::run_dir;
 
 /// Evaluations of several seeds pooled: over all their episodes, and over the seeds'
@@ -254,7 +255,7 @@ pub fn markdown_table(s: &ExperimentSummary) -> String {
 
 /// With `--resume`, a seed whose run finished under the same config is not trained again:
 /// its `summary.json` is reused.
-pub(crate) fn finished_run(
+pub fn finished_run(
     cfg: &ExperimentConfig,
     dir: &std::path::Path,
     opts: &RunOptions,
@@ -314,7 +315,7 @@ pub fn run_experiment(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::run::EvalSummary;
+    use crate::records::EvalSummary;
 
     fn run(seed: u64, mean: f64) -> SeedSummary {
         SeedSummary {

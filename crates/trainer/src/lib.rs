@@ -8,9 +8,12 @@
 //!   [`ConfigDir`] from any working directory; typed `key.path=value` [`Override`]s).
 //! - [`run`]: one run per seed in its own directory (`config.json` first, metrics as JSON
 //!   lines, checkpoints for `--resume`, final burnpack model, evaluation, learning curve);
-//!   [`run_dir`] reads those directories back, typed.
+//!   [`records`]: what `summary.json` holds; [`run_dir`] reads those directories back,
+//!   typed; [`protocol`]: what a protocol (the continual maze, the Atari games) adds to the
+//!   loop.
 //! - [`envs`]: where an experiment's environments come from: a registered Gymnasium id,
-//!   or a grid maze (`Maze8x8-v0`, `Maze16x16-v0`) with its dataset (the `[maze]` table);
+//!   or a grid maze (`Maze8x8-v0`, `Maze16x16-v0`) with its dataset (the `[maze]` table,
+//!   [`maze_section`]);
 //!   [`continual`]: the continual-maze protocol inside the training loop (curriculum
 //!   lanes, held-out evaluation after each passed level, `curriculum.jsonl`);
 //!   [`atari`]: the Atari games of `xlvin-atari` (feature `atari`): training lanes with
@@ -20,12 +23,10 @@
 //!   [`update_eval`]: evaluation after every N-th update, the best update's weights and
 //!   their re-evaluation on fresh seeds (final / best / best re-evaluated).
 //! - [`experiment`]: all seeds of a config and the aggregate (JSON and a markdown table).
-//! - [`report`]: the paper's classic-control table, rebuilt from run directories;
-//!   [`study`]: the CartPole-v0 protocol study (a factorial of independent, resumable run
-//!   processes, run N at a time or exported as a plan, reported from run directories);
-//!   [`maze_study`]: the continual-maze experiment on the same machinery.
+//!   The studies that plan many runs and report them (the paper's tables, the protocol,
+//!   maze and Atari studies, the probes) are the `xlvin-studies` crate, built on this one.
 //! - [`agent`]: the only place that knows concrete agents ([`planners`]: VIN, GVIN and GPPN's
-//!   `[model]` tables; [`atreec`]: ATreeC's).
+//!   `[model]` tables; [`atreec`]: ATreeC's; [`policy`]: what they share).
 //! - [`transition`]: the shared transition-model pretraining (one directory per
 //!   environment, loaded by every seed that names it in `[model] transition_weights`).
 //!
@@ -39,7 +40,6 @@
 
 pub mod agent;
 pub mod atari;
-pub mod atari_study;
 pub mod atreec;
 pub mod backend;
 pub mod config;
@@ -50,14 +50,15 @@ pub mod eval;
 pub mod experiment;
 pub mod fault;
 pub mod lock;
-pub mod maze_study;
+pub mod maze_section;
+pub mod model_table;
 pub mod planners;
 pub mod plot;
-pub mod probe;
-pub mod report;
+pub mod policy;
+pub mod protocol;
+pub mod records;
 pub mod run;
 pub mod run_dir;
-pub mod study;
 pub mod transition;
 pub mod update_eval;
 
@@ -68,4 +69,5 @@ pub use config::{
 };
 pub use error::TrainerError;
 pub use experiment::{ExperimentSummary, run_experiment};
-pub use run::{RunOptions, SeedSummary};
+pub use records::SeedSummary;
+pub use run::RunOptions;

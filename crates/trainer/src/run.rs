@@ -21,25 +21,26 @@
 //! checkpoint, and continues; without it an existing run is an error unless `--overwrite`.
 
 use std::fs::{self, File, OpenOptions};
-use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 use burn::tensor::Device;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use serde_json::{Value, json};
 use xlvin_executor::ProgressDisplay;
-use xlvin_ppo::{ActorCritic, EvalReport, IterationReport, Learner, LearnerProgress, UpdateStats};
+use xlvin_ppo::{ActorCritic, IterationReport, Learner, UpdateStats};
 
-use crate::atari::GamesSummary;
 use crate::config::{ConfigDir, ExperimentConfig};
-use crate::continual::{Continual, ContinualSummary};
+use crate::continual::Continual;
 use crate::envs::EnvSource;
 use crate::error::TrainerError;
 use crate::eval::{EvalOutcome, evaluate_policy};
 use crate::plot::{CurvePoint, plot_learning_curve, plot_update_evals};
-use crate::run_dir::{self, remove_dir_if_exists};
+use crate::protocol::Protocol;
+use crate::records::{BestSummary, EvalSummary, SeedSummary};
+use crate::run_dir::{self, remove_dir_if_exists, truncate_jsonl};
 use crate::update_eval::{UpdateEvals, reevaluate_best};
 
 /// How a run treats its directory and the terminal.
@@ -78,135 +79,10 @@ impl Default for RunOptions {
     }
 }
 
-/// Mean, std and count of an evaluation.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct EvalSummary {
-    /// Mean return.
-    pub mean: f64,
-    /// Population std of the returns.
-    pub std: f64,
-    /// Episodes.
-    pub episodes: usize,
-}
-
-impl From<&EvalReport> for EvalSummary {
-    fn from(r: &EvalReport) -> Self {
-        Self {
-            mean: r.mean,
-            std: r.std,
-            episodes: r.episodes,
-        }
-    }
-}
-
-/// The best update of a run and its re-evaluation ([`crate::update_eval`]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct BestSummary {
-    /// The best update (0-based).
-    pub update: usize,
-    /// Environment steps of training at that update.
-    pub env_steps: u64,
-    /// Its greedy evaluation on the run's evaluation seeds (the maximum over updates).
-    pub best: EvalSummary,
-    /// Its weights evaluated again on fresh seeds.
-    pub reevaluated: EvalSummary,
-    /// Evaluations during training.
-    pub evaluations: usize,
-}
-
-/// The outcome of one run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SeedSummary {
-    /// Agent name.
-    pub agent: String,
-    /// Environment id.
-    pub env: String,
-    /// Run seed.
-    pub seed: u64,
-    /// Concrete backend.
-    pub backend: String,
-    /// Whether the run finished all iterations (false after `stop_after`).
-    pub finished: bool,
-    /// Environment steps of training.
-    pub env_steps: u64,
-    /// Iterations done.
-    pub iterations: usize,
-    /// Updates done.
-    pub updates: usize,
-    /// Training episodes finished.
-    pub train_episodes: u64,
-    /// Training seconds (collection and updates, across resumes; evaluation excluded).
-    pub wall_s: f64,
-    /// `env_steps / wall_s`.
-    pub steps_per_s: f64,
-    /// Mean return of the last 20 training episodes.
-    pub final_train_return: Option<f64>,
-    /// Greedy evaluation.
-    pub greedy: Option<EvalSummary>,
-    /// Sampled evaluation.
-    pub sampled: Option<EvalSummary>,
-    /// The best update and its re-evaluation (runs with `eval.every > 0`).
-    #[serde(default)]
-    pub best: Option<BestSummary>,
-    /// The run directory.
-    pub run_dir: String,
-    /// The continual-maze protocol's levels (maze runs).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub curriculum: Option<ContinualSummary>,
-    /// Atari runs: the unclipped scores of the training games.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub games: Option<GamesSummary>,
-}
-
 /// The `config.json` keys a run is resumed under: a checkpoint continues only a run whose
 /// keys are unchanged (evaluation settings may change; a finished run is reused only when
 /// `eval` is unchanged too, [`crate::experiment`]).
 pub const RUN_KEYS: [&str; 6] = ["agent", "ppo", "model", "env", "maze", "atari"];
-
-/// What an experiment's protocol adds to the generic training loop: the continual-maze
-/// curriculum ([`crate::continual::Continual`]); `()` adds nothing.
-pub trait Protocol<M: ActorCritic> {
-    /// Whether the protocol has ended the run (checked before every iteration).
-    fn is_over(&self) -> bool {
-        false
-    }
-
-    /// Called once before training: restores the protocol's state from `checkpoint` when
-    /// resuming, else starts its logs.
-    fn start(&mut self, checkpoint: Option<&Path>) -> anyhow::Result<()> {
-        let _ = checkpoint;
-        Ok(())
-    }
-
-    /// Called after every iteration with the policy after its updates.
-    fn after_iteration(
-        &mut self,
-        model: &M,
-        progress: &LearnerProgress,
-        device: &Device,
-    ) -> anyhow::Result<()> {
-        let _ = (model, progress, device);
-        Ok(())
-    }
-
-    /// Writes the protocol's state into a checkpoint directory being written.
-    fn save(&self, checkpoint: &Path) -> anyhow::Result<()> {
-        let _ = checkpoint;
-        Ok(())
-    }
-
-    /// What the protocol adds to `summary.json`.
-    fn summary(&self) -> Option<ContinualSummary> {
-        None
-    }
-
-    /// The unclipped scores of the training games (Atari, [`crate::atari::GameScores`]).
-    fn games(&self) -> Option<GamesSummary> {
-        None
-    }
-}
-
-impl<M: ActorCritic> Protocol<M> for () {}
 
 /// A run is over when PPO's budget is spent or its protocol has ended it.
 fn run_over<M: ActorCritic>(learner: &Learner<M>, protocol: &impl Protocol<M>) -> bool {
@@ -268,38 +144,6 @@ fn record_threads(old: &Value, new: &mut Value, dir: &Path) {
 fn write_json(path: &Path, value: &impl Serialize) -> anyhow::Result<()> {
     let text = serde_json::to_string_pretty(value)?;
     fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))
-}
-
-/// Keeps the lines of a JSONL file whose `key` is below `limit`.
-pub(crate) fn truncate_jsonl(path: &Path, key: &str, limit: u64) -> anyhow::Result<()> {
-    if !path.exists() {
-        return Ok(());
-    }
-    let file = File::open(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut kept = Vec::new();
-    for line in BufReader::new(file).lines() {
-        let line = line?;
-        let v: Value = match serde_json::from_str(&line) {
-            Ok(v) => v,
-            Err(_) => continue, // a line cut by the interruption
-        };
-        if v.get(key)
-            .and_then(Value::as_u64)
-            .is_some_and(|k| k < limit)
-        {
-            kept.push(line);
-        }
-    }
-    let mut text = kept.join("\n");
-    if !text.is_empty() {
-        text.push('\n');
-    }
-    // Through a temporary file: a process killed while rewriting leaves the old file.
-    let mut tmp = path.as_os_str().to_os_string();
-    tmp.push(".tmp");
-    let tmp = PathBuf::from(tmp);
-    fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-    fs::rename(&tmp, path).with_context(|| format!("rewriting {}", path.display()))
 }
 
 fn append(path: &Path) -> anyhow::Result<BufWriter<File>> {

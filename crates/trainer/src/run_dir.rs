@@ -1,16 +1,18 @@
 //! Reading run directories back: the file names [`crate::run`] writes and typed readers
 //! of what the reports need, so that a report is rebuilt from run directories alone.
 
-use std::fs;
+use std::fs::{self, File};
+use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use serde::{Deserialize, Serialize};
+use serde_json::Value;
 
 use crate::config::ExperimentConfig;
 use crate::eval::EvalOutcome;
 use crate::plot::{CurvePoint, moving_average};
-use crate::run::SeedSummary;
+use crate::records::SeedSummary;
 use xlvin_ppo::EvalReport;
 
 /// The run directory of `seed` under an experiment directory `root` (`<root>/seed-<seed>`).
@@ -320,6 +322,39 @@ pub fn read_model_info(dir: &Path) -> anyhow::Result<ModelInfo> {
         return Ok(ModelInfo::default());
     }
     read_json(&path)
+}
+
+/// Keeps the lines of a JSONL file whose `key` is below `limit` (what `--resume` does to
+/// the logs of a run: back to its checkpoint).
+pub fn truncate_jsonl(path: &Path, key: &str, limit: u64) -> anyhow::Result<()> {
+    if !path.exists() {
+        return Ok(());
+    }
+    let file = File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut kept = Vec::new();
+    for line in BufReader::new(file).lines() {
+        let line = line?;
+        let v: Value = match serde_json::from_str(&line) {
+            Ok(v) => v,
+            Err(_) => continue, // a line cut by the interruption
+        };
+        if v.get(key)
+            .and_then(Value::as_u64)
+            .is_some_and(|k| k < limit)
+        {
+            kept.push(line);
+        }
+    }
+    let mut text = kept.join("\n");
+    if !text.is_empty() {
+        text.push('\n');
+    }
+    // Through a temporary file: a process killed while rewriting leaves the old file.
+    let mut tmp = path.as_os_str().to_os_string();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
+    fs::rename(&tmp, path).with_context(|| format!("rewriting {}", path.display()))
 }
 
 #[cfg(test)]

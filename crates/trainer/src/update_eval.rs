@@ -73,7 +73,7 @@ impl UpdateEvals {
         let path = dir.join(run_dir::UPDATE_EVALS);
         remove_dir_if_exists(&dir.join(STAGED))?;
         let best = if resuming {
-            crate::run::truncate_jsonl(&path, "update", updates_done as u64)?;
+            crate::run_dir::truncate_jsonl(&path, "update", updates_done as u64)?;
             let checkpoint = dir.join(run_dir::CHECKPOINT);
             // Runs checkpointed before the best went into the checkpoint keep their `best/`.
             if checkpoint.join(run_dir::BEST).exists() {

@@ -135,42 +135,6 @@ fn a_maze_run_records_its_levels_and_resumes_the_protocol_where_it_stopped() {
 }
 
 #[test]
-fn every_shipped_maze_config_loads_and_its_model_table_checks() {
-    use xlvin_trainer::maze_study::{MAZE_SIZES, MazeCell, MazeEntrant};
-    let configs = ConfigDir::workspace();
-    let cells = MazeCell::all(&MazeEntrant::ALL, &MAZE_SIZES);
-    for cell in &cells {
-        let path = configs.path().join(cell.config());
-        let name = path.display();
-        let cfg = ExperimentConfig::load(&path, &[]).unwrap_or_else(|e| panic!("{name}: {e}"));
-        assert_eq!(
-            (cfg.agent, cfg.env.as_str()),
-            (
-                cell.entrant.agent(),
-                format!("Maze{n}x{n}-v0", n = cell.size).as_str()
-            )
-        );
-        let env = EnvSource::new(&cfg, &configs).unwrap_or_else(|e| panic!("{name}: {e:#}"));
-        xlvin_trainer::agent::check_model_table(&cfg, &env)
-            .unwrap_or_else(|e| panic!("{name}: {e:#}"));
-    }
-    // Every agent file in configs/maze is one of the experiment's cells (the others are the
-    // protocol layers they extend).
-    let mut agent_files = 0;
-    for entry in std::fs::read_dir(configs.path().join("maze")).unwrap() {
-        let name = entry.unwrap().file_name().into_string().unwrap();
-        if !["8x8-quick.toml", "16x16-quick.toml"].contains(&name.as_str()) {
-            agent_files += 1;
-            assert!(
-                cells.iter().any(|c| c.config().ends_with(&name)),
-                "configs/maze/{name} is no cell of the maze experiment"
-            );
-        }
-    }
-    assert_eq!(agent_files, cells.len());
-}
-
-#[test]
 fn grid_planners_need_a_maze_and_mazes_refuse_what_they_cannot_use() {
     let err = ExperimentConfig::from_toml_str("agent = \"vin\"\nenv = \"CartPole-v1\"", &[])
         .unwrap_err()

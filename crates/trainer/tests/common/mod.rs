@@ -7,10 +7,7 @@ use xlvin_trainer::{ExperimentConfig, RunOptions, SeedSummary, run_experiment};
 
 /// An empty scratch directory `xlvin-<name>-<pid>` under the system's temp dir.
 pub fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("xlvin-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    xlvin_testkit::scratch_dir(name)
 }
 
 /// Trains the first seed of `cfg` into `out` for `iterations` iterations (checked to stop

@@ -20,104 +20,72 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::str::FromStr;
 
 use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 use xlvin_maze::LevelOutcome;
 use xlvin_ppo::Regime;
 
-use crate::config::{AgentKind, ConfigDir, ExperimentConfig, Override};
-use crate::continual::LevelLine;
-use crate::plot::{CurvePoint, plot_comparison};
-use crate::report::ANALYSIS_MARKER;
-use crate::run_dir;
-use crate::study::{PlanCommand, StudyPlan, mean_se, thousands};
+use crate::plan::{PlanCommand, StudyPlan};
+use crate::report_file::write_keeping_analysis;
+use crate::study::{mean_se, thousands};
+use xlvin_trainer::config::{ConfigDir, ExperimentConfig, Override};
+use xlvin_trainer::plot::{CurvePoint, plot_comparison};
+use xlvin_trainer::records::LevelLine;
+use xlvin_trainer::run_dir;
 
-/// The agents of the maze experiment, each a shipped config per maze size.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum MazeEntrant {
-    /// PPO on XLVIN's maze encoder and TransE loss, no planner: the same-CNN baseline.
-    PpoLatent,
-    /// XLVIN, its executor pretrained on random deterministic 8-action graphs (the paper).
-    XlvinR,
-    /// XLVIN, its executor pretrained on maze MDPs (beyond the paper).
-    XlvinMdp,
-    /// `ppo-latent` with the maze encoder's agent-goal read-out (this project's ablation).
-    PpoLatentAgentGoal,
-    /// `xlvin-r` with the maze encoder's agent-goal read-out (this project's ablation).
-    XlvinRAgentGoal,
-    /// `xlvin-mdp` with the maze encoder's agent-goal read-out (this project's ablation).
-    XlvinMdpAgentGoal,
-    /// Value Iteration Network (Tamar et al. 2016).
-    Vin,
-    /// `vin` with its critic's gradient stopped at the read-out
-    /// (`xlvin_planners::VinConfig::detach_critic`; this project's ablation).
-    VinDetached,
-    /// Generalized Value Iteration Network (Niu et al. 2018).
-    Gvin,
-    /// `gvin` with its critic's gradient stopped at the read-out
-    /// (`xlvin_planners::GvinConfig::detach_critic`; this project's ablation).
-    GvinDetached,
-    /// `gvin-detached` with its reward started above 0 at the goal and its operator's rows
-    /// bounded to 1.5 (`xlvin_planners::GvinConfig::positive_goal_init`,
-    /// `bounded_operator`, `operator_bound`; this project's remedy for GVIN's two
-    /// failures, docs/maze-results.md).
-    GvinGoalBounded,
-    /// Gated Path Planning Network (Lee et al. 2018).
-    Gppn,
-}
+/// An entrant of the maze experiment: a name whose config for maze side `N` is
+/// `maze/<name>-<N>x<N>-quick.toml` in the config folder, which says its agent and its
+/// `[model]` table. The shipped entrants and their report order are data,
+/// `configs/maze/entrants.toml` ([`MazeEntrant::shipped`]): an ablation is a config file per
+/// size and a line there.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct MazeEntrant(String);
+
+/// The list of the shipped entrants, in the config folder.
+pub const ENTRANTS_FILE: &str = "maze/entrants.toml";
 
 impl MazeEntrant {
-    /// Every entrant, in report order.
-    pub const ALL: [MazeEntrant; 12] = [
-        Self::PpoLatent,
-        Self::XlvinR,
-        Self::XlvinMdp,
-        Self::PpoLatentAgentGoal,
-        Self::XlvinRAgentGoal,
-        Self::XlvinMdpAgentGoal,
-        Self::Vin,
-        Self::VinDetached,
-        Self::Gvin,
-        Self::GvinDetached,
-        Self::GvinGoalBounded,
-        Self::Gppn,
-    ];
-
-    /// The name in config files and on the command line.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::PpoLatent => "ppo-latent",
-            Self::XlvinR => "xlvin-r",
-            Self::XlvinMdp => "xlvin-mdp",
-            Self::PpoLatentAgentGoal => "ppo-latent-agent-goal",
-            Self::XlvinRAgentGoal => "xlvin-r-agent-goal",
-            Self::XlvinMdpAgentGoal => "xlvin-mdp-agent-goal",
-            Self::Vin => "vin",
-            Self::VinDetached => "vin-detached",
-            Self::Gvin => "gvin",
-            Self::GvinDetached => "gvin-detached",
-            Self::GvinGoalBounded => "gvin-goal-bounded",
-            Self::Gppn => "gppn",
-        }
+    /// The entrant `name` (its configs are `maze/<name>-<N>x<N>-quick.toml`).
+    pub fn new(name: impl Into<String>) -> Self {
+        Self(name.into())
     }
 
-    /// The trainer's agent behind the entrant (`xlvin-mdp` is `xlvin-r` with another
-    /// executor, the `-agent-goal` entrants their agent with another encoder read-out,
-    /// `vin-detached` and `gvin-detached` VIN and GVIN with another critic wiring,
-    /// `gvin-goal-bounded` with that and another initial reward and a bounded operator).
-    pub fn agent(self) -> AgentKind {
-        match self {
-            Self::PpoLatent | Self::PpoLatentAgentGoal => AgentKind::PpoLatent,
-            Self::XlvinR | Self::XlvinMdp | Self::XlvinRAgentGoal | Self::XlvinMdpAgentGoal => {
-                AgentKind::XlvinR
-            }
-            Self::Vin | Self::VinDetached => AgentKind::Vin,
-            Self::Gvin | Self::GvinDetached | Self::GvinGoalBounded => AgentKind::Gvin,
-            Self::Gppn => AgentKind::Gppn,
+    /// The name in config files and on the command line.
+    pub fn as_str(&self) -> &str {
+        &self.0
+    }
+
+    /// The shipped entrants in report order ([`ENTRANTS_FILE`] in `configs`).
+    pub fn shipped(configs: &ConfigDir) -> anyhow::Result<Vec<MazeEntrant>> {
+        #[derive(Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct File {
+            entrants: Vec<String>,
         }
+        let path = configs.path().join(ENTRANTS_FILE);
+        let text = std::fs::read_to_string(&path)
+            .with_context(|| format!("reading the maze entrants, {}", path.display()))?;
+        let file: File =
+            toml::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+        if file.entrants.is_empty() {
+            bail!("{} lists no entrant", path.display());
+        }
+        Ok(file.entrants.into_iter().map(Self).collect())
+    }
+
+    /// The shipped entrant named `name` (case-insensitive); the error lists them.
+    pub fn parse(name: &str, configs: &ConfigDir) -> anyhow::Result<MazeEntrant> {
+        let shipped = Self::shipped(configs)?;
+        shipped
+            .iter()
+            .find(|e| e.as_str().eq_ignore_ascii_case(name))
+            .cloned()
+            .ok_or_else(|| {
+                let known: Vec<&str> = shipped.iter().map(MazeEntrant::as_str).collect();
+                anyhow::anyhow!("unknown maze agent {name:?} (known: {})", known.join(", "))
+            })
     }
 }
 
@@ -127,24 +95,14 @@ impl std::fmt::Display for MazeEntrant {
     }
 }
 
-impl FromStr for MazeEntrant {
-    type Err = anyhow::Error;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::ALL
-            .into_iter()
-            .find(|e| e.as_str().eq_ignore_ascii_case(s))
-            .ok_or_else(|| {
-                let known: Vec<&str> = Self::ALL.iter().map(|e| e.as_str()).collect();
-                anyhow::anyhow!("unknown maze agent {s:?} (known: {})", known.join(", "))
-            })
-    }
-}
-
 /// The maze sizes of the paper's appendix F.
 pub const MAZE_SIZES: [usize; 2] = [8, 16];
 
+/// The experiment's seeds when none are named (`cargo xtask reproduce mazes`).
+pub const DEFAULT_SEEDS: std::ops::Range<u64> = 0..3;
+
 /// One agent on one maze size.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct MazeCell {
     /// The agent.
     pub entrant: MazeEntrant,
@@ -158,9 +116,10 @@ impl MazeCell {
         sizes
             .iter()
             .flat_map(|&size| {
-                entrants
-                    .iter()
-                    .map(move |&entrant| MazeCell { entrant, size })
+                entrants.iter().map(move |entrant| MazeCell {
+                    entrant: entrant.clone(),
+                    size,
+                })
             })
             .collect()
     }
@@ -193,7 +152,7 @@ pub struct MazeStudyOptions {
 }
 
 /// A cell's config as its runs load it: the shipped file with the overrides.
-fn load_cell(opts: &MazeStudyOptions, cell: MazeCell) -> anyhow::Result<ExperimentConfig> {
+fn load_cell(opts: &MazeStudyOptions, cell: &MazeCell) -> anyhow::Result<ExperimentConfig> {
     let path = opts.configs.path().join(cell.config());
     if !path.is_file() {
         bail!(
@@ -205,13 +164,12 @@ fn load_cell(opts: &MazeStudyOptions, cell: MazeCell) -> anyhow::Result<Experime
     }
     let cfg = ExperimentConfig::load(&path, &opts.overrides)
         .with_context(|| format!("loading {}", path.display()))?;
-    if cfg.agent != cell.entrant.agent() || cfg.env != format!("Maze{n}x{n}-v0", n = cell.size) {
+    if cfg.env != format!("Maze{n}x{n}-v0", n = cell.size) {
         bail!(
-            "{} trains {} on {}, not {} on Maze{n}x{n}-v0",
+            "{} trains {} on {}, not on Maze{n}x{n}-v0",
             path.display(),
             cfg.agent,
             cfg.env,
-            cell.entrant.agent(),
             n = cell.size
         );
     }
@@ -237,7 +195,7 @@ pub fn maze_plan(opts: &MazeStudyOptions) -> anyhow::Result<StudyPlan<MazeCell>>
     let cells = MazeCell::all(&opts.entrants, &opts.sizes);
     let loaded = cells
         .iter()
-        .map(|&c| load_cell(opts, c))
+        .map(|c| load_cell(opts, c))
         .collect::<anyhow::Result<Vec<_>>>()?;
     let executors: BTreeMap<PathBuf, PathBuf> = loaded
         .iter()
@@ -257,7 +215,7 @@ pub fn maze_plan(opts: &MazeStudyOptions) -> anyhow::Result<StudyPlan<MazeCell>>
                 &opts.out,
                 &cfg.run_name(),
             );
-            runs.push((*cell, seed, cmd));
+            runs.push((cell.clone(), seed, cmd));
         }
     }
     Ok(StudyPlan { setup, runs })
@@ -364,7 +322,7 @@ pub fn cell_result(
         })?;
         let unfinished = match curriculum.unfinished_level {
             Some(l) => {
-                let c = crate::continual::read_final_curriculum(&dir)?;
+                let c = xlvin_trainer::continual::read_final_curriculum(&dir)?;
                 if c.level() != Some(l) {
                     bail!(
                         "{}: the final checkpoint is on level {:?}, the summary stopped on {l}",
@@ -492,7 +450,7 @@ pub fn maze_report(opts: &MazeStudyOptions) -> anyhow::Result<MazeReport> {
     let mut cells = Vec::new();
     let mut protocols: Vec<String> = Vec::new();
     for c in MazeCell::all(&opts.entrants, &opts.sizes) {
-        let cfg = load_cell(opts, c)?;
+        let cfg = load_cell(opts, &c)?;
         let p = protocol(&cfg);
         if !protocols.contains(&p) {
             protocols.push(p);
@@ -670,7 +628,7 @@ pub fn maze_markdown(
     md
 }
 
-/// Writes the report to `path` (keeping everything from [`ANALYSIS_MARKER`] on in an
+/// Writes the report to `path` (keeping everything from [`crate::report_file::ANALYSIS_MARKER`] on in an
 /// existing file) and its figures, one per maze size and reading, in [`figure_dir`].
 pub fn write_maze_markdown(
     report: &MazeReport,
@@ -726,21 +684,18 @@ pub fn write_maze_markdown(
             figures.push((size, title, rel));
         }
     }
-    let kept = std::fs::read_to_string(path)
-        .ok()
-        .and_then(|old| old.find(ANALYSIS_MARKER).map(|i| old[i..].to_string()))
-        .unwrap_or_else(|| format!("{ANALYSIS_MARKER}\n"));
     let md = maze_markdown(report, command, seeds, &figures);
-    std::fs::write(path, md + &kept).with_context(|| format!("writing {}", path.display()))
+    write_keeping_analysis(path, &md)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::report_file::ANALYSIS_MARKER;
 
     fn opts(out: &Path) -> MazeStudyOptions {
         MazeStudyOptions {
-            entrants: MazeEntrant::ALL.to_vec(),
+            entrants: MazeEntrant::shipped(&ConfigDir::workspace()).unwrap(),
             sizes: MAZE_SIZES.to_vec(),
             seeds: vec![0, 1],
             out: out.to_path_buf(),
@@ -758,14 +713,17 @@ mod tests {
     fn the_gvin_remedy_entrant_is_the_detached_gvin_with_the_goal_start_and_the_row_bound() {
         let o = opts(Path::new("/r"));
         for size in MAZE_SIZES {
-            let model = |entrant| load_cell(&o, MazeCell { entrant, size }).unwrap().model;
-            let remedy = model(MazeEntrant::GvinGoalBounded);
+            let model = |name: &str| {
+                let entrant = MazeEntrant::new(name);
+                load_cell(&o, &MazeCell { entrant, size }).unwrap().model
+            };
+            let remedy = model("gvin-goal-bounded");
             let get = |key: &str| remedy.get(key).cloned();
             assert_eq!(get("detach_critic"), Some(toml::Value::Boolean(true)));
             assert_eq!(get("positive_goal_init"), Some(toml::Value::Boolean(true)));
             assert_eq!(get("bounded_operator"), Some(toml::Value::Boolean(true)));
             assert_eq!(get("operator_bound"), Some(toml::Value::Float(1.5)));
-            assert_eq!(get("k"), model(MazeEntrant::Gvin).get("k").cloned());
+            assert_eq!(get("k"), model("gvin").get("k").cloned());
         }
     }
 
@@ -773,9 +731,12 @@ mod tests {
     fn the_detached_vin_entrant_is_the_vin_with_its_critic_detached_and_nothing_else() {
         let o = opts(Path::new("/r"));
         for size in MAZE_SIZES {
-            let cell = |entrant| load_cell(&o, MazeCell { entrant, size }).unwrap();
-            let (vin, detached) = (cell(MazeEntrant::Vin), cell(MazeEntrant::VinDetached));
-            assert_eq!(detached.agent, AgentKind::Vin);
+            let cell = |name: &str| {
+                let entrant = MazeEntrant::new(name);
+                load_cell(&o, &MazeCell { entrant, size }).unwrap()
+            };
+            let (vin, detached) = (cell("vin"), cell("vin-detached"));
+            assert_eq!(detached.agent, xlvin_trainer::AgentKind::Vin);
             let mut model = detached.model.clone();
             assert_eq!(
                 model.remove("detach_critic"),
@@ -790,16 +751,16 @@ mod tests {
     #[test]
     fn the_protocol_line_names_the_levels_and_the_budget_the_configs_train_under() {
         let cell = MazeCell {
-            entrant: MazeEntrant::Vin,
+            entrant: MazeEntrant::new("vin"),
             size: 8,
         };
         let mut o = opts(Path::new("/r"));
         assert_eq!(
-            protocol(&load_cell(&o, cell).unwrap()),
+            protocol(&load_cell(&o, &cell).unwrap()),
             "levels 1..=4, at most 300,000 PPO steps, a level given up after 1,000,000 episodes"
         );
         o.overrides = vec!["maze.last_level=8".parse().unwrap()];
-        assert!(protocol(&load_cell(&o, cell).unwrap()).starts_with("levels 1..=8, "));
+        assert!(protocol(&load_cell(&o, &cell).unwrap()).starts_with("levels 1..=8, "));
         assert_eq!(thousands(999), "999");
         assert_eq!(thousands(1_000), "1,000");
         assert_eq!(thousands(61_440), "61,440");
@@ -818,7 +779,7 @@ mod tests {
         assert_eq!(
             *cell,
             MazeCell {
-                entrant: MazeEntrant::Vin,
+                entrant: MazeEntrant::new("vin"),
                 size: 8
             }
         );
@@ -831,7 +792,9 @@ mod tests {
 
     #[test]
     fn unknown_agents_and_sizes_without_configs_are_named() {
-        let err = "gvn".parse::<MazeEntrant>().unwrap_err().to_string();
+        let err = MazeEntrant::parse("gvn", &ConfigDir::workspace())
+            .unwrap_err()
+            .to_string();
         assert!(
             err.contains("gvn") && err.contains("gvin, gvin-detached, gvin-goal-bounded, gppn"),
             "{err}"
@@ -886,7 +849,7 @@ mod tests {
             .filter(|l| l.outcome == LevelOutcome::Passed)
             .map(|l| l.level)
             .max();
-        let summary = crate::SeedSummary {
+        let summary = xlvin_trainer::SeedSummary {
             agent: "vin".into(),
             env: "Maze8x8-v0".into(),
             seed,
@@ -903,7 +866,7 @@ mod tests {
             sampled: None,
             best: None,
             run_dir: dir.display().to_string(),
-            curriculum: Some(crate::continual::ContinualSummary {
+            curriculum: Some(xlvin_trainer::records::ContinualSummary {
                 levels,
                 highest_passed,
                 completed: false,
@@ -929,7 +892,7 @@ mod tests {
                 "curriculum": c, "level_start_steps": 0, "level_start_s": 0.0, "lines": []
             });
             std::fs::write(
-                checkpoint.join(crate::continual::CURRICULUM_STATE),
+                checkpoint.join(xlvin_trainer::continual::CURRICULUM_STATE),
                 state.to_string(),
             )
             .unwrap();
@@ -966,7 +929,7 @@ mod tests {
         );
         write_run(&root, 2, false, vec![], Some(1));
         let cell = MazeCell {
-            entrant: MazeEntrant::Vin,
+            entrant: MazeEntrant::new("vin"),
             size: 8,
         };
         let r = cell_result(&out, cell, "vin-maze8x8-quick", &[0, 1, 2]).unwrap();
@@ -1068,7 +1031,7 @@ mod tests {
             .collect();
         write_run(&root, 7, true, levels, None);
         let cell = MazeCell {
-            entrant: MazeEntrant::Vin,
+            entrant: MazeEntrant::new("vin"),
             size: 8,
         };
         let r = cell_result(&out, cell, "vin-maze8x8-quick", &[7]).unwrap();

@@ -65,9 +65,10 @@ use xlvin_maze::{Bfs, Cell, Dataset, MazeEnv, MazeEnvConfig, MazeMdp, Split, val
 use xlvin_planners::{AgentCell, Planner};
 use xlvin_ppo::ActorCritic;
 
-use crate::agent::{PolicyUse, XlvinModelConfig, build_policy};
-use crate::config::{ConfigDir, ExperimentConfig};
-use crate::continual::{MazeRun, open_maze_run};
+use crate::eval_maze::{MazeRun, open_maze_run};
+use xlvin_trainer::agent::{XlvinModelConfig, build_policy};
+use xlvin_trainer::config::{ConfigDir, ExperimentConfig};
+use xlvin_trainer::policy::PolicyUse;
 
 /// The ridge of [`LinearFit::fit`], relative to the unit diagonal of the standardised
 /// features' normal matrix: small enough to leave a well-conditioned fit unchanged to
@@ -985,7 +986,7 @@ pub fn probe_maze(
             )?)
         }
         None => ProbedNet::Planner(
-            crate::planners::config(&cfg, &env, seed, obs_dim, actions)?.init(device),
+            xlvin_trainer::planners::config(&cfg, &env, seed, obs_dim, actions)?.init(device),
         ),
     };
     let (trained_scores, dims) = probe_policy(&trained, &train, &test, device)

@@ -1,4 +1,4 @@
-//! The value probe (`xlvin_trainer::probe`, `cargo xtask probe-maze`): least squares with
+//! The value probe (`xlvin_studies::probe`, `cargo xtask probe-maze`): least squares with
 //! an intercept against hand values, held-out `R^2` of an unrelated feature, the error
 //! cases, the probe's states and exact values on hand-written mazes, and whole probes of
 //! a tiny XLVIN-R maze run (a random executor saved by hand, a few PPO steps) and of tiny
@@ -13,15 +13,14 @@ use rand::{Rng, SeedableRng};
 use xlvin_maze::solve::value_from_distance;
 use xlvin_maze::{Cell, Dataset, Entry, Grid, Maze, MazeEnvConfig, Moves, Split, bfs_distance};
 use xlvin_planners::{GvinConfig, Planner, VinConfig};
-use xlvin_testkit::set;
-use xlvin_trainer::probe::{
+use xlvin_studies::probe::{
     LinearFit, ProbeError, ProbedNet, cell_rewards, held_out_r_squared, operator_rows, probe_maze,
     probe_policy, r_squared, value_states,
 };
+use xlvin_testkit::set;
 use xlvin_trainer::{ConfigDir, ExperimentConfig, RunOptions, run_experiment};
-mod common;
 
-use common::tmp;
+use xlvin_testkit::scratch_dir as tmp;
 
 /// `n` rows of `dim` features uniform in `[-2, 2)` (flat).
 fn uniform(rng: &mut StdRng, n: usize, dim: usize) -> Vec<f64> {

@@ -12,7 +12,7 @@
 //! (the same encoder and TransE loss without a planner: the baseline XLVIN must beat),
 //! `xlvin-r`, `xlvin-cp`. Every cell evaluates the greedy policy on 100 episodes after
 //! every PPO update (`eval.every = 1`), so each run reports final, best and best
-//! re-evaluated ([`crate::update_eval`]).
+//! re-evaluated ([`xlvin_trainer::update_eval`]).
 //!
 //! **Runs are processes.** Each (cell, seed) is one `cargo xtask train` command whose run
 //! directory `<out>/<cell>/seed-<seed>` is its key: the command is idempotent (a finished
@@ -26,19 +26,22 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 
 use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 use xlvin_graph::GraphFamily;
 
-use crate::config::{AgentKind, ConfigDir};
-use crate::plot::{CurvePoint, plot_comparison};
-use crate::report::ANALYSIS_MARKER;
-use crate::run_dir;
+use crate::plan::{PlanCommand, StudyPlan};
+use crate::report_file::write_keeping_analysis;
+use xlvin_trainer::config::{AgentKind, ConfigDir};
+use xlvin_trainer::plot::{CurvePoint, plot_comparison};
+use xlvin_trainer::run_dir;
 
 /// The environment of the study.
 pub const STUDY_ENV: &str = "CartPole-v0";
+
+/// The study's seeds when none are named (`cargo xtask reproduce cartpole-protocol`).
+pub const DEFAULT_SEEDS: std::ops::Range<u64> = 0..20;
 
 /// Transition-model pretraining.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
@@ -204,111 +207,6 @@ pub fn transition_dir(out: &Path) -> PathBuf {
 /// The settings every run of the study gets (beside its layers).
 pub const STUDY_SETTINGS: [&str; 3] = ["eval.every=1", "eval.lanes=100", "eval.sampled=false"];
 
-/// One command of a plan: its arguments after `cargo xtask`, and the file whose presence
-/// means it is done (`None`: the command itself decides, as `train --resume` does).
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub struct PlanCommand {
-    /// Arguments of `cargo xtask`.
-    pub args: Vec<String>,
-    /// Skip the command when this file exists.
-    pub done_when: Option<PathBuf>,
-    /// The run directory (runs only).
-    pub run_dir: Option<PathBuf>,
-}
-
-fn quote(arg: &str) -> String {
-    if !arg.is_empty()
-        && arg
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || "-_./=,:+".contains(c))
-    {
-        arg.to_string()
-    } else {
-        format!("'{}'", arg.replace('\'', "'\\''"))
-    }
-}
-
-impl PlanCommand {
-    /// `pretrain-executor --config CONFIG --out DIR`, done once `DIR` holds a processor.
-    pub fn pretrain_executor(dir: &Path, config: &Path) -> Self {
-        Self {
-            args: vec![
-                "pretrain-executor".into(),
-                "--config".into(),
-                config.display().to_string(),
-                "--out".into(),
-                dir.display().to_string(),
-            ],
-            done_when: Some(
-                dir.join(xlvin_executor::io::PROCESSOR_DIR)
-                    .join(xlvin_executor::io::PROCESSOR_FILE),
-            ),
-            run_dir: None,
-        }
-    }
-
-    /// One resumable run: `train --config L... --set S... --seed SEED --out OUT --resume
-    /// --quiet --json`, whose run directory is `<out>/<name>/seed-<seed>` (skipped once its
-    /// summary says finished).
-    pub fn train(
-        layers: &[PathBuf],
-        sets: impl IntoIterator<Item = String>,
-        seed: u64,
-        out: &Path,
-        name: &str,
-    ) -> Self {
-        let mut args = vec!["train".to_string()];
-        for layer in layers {
-            args.push("--config".into());
-            args.push(layer.display().to_string());
-        }
-        for s in sets {
-            args.push("--set".into());
-            args.push(s);
-        }
-        args.extend([
-            "--seed".to_string(),
-            seed.to_string(),
-            "--out".to_string(),
-            out.display().to_string(),
-            "--resume".to_string(),
-            "--quiet".to_string(),
-            "--json".to_string(),
-        ]);
-        Self {
-            args,
-            done_when: None,
-            run_dir: Some(run_dir::seed_dir(&out.join(name), seed)),
-        }
-    }
-
-    /// The shell line: `cargo xtask ARGS`, guarded by `test -e DONE ||` when it has one.
-    pub fn shell(&self) -> String {
-        let cmd: Vec<String> = std::iter::once("cargo xtask".to_string())
-            .chain(self.args.iter().map(|a| quote(a)))
-            .collect();
-        match &self.done_when {
-            Some(done) => format!(
-                "test -e {} || {}",
-                quote(&done.display().to_string()),
-                cmd.join(" ")
-            ),
-            None => cmd.join(" "),
-        }
-    }
-}
-
-/// Everything a many-run experiment runs: setup commands (run once, in order) and the
-/// runs, one per (cell, seed); the cells are the protocol study's [`Cell`]s here, the maze
-/// experiment's in [`crate::maze_study`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StudyPlan<C = Cell> {
-    /// Pretrainings the runs share.
-    pub setup: Vec<PlanCommand>,
-    /// One command per (cell, seed), seed-major (every cell's first seed first).
-    pub runs: Vec<(C, u64, PlanCommand)>,
-}
-
 /// What the study covers and where it writes.
 #[derive(Debug, Clone)]
 pub struct StudyOptions {
@@ -325,7 +223,7 @@ pub struct StudyOptions {
 }
 
 /// The plan of the study.
-pub fn study_plan(opts: &StudyOptions) -> StudyPlan {
+pub fn study_plan(opts: &StudyOptions) -> StudyPlan<Cell> {
     let cells = Cell::all(&opts.agents);
     let mut setup = Vec::new();
     let mut executors: BTreeMap<PathBuf, PathBuf> = BTreeMap::new();
@@ -381,129 +279,6 @@ pub fn study_plan(opts: &StudyOptions) -> StudyPlan {
         }
     }
     StudyPlan { setup, runs }
-}
-
-impl<C> StudyPlan<C> {
-    /// The setup script: one guarded command per line, to run in order before the runs.
-    pub fn setup_script(&self) -> String {
-        let mut out =
-            String::from("#!/bin/sh\n# Setup of the plan: run once, before the runs.\nset -e\n");
-        for c in &self.setup {
-            out.push_str(&c.shell());
-            out.push('\n');
-        }
-        out
-    }
-
-    /// The runs: one independent command per line (for `parallel -j N < FILE` or as the
-    /// lines of a Slurm job array).
-    pub fn runs_file(&self) -> String {
-        self.runs.iter().map(|(_, _, c)| c.shell() + "\n").collect()
-    }
-}
-
-/// The result of running one command.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct JobOutcome {
-    /// The shell form of the command.
-    pub command: String,
-    /// Skipped because it was done already.
-    pub skipped: bool,
-    /// Exit status (0 ok).
-    pub status: Option<i32>,
-    /// Wall seconds.
-    pub seconds: f64,
-    /// The last lines of its stderr when it failed.
-    pub error_tail: Option<String>,
-}
-
-/// A run whose `summary.json` says it finished: nothing left to do.
-fn run_finished(dir: &Path) -> bool {
-    run_dir::read_summary(dir).is_ok_and(|s| s.finished)
-}
-
-/// Runs `commands` through the binary `exe` (the `cargo xtask` binary itself), `jobs` at a
-/// time, each with its own process; done commands are skipped. `progress` is called after
-/// each command with (done, total, outcome).
-pub fn run_commands(
-    exe: &Path,
-    commands: &[PlanCommand],
-    jobs: usize,
-    mut progress: impl FnMut(usize, usize, &JobOutcome),
-) -> anyhow::Result<Vec<JobOutcome>> {
-    use std::sync::mpsc;
-    let total = commands.len();
-    let mut outcomes: Vec<Option<JobOutcome>> = vec![None; total];
-    let (tx, rx) = mpsc::channel::<(usize, JobOutcome)>();
-    let mut next = 0usize;
-    let mut running = 0usize;
-    let mut done = 0usize;
-    let jobs = jobs.max(1);
-    while done < total {
-        while running < jobs && next < total {
-            let i = next;
-            next += 1;
-            let cmd = commands[i].clone();
-            let skip = cmd.done_when.as_ref().is_some_and(|p| p.exists())
-                || cmd.run_dir.as_ref().is_some_and(|d| run_finished(d));
-            if skip {
-                let o = JobOutcome {
-                    command: cmd.shell(),
-                    skipped: true,
-                    status: Some(0),
-                    seconds: 0.0,
-                    error_tail: None,
-                };
-                done += 1;
-                progress(done, total, &o);
-                outcomes[i] = Some(o);
-                continue;
-            }
-            running += 1;
-            let tx = tx.clone();
-            let exe = exe.to_path_buf();
-            std::thread::spawn(move || {
-                let t0 = std::time::Instant::now();
-                let out = Command::new(&exe)
-                    .args(&cmd.args)
-                    .stdin(Stdio::null())
-                    .stdout(Stdio::piped())
-                    .stderr(Stdio::piped())
-                    .output();
-                let (status, tail) = match out {
-                    Ok(o) => {
-                        let err = String::from_utf8_lossy(&o.stderr);
-                        let lines: Vec<&str> = err.lines().collect();
-                        let tail = lines[lines.len().saturating_sub(12)..].join("\n");
-                        (o.status.code(), (!o.status.success()).then_some(tail))
-                    }
-                    Err(e) => (
-                        None,
-                        Some(format!("could not start {}: {e}", exe.display())),
-                    ),
-                };
-                let _ = tx.send((
-                    i,
-                    JobOutcome {
-                        command: cmd.shell(),
-                        skipped: false,
-                        status,
-                        seconds: t0.elapsed().as_secs_f64(),
-                        error_tail: tail,
-                    },
-                ));
-            });
-        }
-        if running == 0 {
-            continue;
-        }
-        let (i, o) = rx.recv().context("a job thread vanished")?;
-        running -= 1;
-        done += 1;
-        progress(done, total, &o);
-        outcomes[i] = Some(o);
-    }
-    Ok(outcomes.into_iter().flatten().collect())
 }
 
 /// `1234567` -> `"1,234,567"`, as the study reports print step counts.
@@ -698,7 +473,7 @@ fn flag(d: Option<(f64, f64)>) -> String {
     }
 }
 
-/// Writes the markdown report (keeping everything from [`ANALYSIS_MARKER`] on in an
+/// Writes the markdown report (keeping everything from [`crate::report_file::ANALYSIS_MARKER`] on in an
 /// existing file) and its plots in `results/` beside it.
 pub fn write_study_markdown(
     report: &StudyReport,
@@ -830,11 +605,7 @@ pub fn write_study_markdown(
             );
         }
     }
-    let kept = std::fs::read_to_string(path)
-        .ok()
-        .and_then(|old| old.find(ANALYSIS_MARKER).map(|i| old[i..].to_string()))
-        .unwrap_or_else(|| format!("{ANALYSIS_MARKER}\n"));
-    std::fs::write(path, md + "\n" + &kept).with_context(|| format!("writing {}", path.display()))
+    write_keeping_analysis(path, &(md + "\n"))
 }
 
 /// Checks that `seeds` and `agents` are usable.

@@ -26,11 +26,12 @@ use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use crate::config::{AgentKind, ConfigDir, ExperimentConfig, Override};
-use crate::plot::{CurvePoint, STEPS, moving_average, plot_comparison};
-use crate::report::ANALYSIS_MARKER;
-use crate::run_dir;
-use crate::study::{PlanCommand, StudyPlan, thousands};
+use crate::plan::{PlanCommand, StudyPlan};
+use crate::report_file::write_keeping_analysis;
+use crate::study::thousands;
+use xlvin_trainer::config::{AgentKind, ConfigDir, ExperimentConfig, Override};
+use xlvin_trainer::plot::{CurvePoint, STEPS, moving_average, plot_comparison};
+use xlvin_trainer::run_dir;
 
 /// The games of the experiment: the paper's four and Pong, the community's check that a
 /// PPO on Atari learns at all.
@@ -122,8 +123,12 @@ pub const ATARI_AGENTS: [AgentKind; 4] = [
 /// The milestones (agent steps) at which the report gives the mean of the last 100 games.
 pub const MILESTONES: [u64; 3] = [250_000, 500_000, 1_000_000];
 
-/// Games a milestone's mean is over (fewer if fewer ended by then).
-pub const LAST_GAMES: usize = 100;
+/// The experiment's seeds when none are named (`cargo xtask reproduce atari`).
+pub const DEFAULT_SEEDS: std::ops::Range<u64> = 1..3;
+
+/// Games a milestone's mean is over (fewer if fewer ended by then): the run's own
+/// last-games window (`summary.json`'s `games`).
+pub use xlvin_trainer::atari::LAST_GAMES;
 
 /// Games each point of a figure's curves averages.
 pub const CURVE_WINDOW: usize = 10;
@@ -325,7 +330,7 @@ pub fn read_run(
     };
     // A run still being written may end in a half-written line; one that no process holds
     // must have logs in order.
-    if crate::lock::owner(&dir).is_none() {
+    if xlvin_trainer::lock::owner(&dir).is_none() {
         run_dir::check_logs(&dir)?;
     }
     let last = last_line(&dir.join(run_dir::METRICS))?;
@@ -337,7 +342,7 @@ pub fn read_run(
         .as_ref()
         .and_then(|l| l["elapsed_s"].as_f64())
         .unwrap_or(0.0);
-    let games_path = dir.join(crate::atari::GAMES_FILE);
+    let games_path = dir.join(xlvin_trainer::atari::GAMES_FILE);
     let mut curve = Vec::new();
     if let Ok(text) = std::fs::read_to_string(&games_path) {
         for line in text.lines() {
@@ -561,7 +566,7 @@ pub fn atari_markdown(
     md
 }
 
-/// Writes the report to `path` (keeping everything from [`ANALYSIS_MARKER`] on in an
+/// Writes the report to `path` (keeping everything from [`crate::report_file::ANALYSIS_MARKER`] on in an
 /// existing file) and one figure per game in the folder named after the report.
 pub fn write_atari_markdown(
     report: &AtariReport,
@@ -608,12 +613,8 @@ pub fn write_atari_markdown(
             .to_path_buf();
         figures.push((game, rel));
     }
-    let kept = std::fs::read_to_string(path)
-        .ok()
-        .and_then(|old| old.find(ANALYSIS_MARKER).map(|i| old[i..].to_string()))
-        .unwrap_or_else(|| format!("{ANALYSIS_MARKER}\n"));
     let md = atari_markdown(report, command, &figures);
-    std::fs::write(path, md + &kept).with_context(|| format!("writing {}", path.display()))
+    write_keeping_analysis(path, &md)
 }
 
 #[cfg(test)]
@@ -712,7 +713,7 @@ mod tests {
         .iter()
         .map(|(s, g)| format!("{{\"env_steps\": {s}, \"score\": {g}}}\n"))
         .collect();
-        std::fs::write(dir.join(crate::atari::GAMES_FILE), games).unwrap();
+        std::fs::write(dir.join(xlvin_trainer::atari::GAMES_FILE), games).unwrap();
         let run = read_run(&root, cell, "ppo-freeway", 1, 1_000_000)
             .unwrap()
             .unwrap();

@@ -6,7 +6,7 @@
 //! the run directories: the final policies' greedy evaluation (mean ± std over seeds of
 //! the 100-episode means, and over all episodes), the environment transitions each method
 //! used (TransE pretraining included) and one learning-curve plot per environment.
-//! Everything from [`ANALYSIS_MARKER`] on in an existing report (the written analysis) is
+//! Everything from [`crate::report_file::ANALYSIS_MARKER`] on in an existing report (the written analysis) is
 //! kept when it is regenerated.
 
 use std::fmt::Write as _;
@@ -15,17 +15,16 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use serde::Serialize;
 
-use crate::config::{AgentKind, ConfigDir, ExperimentConfig, Override};
-use crate::experiment::{ExperimentSummary, Pooled, run_experiment};
-use crate::plot::{CurvePoint, STEPS, plot_comparison};
-use crate::run::RunOptions;
-use crate::run_dir;
+use xlvin_trainer::config::{AgentKind, ConfigDir, ExperimentConfig, Override};
+use xlvin_trainer::experiment::{ExperimentSummary, Pooled, run_experiment};
+use xlvin_trainer::plot::{CurvePoint, STEPS, plot_comparison};
+use xlvin_trainer::run::RunOptions;
+use xlvin_trainer::run_dir;
+
+use crate::report_file::write_keeping_analysis;
 
 /// A named learning curve.
 type Series = (String, Vec<CurvePoint>);
-
-/// Everything from this line on in an existing report is kept when it is regenerated.
-pub const ANALYSIS_MARKER: &str = "<!-- analysis: kept when the report is regenerated -->";
 
 /// The environments of the table.
 pub const CLASSIC_CONTROL_ENVS: [&str; 4] = [
@@ -236,10 +235,6 @@ pub fn reproduce_classic_control(opts: &ReproduceOptions) -> anyhow::Result<Clas
         )?;
         plots.push((env.clone(), file));
     }
-    let kept = std::fs::read_to_string(&opts.report)
-        .ok()
-        .and_then(|old| old.find(ANALYSIS_MARKER).map(|i| old[i..].to_string()))
-        .unwrap_or_else(|| format!("{ANALYSIS_MARKER}\n"));
     let mut text = markdown(&rows, &plots, &opts.report, &opts.command);
     if !missing.is_empty() {
         let _ = writeln!(
@@ -248,9 +243,7 @@ pub fn reproduce_classic_control(opts: &ReproduceOptions) -> anyhow::Result<Clas
             missing.join("; ")
         );
     }
-    let text = text + "\n" + &kept;
-    std::fs::write(&opts.report, text)
-        .with_context(|| format!("writing {}", opts.report.display()))?;
+    write_keeping_analysis(&opts.report, &(text + "\n"))?;
     Ok(ClassicControlReport {
         report: opts.report.clone(),
         rows,
@@ -275,8 +268,8 @@ fn experiment(
             ..opts.run.clone()
         };
         let finished = cfg.seeds.iter().all(|&seed| {
-            let dir = crate::run::seed_dir(cfg, &reuse.out_dir, seed);
-            crate::experiment::finished_run(cfg, &dir, &reuse).is_some()
+            let dir = xlvin_trainer::run::seed_dir(cfg, &reuse.out_dir, seed);
+            xlvin_trainer::experiment::finished_run(cfg, &dir, &reuse).is_some()
         });
         if !finished {
             eprintln!("reproduce: {what}: not every seed has finished; left out of the report");

@@ -1,0 +1,33 @@
+//! The experiments built on `xlvin-trainer`'s runs: the paper's tables and this project's
+//! studies, each a plan of independent, resumable run processes, reported from their run
+//! directories alone; and the probes of trained agents.
+//!
+//! - [`report`]: the paper's classic-control table (every agent on every environment
+//!   under the low-data layers), rebuilt from run directories.
+//! - [`plan`]: a study as a plan of independent commands ([`plan::StudyPlan`]: setup
+//!   commands and one command per run), run N at a time here or written out for GNU
+//!   parallel or a Slurm job array.
+//! - [`study`]: the CartPole-v0 protocol study, a factorial of runs.
+//! - [`maze_study`]: the continual-maze experiment on the same machinery;
+//!   [`atari_study`]: the Atari learning curves.
+//! - [`eval_maze`]: a trained maze agent on every maze of another dataset file;
+//!   [`probe`]: what a trained agent's latent values know of the true values (a ridge
+//!   regression from the agent's internals to exact value iteration).
+//! - [`report_file`]: a generated report that keeps its written analysis when rebuilt.
+//!
+//! Design: the trainer builds agents, environments and runs and writes their records; this
+//! crate only plans runs (as `cargo xtask train` command lines, so that each is a process
+//! of its own that a cluster can schedule) and reads their directories back
+//! (`xlvin_trainer::run_dir`). A report therefore never depends on the process that ran
+//! the runs, and a killed study resumes by running its plan again.
+
+#![deny(missing_docs)]
+
+pub mod atari_study;
+pub mod eval_maze;
+pub mod maze_study;
+pub mod plan;
+pub mod probe;
+pub mod report;
+pub mod report_file;
+pub mod study;
