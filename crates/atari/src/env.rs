@@ -11,6 +11,7 @@ use crate::ffi::{Ale, AleState};
 use crate::games::{self, Game};
 use crate::monitor::{GameMonitor, GameRecord};
 use crate::preprocess::{AreaResize, FrameStack, max_pool_in_place};
+use crate::ram::RAM_SIZE;
 
 /// Height of ALE's screen (NTSC), in pixels.
 pub const SCREEN_HEIGHT: usize = 210;
@@ -112,6 +113,14 @@ pub enum AtariError {
     /// ALE failed or reported something other than expected.
     #[error("ALE: {0}")]
     Ale(String),
+    /// The game has no RAM annotation ([`crate::ram`]).
+    #[error("{id} has no RAM annotation (annotated: {annotated})")]
+    NoRamAnnotation {
+        /// The id asked for.
+        id: String,
+        /// The ids with an annotation, comma-separated.
+        annotated: String,
+    },
 }
 
 /// Unique names for the ROM directories of one process.
@@ -229,6 +238,12 @@ impl AtariEnv {
             return Err(AtariError::Ale(format!(
                 "{}: ALE's minimal action set is {minimal:?}, expected ale-py's {:?}",
                 game.id, game.action_set
+            )));
+        }
+        if !env.ale.ram(&mut [0; RAM_SIZE]) {
+            return Err(AtariError::Ale(format!(
+                "{}: ALE's RAM is not {RAM_SIZE} bytes",
+                game.id
             )));
         }
         let repeat = env.ale.get_float(c"repeat_action_probability");
@@ -489,6 +504,12 @@ impl AtariEnv {
         &self.action_set
     }
 
+    /// The current observation, as the last `reset` or `step` returned it (`[4, 84, 84]`
+    /// flat, oldest frame first, `0..=255`).
+    pub fn observation(&self) -> &[f32] {
+        self.stack.as_slice()
+    }
+
     /// The newest 84x84 frame (`u8`, row-major), the last slot of the observation.
     pub fn latest_frame(&self) -> &[u8] {
         &self.frame
@@ -499,6 +520,17 @@ impl AtariEnv {
     pub fn screen_grayscale(&mut self, out: &mut [u8]) -> bool {
         self.ale
             .screen_grayscale(out, (SCREEN_HEIGHT, SCREEN_WIDTH))
+    }
+
+    /// The console's RAM now (`getRAM()`, as ale-py's `ale.getRAM()`; index `i` is address
+    /// `0x80 + i`), as the last frame emulated left it (after a step: the step's last
+    /// frame). Copied onto the stack, no allocation. [`crate::ram`] names some of its
+    /// bytes.
+    pub fn ram(&self) -> [u8; RAM_SIZE] {
+        let mut out = [0; RAM_SIZE];
+        let ok = self.ale.ram(&mut out);
+        debug_assert!(ok, "the RAM size was checked at construction");
+        out
     }
 
     /// ALE's lives counter.

@@ -175,6 +175,21 @@ impl Ale {
         true
     }
 
+    /// `getRAM(out)`: the console's 128 bytes of RAM (addresses `0x80..=0xFF`), or `false`
+    /// (nothing written) if ALE reports another RAM size (`getRAMSize()`).
+    #[inline]
+    pub(crate) fn ram(&self, out: &mut [u8; crate::ram::RAM_SIZE]) -> bool {
+        // SAFETY: live instance with a loaded ROM; reads a size.
+        let size = unsafe { ale_sys::getRAMSize(self.raw()) };
+        if usize::try_from(size) != Ok(out.len()) {
+            return false;
+        }
+        // SAFETY: ALE copies exactly `getRAMSize()` bytes, checked above to be `out.len()`,
+        // into `out`; the call only reads the emulator's state.
+        unsafe { ale_sys::getRAM(self.raw(), out.as_mut_ptr()) };
+        true
+    }
+
     /// `getMinimalActionSet()`: the game's minimal set of ALE action ids.
     pub(crate) fn minimal_action_set(&mut self) -> Vec<i32> {
         // SAFETY: live instance with a loaded ROM; reads a size.

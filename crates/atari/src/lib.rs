@@ -79,6 +79,14 @@
 //! where baselines' `Monitor` sits in PytorchRL's stack: below the episodic-life and
 //! clipping wrappers, above the no-op reset.
 //!
+//! # RAM and frame datasets
+//!
+//! [`AtariEnv::ram`] copies the console's 128 bytes of RAM; [`ram`](mod@ram) names some of
+//! them as the AtariARI benchmark annotates them ([`FREEWAY`], [`FreewayRam`]).
+//! [`dataset`] records a game played by a [`Policy`] ([`RandomPolicy`], seeded) into one
+//! file, each step's newest frame, action, reward, episode flags and RAM, and reads it
+//! back ([`FrameDataset`]), for world models and RAM probes.
+//!
 //! # Design choices
 //!
 //! - **The binding.** `ale-sys` 0.1.2 vendors ALE 0.6.0's C++ source (this workspace builds
@@ -119,16 +127,22 @@
 //! play_freeway`).
 #![deny(missing_docs)]
 
+pub mod dataset;
 mod env;
 mod ffi;
 pub mod games;
 pub mod monitor;
 pub mod preprocess;
+pub mod ram;
 pub mod reference;
 
+pub use crate::dataset::{
+    DatasetError, DatasetHeader, DatasetWriter, FrameDataset, Policy, RandomPolicy, Record, record,
+};
 pub use crate::env::{
     ALE_SYSTEM_RANDOM_SEED, AtariEnv, AtariError, AtariOptions, FRAME_LEN, FRAME_SIZE,
     MAX_EPISODE_FRAMES, OBS_LEN, SCREEN_HEIGHT, SCREEN_WIDTH, STACK, make,
 };
 pub use crate::games::{GAMES, Game, game, ids};
 pub use crate::monitor::{GameMonitor, GameRecord};
+pub use crate::ram::{FREEWAY, FreewayRam, RAM_SIZE, RamAnnotation, RamVariable, ram_annotation};

@@ -1,5 +1,6 @@
 //! Stepping and unseeded resets never allocate (dhat's heap counters), for every game, with
-//! the default and the training options, alone and in a `VecEnv` with auto-reset.
+//! the default and the training options, alone and in a `VecEnv` with auto-reset; nor does
+//! recording a frame dataset (the RAM and a record per step).
 //! Only Rust's heap is counted: ALE's C++ allocations do not go through Rust's allocator
 //! A seeded reset restores a snapshot of the loaded emulator and is outside the measured
 //! loops.
@@ -7,8 +8,8 @@
 //! dhat's counters are process-global, so this file runs without libtest's harness
 //! (`harness = false` in Cargo.toml).
 
-use xlvin_atari::{AtariOptions, GAMES, make};
-use xlvin_envs::{Action, Stepping, VecEnv};
+use xlvin_atari::{AtariEnv, AtariOptions, DatasetWriter, GAMES, Record, make};
+use xlvin_envs::{Action, Env, Stepping, VecEnv};
 
 #[global_allocator]
 static ALLOC: dhat::Alloc = dhat::Alloc;
@@ -21,6 +22,49 @@ fn action(t: usize, i: usize, k: usize) -> usize {
 fn main() {
     steps_and_unseeded_resets_allocate_nothing();
     println!("no_alloc: stepping and unseeded resets allocated nothing");
+    recording_a_dataset_allocates_nothing_per_step();
+    println!("no_alloc: reading the RAM and writing dataset records allocated nothing");
+}
+
+/// Stepping, reading the RAM and appending each step's record to a dataset file (what
+/// `xlvin_atari::record` does per step).
+fn recording_a_dataset_allocates_nothing_per_step() {
+    let _profiler = dhat::Profiler::builder().testing().build();
+    let dir = std::env::temp_dir().join(format!("xlvin-atari-no-alloc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("record.frames");
+    let options = AtariOptions {
+        max_episode_frames: 600,
+        ..AtariOptions::default()
+    };
+    let mut env = AtariEnv::new("FreewayNoFrameskip-v4", options).unwrap();
+    let mut writer = DatasetWriter::create(&path, "FreewayNoFrameskip-v4").unwrap();
+    env.reset(Some(2)).unwrap();
+    writer
+        .push(&Record::reset(), &env.ram(), env.latest_frame())
+        .unwrap();
+    let before = dhat::HeapStats::get();
+    for t in 0..300 {
+        let a = action(t, 0, 3);
+        let step = env.step(Action::Discrete(a)).unwrap();
+        let record = Record::step(a, step.reward, step.terminated, step.truncated);
+        writer
+            .push(&record, &env.ram(), env.latest_frame())
+            .unwrap();
+        if record.done() {
+            env.reset(None).unwrap();
+            writer
+                .push(&Record::reset(), &env.ram(), env.latest_frame())
+                .unwrap();
+        }
+    }
+    let after = dhat::HeapStats::get();
+    assert_eq!(
+        after.total_blocks, before.total_blocks,
+        "recording a dataset allocated"
+    );
+    assert!(writer.finish().unwrap().records > 300);
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 fn steps_and_unseeded_resets_allocate_nothing() {

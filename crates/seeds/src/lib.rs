@@ -79,6 +79,8 @@ pub mod component {
     pub const ENCODER: u64 = 1;
     /// The transition MLP of a latent model.
     pub const TRANSITION: u64 = 2;
+    /// The decoder of a pixel-reconstruction model (the VAE of `xlvin-transition`).
+    pub const DECODER: u64 = 3;
     /// The latent model (encoder + transition) of an XLVIN agent.
     pub const AGENT_LATENT_MODEL: u64 = 11;
     /// The linear adapter between encoder and executor latents.

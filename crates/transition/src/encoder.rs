@@ -213,10 +213,19 @@ impl CnnEncoderConfig {
     /// Spatial size and channels after the convolutions, or `None` when a layer does not
     /// fit its input (kernel larger than the padded input, zero stride, no layers).
     pub fn output_shape(&self) -> Option<[usize; 3]> {
+        self.feature_shapes()?.last().copied()
+    }
+
+    /// `[channels, height, width]` of the input and of every convolution's output, in
+    /// order (`layers.len() + 1` shapes), or `None` as for
+    /// [`CnnEncoderConfig::output_shape`].
+    pub fn feature_shapes(&self) -> Option<Vec<[usize; 3]>> {
         let (mut c, mut h, mut w) = (self.in_channels, self.height, self.width);
         if self.layers.is_empty() || c == 0 {
             return None;
         }
+        let mut shapes = Vec::with_capacity(self.layers.len() + 1);
+        shapes.push([c, h, w]);
         for layer in &self.layers {
             if layer.stride == 0 || layer.kernel == 0 || layer.channels == 0 {
                 return None;
@@ -228,8 +237,9 @@ impl CnnEncoderConfig {
             h = (ph - layer.kernel) / layer.stride + 1;
             w = (pw - layer.kernel) / layer.stride + 1;
             c = layer.channels;
+            shapes.push([c, h, w]);
         }
-        Some([c, h, w])
+        Some(shapes)
     }
 
     /// Builds the encoder on `device`.

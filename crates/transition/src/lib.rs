@@ -22,6 +22,10 @@
 //! - [`shared`]: the authors' shared pretraining, one model per environment for all seeds
 //!   ([`pretrain_shared`]: random-policy episodes without their episode-ending steps,
 //!   batch 128, Adam 1e-3; [`default_pretrain_episodes`]).
+//! - [`vae`]: the pixel-reconstruction alternative (World Models' VAE, the XLVIN paper's
+//!   appendix G): [`Vae`], a Gaussian-latent autoencoder on the Atari encoder's trunk with
+//!   a mirrored transposed-convolution decoder and the `beta`-weighted ELBO, and
+//!   [`VaeWorldModel`], the VAE with a transition model on its mean latents.
 //! - [`init`]: seeded weight initialisation, independent of burn's process-global generator.
 //!
 //! # Design choices
@@ -63,6 +67,7 @@ pub mod model;
 pub mod pretrain;
 pub mod shared;
 pub mod transition;
+pub mod vae;
 
 pub use encoder::{
     CnnEncoder, CnnEncoderConfig, CnnReadout, ConvLayerConfig, Encoder, EncoderConfig, MlpEncoder,
@@ -80,3 +85,6 @@ pub use shared::{
     default_pretrain_episodes, pretrain_shared,
 };
 pub use transition::{EXPAND_CHUNK_ROWS, Transition, TransitionConfig};
+pub use vae::{
+    Reconstruction, Vae, VaeConfig, VaeDecoder, VaeLoss, VaeWorldModel, VaeWorldModelConfig,
+};
