@@ -46,22 +46,11 @@ fn bench_device(c: &mut Criterion, name: &str, device: Device) {
     group.finish();
 }
 
-fn wgpu_device() -> Option<Device> {
-    std::panic::catch_unwind(|| {
-        let device = Device::wgpu(Default::default());
-        let one: f32 = Tensor::<1>::ones([1], &device).sum().into_scalar();
-        (one == 1.0).then_some(device)
-    })
-    .ok()
-    .flatten()
-}
-
 fn benches(c: &mut Criterion) {
     bench_device(c, "flex", Device::flex());
     if std::env::var_os("XLVIN_BENCH_WGPU").is_some() {
-        match wgpu_device() {
-            Some(device) => bench_device(c, "wgpu", device),
-            None => eprintln!("NOTICE: no wgpu adapter; wgpu benches skipped"),
+        if let Some(device) = xlvin_testkit::wgpu_device("the wgpu forward benches") {
+            bench_device(c, "wgpu", device);
         }
     }
 }

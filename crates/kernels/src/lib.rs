@@ -30,7 +30,10 @@
 //! ```
 
 pub mod conv;
+#[cfg(feature = "wgpu")]
+pub mod device;
 pub mod matmul;
+pub mod param;
 pub mod threads;
 
 use burn_flex::FlexTensor;

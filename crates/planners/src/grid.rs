@@ -106,11 +106,7 @@ pub(crate) fn row_bound_scale(rows: Tensor<2>, bound: f32) -> Tensor<2> {
 
 /// `param` with `values` (its shape), on its device and with its gradient requirement.
 fn replace<const D: usize>(param: Param<Tensor<D>>, values: Vec<f32>) -> Param<Tensor<D>> {
-    let shape = param.lazy_shape();
-    let device = param.lazy_device();
-    let id = param.id;
-    let tensor = Tensor::<D>::from_data(TensorData::new(values, shape), &device);
-    param.transform_for_load(tensor, id)
+    xlvin_kernels::param::with_values(param, values)
 }
 
 /// `param` filled with zeros.

@@ -325,7 +325,6 @@ impl GvinConfig {
 /// leaves that train.
 fn positive_goal(mut reward: Conv2d) -> Conv2d {
     let weight = reward.weight;
-    let (id, shape, device) = (weight.id, weight.lazy_shape(), weight.lazy_device());
     let mut w: Vec<f32> = weight
         .val()
         .into_data()
@@ -333,8 +332,7 @@ fn positive_goal(mut reward: Conv2d) -> Conv2d {
         .expect("f32 parameters");
     // [1, 2, 1, 1]: channel 0 the walls, 1 the goal.
     w[1] = w[1].abs();
-    reward.weight =
-        weight.transform_for_load(Tensor::from_data(TensorData::new(w, shape), &device), id);
+    reward.weight = xlvin_kernels::param::with_values(weight, w);
     reward.bias = reward.bias.map(|b| {
         let (id, shape, device) = (b.id, b.lazy_shape(), b.lazy_device());
         b.transform_for_load(Tensor::zeros(shape, &device), id)

@@ -138,10 +138,7 @@ impl<R: Rng + ?Sized> ModuleMapper for OrthogonalInit<'_, R> {
             ("bias", 1) => vec![0.0; shape.num_elements()],
             _ => return param,
         };
-        let device = param.lazy_device();
-        let id = param.id;
-        let tensor = Tensor::<D>::from_data(TensorData::new(values, shape), &device);
-        param.transform_for_load(tensor, id)
+        xlvin_kernels::param::with_values(param, values)
     }
 }
 

@@ -6,9 +6,10 @@
 //!   (burn's generator is process-global, so tests never draw from it).
 //! - [`grad_paths`]: which parameters of a module received a gradient.
 //! - [`set`]: a parameter set to hand-picked values.
-//! - [`wgpu_device`]: the one probe of a wgpu adapter.
+//! - [`wgpu_device`]: the tests' wgpu device, or a skip or a failure.
 //!
-//! [`wgpu_device`] is the one probe of a wgpu adapter. On a machine without one (a user's
+//! [`wgpu_device`] asks the one probe of a wgpu adapter
+//! (`xlvin_kernels::device::probe_wgpu`, also behind the trainer's `--backend wgpu`). On a machine without one (a user's
 //! laptop without Vulkan) a wgpu test skips with a notice; where [`REQUIRE_WGPU_VAR`] is
 //! set (`.ci/run` sets it, after installing Debian's software Vulkan driver) a missing
 //! adapter fails the test instead, so no wgpu test can pass on CI without running on a
@@ -174,19 +175,13 @@ fn requires(value: Option<&str>) -> bool {
 /// # Panics
 /// When there is no adapter and [`wgpu_required`]: the test fails, naming the cause.
 pub fn wgpu_device(test: &str) -> Option<Device> {
-    let probe = std::panic::catch_unwind(|| {
-        let device = Device::wgpu(Default::default());
-        let t = Tensor::<1>::from_data(TensorData::new(vec![1.0f32, 2.0], [2]), &device);
-        let back = t.add_scalar(1.0).try_into_vec_as::<f32>().ok()?;
-        (back == [2.0, 3.0]).then_some(device)
-    });
-    match probe {
-        Ok(Some(device)) => Some(device),
-        _ if wgpu_required() => panic!(
-            "{test}: no usable wgpu adapter, and {REQUIRE_WGPU_VAR} is set (install a Vulkan driver, e.g. `apt-get install libvulkan1 mesa-vulkan-drivers`)"
+    match xlvin_kernels::device::probe_wgpu() {
+        Ok(device) => Some(device),
+        Err(why) if wgpu_required() => panic!(
+            "{test}: no usable wgpu adapter ({why}), and {REQUIRE_WGPU_VAR} is set (install a Vulkan driver, e.g. `apt-get install libvulkan1 mesa-vulkan-drivers`)"
         ),
-        _ => {
-            eprintln!("NOTICE: no usable wgpu adapter; skipping {test}");
+        Err(why) => {
+            eprintln!("NOTICE: no usable wgpu adapter ({why}); skipping {test}");
             None
         }
     }
@@ -195,13 +190,7 @@ pub fn wgpu_device(test: &str) -> Option<Device> {
 /// `param` set to `values` (its own shape), on its device and with its gradient
 /// requirement.
 pub fn set<const D: usize>(param: Param<Tensor<D>>, values: Vec<f32>) -> Param<Tensor<D>> {
-    let shape = param.lazy_shape();
-    let device = param.lazy_device();
-    let id = param.id;
-    param.transform_for_load(
-        Tensor::from_data(TensorData::new(values, shape), &device),
-        id,
-    )
+    xlvin_kernels::param::with_values(param, values)
 }
 
 #[cfg(test)]

@@ -106,30 +106,7 @@ fn ndarray_device() -> Result<Device, TrainerError> {
 
 #[cfg(feature = "wgpu")]
 fn wgpu_device() -> Result<Device, TrainerError> {
-    use burn::tensor::{Tensor, TensorData};
-    // Creating the device is lazy; the first operation picks the adapter and panics when
-    // there is none. Probe once, converting that panic into an error.
-    let probe = std::panic::catch_unwind(|| {
-        let device = Device::wgpu(Default::default());
-        let t = Tensor::<1>::from_data(TensorData::new(vec![1.0f32, 2.0], [2]), &device);
-        let back = t.add_scalar(1.0).try_into_vec_as::<f32>();
-        (device, back)
-    });
-    match probe {
-        Ok((device, Ok(v))) if v == [2.0, 3.0] => Ok(device),
-        Ok((_, Ok(v))) => Err(TrainerError::NoAdapter(format!(
-            "the wgpu probe computed {v:?} instead of [2, 3]"
-        ))),
-        Ok((_, Err(e))) => Err(TrainerError::NoAdapter(format!("{e:?}"))),
-        Err(panic) => {
-            let msg = panic
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
-                .unwrap_or_else(|| "wgpu initialisation panicked".into());
-            Err(TrainerError::NoAdapter(msg))
-        }
-    }
+    xlvin_kernels::device::probe_wgpu().map_err(TrainerError::NoAdapter)
 }
 
 #[cfg(not(feature = "wgpu"))]

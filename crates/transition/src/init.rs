@@ -69,10 +69,7 @@ impl ModuleMapper for SeededInit {
         let values: Vec<f32> = (0..shape.num_elements())
             .map(|_| self.rng.random_range(-bound..bound))
             .collect();
-        let device = param.lazy_device();
-        let id = param.id;
-        let tensor = Tensor::<D>::from_data(TensorData::new(values, shape), &device);
-        param.transform_for_load(tensor, id)
+        xlvin_kernels::param::with_values(param, values)
     }
 }
 
