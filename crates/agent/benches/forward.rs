@@ -48,10 +48,10 @@ fn bench_device(c: &mut Criterion, name: &str, device: Device) {
 
 fn benches(c: &mut Criterion) {
     bench_device(c, "flex", Device::flex());
-    if std::env::var_os("XLVIN_BENCH_WGPU").is_some() {
-        if let Some(device) = xlvin_testkit::wgpu_device("the wgpu forward benches") {
-            bench_device(c, "wgpu", device);
-        }
+    if std::env::var_os("XLVIN_BENCH_WGPU").is_some()
+        && let Some(device) = xlvin_testkit::wgpu_device("the wgpu forward benches")
+    {
+        bench_device(c, "wgpu", device);
     }
 }
 

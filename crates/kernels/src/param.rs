@@ -30,7 +30,6 @@ pub fn with_values<const D: usize>(param: Param<Tensor<D>>, values: Vec<f32>) ->
 #[cfg(test)]
 mod tests {
     use super::*;
-    use burn::module::Module;
     use burn::nn::LinearConfig;
     use burn::tensor::Device;
 
@@ -43,9 +42,8 @@ mod tests {
         assert_eq!(weight.id, id);
         assert!(weight.val().is_require_grad());
         assert_eq!(
-            weight.val().into_data().to_vec::<f32>().unwrap(),
+            weight.val().into_data().try_to_vec::<f32>().unwrap(),
             vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
         );
-        let _ = linear.bias.map(|b| b.num_params());
     }
 }

@@ -17,7 +17,7 @@
 #![deny(missing_docs)]
 
 use burn::module::{Module, ModuleVisitor, Param};
-use burn::tensor::{Device, Gradients, Tensor, TensorData};
+use burn::tensor::{Device, Gradients, Tensor};
 
 /// An empty scratch directory `xlvin-<name>-<pid>` under the system's temp dir (removed
 /// first if a killed earlier test left it).
