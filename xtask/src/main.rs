@@ -15,7 +15,11 @@ mod lunar;
 mod mazes;
 mod pretrain;
 mod pretrain_transition;
+#[cfg(feature = "atari")]
+mod pretrain_world_model;
 mod probe_maze;
+#[cfg(feature = "atari")]
+mod probe_world_model;
 mod replay;
 mod reproduce;
 mod train;
@@ -39,6 +43,12 @@ enum Command {
     PretrainExecutor(pretrain::Args),
     /// Pretrain an environment's encoder + TransE transition on random-policy episodes, shared by all seeds.
     PretrainTransition(pretrain_transition::Args),
+    /// Train appendix G's pixel VAE or XLVIN's encoder + TransE on random-policy Atari frames.
+    #[cfg(feature = "atari")]
+    PretrainWorldModel(pretrain_world_model::Args),
+    /// Collapse and RAM probes of world models' latents beside a random network; Figure 10's PNG.
+    #[cfg(feature = "atari")]
+    ProbeWorldModel(probe_world_model::Args),
     /// Evaluate a pretrained executor on MDPs from a JSON file against exact value iteration.
     EvalExecutor(eval_executor::Args),
     /// Evaluate a trained maze agent on the mazes of a dataset file (success per difficulty).
@@ -66,6 +76,10 @@ fn main() {
         Command::Train(args) => train::run(args),
         Command::PretrainExecutor(args) => pretrain::run(args),
         Command::PretrainTransition(args) => pretrain_transition::run(args),
+        #[cfg(feature = "atari")]
+        Command::PretrainWorldModel(args) => pretrain_world_model::run(args),
+        #[cfg(feature = "atari")]
+        Command::ProbeWorldModel(args) => probe_world_model::run(args),
         Command::Reproduce(args) => reproduce::run(args),
         Command::EvalExecutor(args) => eval_executor::run(args),
         Command::EvalMaze(args) => eval_maze::run(args),

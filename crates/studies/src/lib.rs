@@ -13,6 +13,8 @@
 //! - [`eval_maze`]: a trained maze agent on every maze of another dataset file;
 //!   [`probe`]: what a trained agent's latent values know of the true values (a ridge
 //!   regression from the agent's internals to exact value iteration).
+//! - `world_model` (feature `atari`): appendix G's pixel VAE beside TransE on Freeway,
+//!   trained on a recorded frame dataset and measured with RAM probes.
 //! - [`report_file`]: a generated report that keeps its written analysis when rebuilt.
 //!
 //! Design: the trainer builds agents, environments and runs and writes their records; this
@@ -31,3 +33,5 @@ pub mod probe;
 pub mod report;
 pub mod report_file;
 pub mod study;
+#[cfg(feature = "atari")]
+pub mod world_model;
