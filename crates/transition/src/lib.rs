@@ -65,6 +65,7 @@ pub mod init;
 pub mod loss;
 pub mod model;
 pub mod pretrain;
+mod record;
 pub mod shared;
 pub mod transition;
 pub mod vae;

@@ -133,14 +133,7 @@ impl LatentModel {
 
     /// Saves the weights to a burnpack file.
     pub fn save(&self, path: impl AsRef<Path>) -> Result<(), TransitionError> {
-        let path = path.as_ref();
-        self.clone()
-            .save_file(path)
-            .map_err(|source| TransitionError::Record {
-                operation: "saving",
-                path: path.display().to_string(),
-                source,
-            })
+        crate::record::save(self, path.as_ref())
     }
 
     /// Loads weights saved by [`LatentModel::save`] into a model built from `config`.
@@ -149,17 +142,6 @@ impl LatentModel {
         path: impl AsRef<Path>,
         device: &Device,
     ) -> Result<Self, TransitionError> {
-        let path = path.as_ref();
-        if !path.exists() {
-            return Err(TransitionError::MissingFile(path.display().to_string()));
-        }
-        config
-            .init(device)
-            .try_load_file(path)
-            .map_err(|source| TransitionError::Record {
-                operation: "loading",
-                path: path.display().to_string(),
-                source,
-            })
+        crate::record::load_into(|| Ok(config.init(device)), path.as_ref())
     }
 }

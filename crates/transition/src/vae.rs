@@ -490,14 +490,7 @@ impl VaeWorldModel {
     /// # Errors
     /// [`TransitionError::Record`] when burn cannot write the file.
     pub fn save(&self, path: impl AsRef<Path>) -> Result<(), TransitionError> {
-        let path = path.as_ref();
-        self.clone()
-            .save_file(path)
-            .map_err(|source| TransitionError::Record {
-                operation: "saving",
-                path: path.display().to_string(),
-                source,
-            })
+        crate::record::save(self, path.as_ref())
     }
 
     /// Loads weights saved by [`VaeWorldModel::save`] into a model built from `config`.
@@ -510,18 +503,7 @@ impl VaeWorldModel {
         path: impl AsRef<Path>,
         device: &Device,
     ) -> Result<Self, TransitionError> {
-        let path = path.as_ref();
-        if !path.exists() {
-            return Err(TransitionError::MissingFile(path.display().to_string()));
-        }
-        config
-            .init(device)?
-            .try_load_file(path)
-            .map_err(|source| TransitionError::Record {
-                operation: "loading",
-                path: path.display().to_string(),
-                source,
-            })
+        crate::record::load_into(|| config.init(device), path.as_ref())
     }
 }
 
