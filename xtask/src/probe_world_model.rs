@@ -1,7 +1,8 @@
 //! `cargo xtask probe-world-model`: what world models' latents know of the game
 //! (`xlvin_studies::world_model::probe_world_models`). For each `--models` directory
 //! (finished `pretrain-world-model` runs) and a random network of XLVIN's Atari encoder
-//! shape (`--random-seed`): the per-dimension variance of the latents over the dataset
+//! shape (`--random-seed`), and the encoders of trained agents (`--agents`, their
+//! `seed-N` run directories): the per-dimension variance of the latents over the dataset
 //! and the active dimensions (variance above 1e-2 of the largest; `active_absolute`:
 //! above 1e-2), and ridge probes to the RAM variables (Freeway: player_y, score,
 //! enemy_car_x_0..9), fitted on the first 80% of the records and scored (`R^2`) on the
@@ -25,6 +26,10 @@ pub struct Args {
     /// Run directories of `pretrain-world-model`, comma-separated.
     #[arg(long, value_delimiter = ',')]
     pub models: Vec<PathBuf>,
+    /// Run directories (`seed-N`) of trained Atari agents with XLVIN's encoder (`xlvin-r`,
+    /// `xlvin-cp`, `ppo-latent`), comma-separated: their encoders are probed too.
+    #[arg(long, value_delimiter = ',')]
+    pub agents: Vec<PathBuf>,
     /// Seed of the random network.
     #[arg(long, default_value_t = 0)]
     pub random_seed: u64,
@@ -53,6 +58,7 @@ pub fn run(args: Args) -> Result<()> {
     let probe = probe_world_models(
         &args.dataset,
         &args.models,
+        &args.agents,
         args.random_seed,
         args.png.as_deref(),
         args.png_frames,

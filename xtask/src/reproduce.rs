@@ -1,26 +1,18 @@
-//! `cargo xtask reproduce classic-control`: the paper's classic-control table;
-//! `cargo xtask reproduce cartpole-protocol`: the protocol study (`xlvin_studies::study`);
-//! `cargo xtask reproduce mazes`: the continual-maze experiment (`xlvin_studies::maze_study`);
-//! `cargo xtask reproduce atari`: the Atari learning curves (`xlvin_studies::atari_study`).
+//! `cargo xtask reproduce paper-table`: the paper's classic-control table
+//! (`xlvin_studies::paper_table`); `cargo xtask reproduce cartpole-protocol`: the protocol
+//! study (`xlvin_studies::study`); `cargo xtask reproduce mazes`: the continual-maze
+//! experiment (`xlvin_studies::maze_study`); `cargo xtask reproduce atari`: the Atari
+//! learning curves (`xlvin_studies::atari_study`).
 //!
-//! For every environment (CartPole-v0, Acrobot-v1, MountainCar-v0, LunarLander-v3) and
-//! agent (PPO, PPO with XLVIN's encoder, XLVIN-R, XLVIN-CP, ATreeC) it runs the low-data layers
-//! (`configs/lowdata/<env>.toml` with `configs/agents/<agent>.toml`) for their seeds (5),
-//! exactly as `cargo xtask train --agent A --env E` would, plus, for an environment with a
-//! usual-budget layer (`configs/standard/<env>.toml`: LunarLander-v3), a reference `ppo`
-//! row trained with that budget, and writes a markdown report (`runs/classic-control.md`
-//! unless `--report` names one); see `xlvin_studies::report`. Finished seeds are reused
-//! (runs resume from their checkpoints; `--fresh` starts over), so an interrupted
-//! reproduction continues.
-//!
-//! The protocol study, the maze and the Atari experiments run every (cell, seed) as its own
-//! `cargo xtask train` process:
+//! Every experiment runs each (cell, seed) as its own `cargo xtask train` process:
 //! `--jobs N` at a time (default: the number of cores; Atari: 1 run on every core, or the
 //! cores shared among `--jobs` runs through `--threads`), or `--plan FILE` writes the
 //! commands (`FILE`, one independent run per line) and their setup (`FILE.setup.sh`, the
 //! shared pretrainings, run first) for GNU parallel or a Slurm job array;
-//! `--report-only` rebuilds the report from the run directories alone (for classic-control,
-//! from the finished experiments).
+//! `--report-only` rebuilds the report from the run directories alone (the paper table:
+//! from its run records, those of finished run directories first, else those committed
+//! beside the report, so that it rebuilds on a fresh clone). Finished runs are skipped,
+//! interrupted ones resume: an interrupted reproduction continues when run again.
 //!
 //! A report goes beside its runs (`<out>/report.md`) unless `--report FILE` names another
 //! file: a committed one under `docs/` is replaced only when it is named, so a scratch
@@ -31,27 +23,48 @@ use std::path::PathBuf;
 
 use xlvin_studies::atari_study::{self, ATARI_AGENTS, AtariGame, AtariStudyOptions};
 use xlvin_studies::maze_study::{self, MAZE_SIZES, MazeEntrant, MazeStudyOptions};
+use xlvin_studies::paper_table::{self, PAPER_AGENTS, PAPER_ENVS, PaperTableOptions};
 use xlvin_studies::plan::StudyPlan;
-use xlvin_studies::report::{
-    CLASSIC_CONTROL_AGENTS, CLASSIC_CONTROL_ENVS, ReproduceOptions, reproduce_classic_control,
-};
 use xlvin_studies::study::{self, STUDY_AGENTS, StudyOptions};
-use xlvin_trainer::{AgentKind, ConfigDir, Override, RunOptions, SeedList};
+use xlvin_trainer::{AgentKind, ConfigDir, Override, SeedList};
 
 use crate::util::{print_json_line, workspace_root};
 
 /// Which table to reproduce.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Table {
-    /// CartPole-v0 (10 trajectories), Acrobot-v1, MountainCar-v0 and LunarLander-v3 (100
-    /// each).
-    ClassicControl,
+    /// The paper's classic-control table: CartPole-v0 (10 trajectories), Acrobot-v1,
+    /// MountainCar-v0 and LunarLander-v3 (100 each), strict, best and pretrained.
+    #[value(name = "paper-table")]
+    Paper,
+    /// The controls of XLVIN-R's executor (untrained, random features, zeros, Erdős–Rényi
+    /// graphs) against ppo-latent and XLVIN-R, on `--envs` (default CartPole-v0) under
+    /// `--pretraining` and `--score`; its runs share the paper table's `--out`.
+    Controls,
     /// The CartPole-v0 protocol study: pretraining x PPO phase x planner wiring.
     CartpoleProtocol,
     /// The continual-maze experiment: maze agents x maze sizes (appendix F, Figure 9).
     Mazes,
     /// The Atari learning curves: agents x games (unclipped training games).
     Atari,
+}
+
+/// `--pretraining` of `reproduce controls`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PretrainingArg {
+    /// None: the low-data budget alone.
+    None,
+    /// Encoder and TransE pretrained on random-policy episodes (the table's `pretrained`).
+    Shared,
+}
+
+/// `--score` of `reproduce controls`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ScoreArg {
+    /// The final policy.
+    Final,
+    /// The best per-update evaluation, re-evaluated on fresh seeds.
+    BestReevaluated,
 }
 
 /// Arguments of `cargo xtask reproduce`.
@@ -84,29 +97,30 @@ pub struct Args {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// The report to write (relative paths from the workspace root); default: beside the
-    /// runs, `<out>/report.md` (`<out>/classic-control.md` for classic-control, whose runs
-    /// share `runs/`). A committed report (`docs/results.md`, `docs/protocol-study.md`,
+    /// runs, `<out>/report.md`. A committed report (`docs/results.md`, `docs/protocol-study.md`,
     /// `docs/maze-results.md`, `docs/atari-results.md`) is replaced only when named here.
     #[arg(long)]
     pub report: Option<PathBuf>,
-    /// cartpole-protocol, mazes, atari: runs at once, at least 1 (default: the number of
-    /// cores; atari: 1).
+    /// Runs at once, at least 1 (default: the number of cores; atari: 1).
     #[arg(long, value_parser = crate::util::parse_jobs)]
     pub jobs: Option<usize>,
-    /// cartpole-protocol, mazes: write the plan (FILE: one run command per line; FILE.setup.sh:
+    /// Write the plan (FILE: one run command per line; FILE.setup.sh:
     /// the setup to run first) instead of running it.
     #[arg(long, value_name = "FILE")]
     pub plan: Option<PathBuf>,
-    /// Rebuild the report from the run directories, run nothing (classic-control: the
-    /// experiments whose seeds have all finished; the others are named in the report).
+    /// Rebuild the report from the run directories, run nothing (paper-table: from the run
+    /// records, a finished run directory's else the one committed beside the report).
     #[arg(long, conflicts_with = "plan")]
     pub report_only: bool,
+    /// controls: the protocol's transition pretraining.
+    #[arg(long, value_enum, default_value = "none")]
+    pub pretraining: PretrainingArg,
+    /// controls: the protocol's score.
+    #[arg(long, value_enum, default_value = "best-reevaluated")]
+    pub score: ScoreArg,
     /// Override a config value in every experiment (repeatable), e.g. `--set eval.episodes=20`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<Override>,
-    /// Delete existing runs instead of reusing finished seeds.
-    #[arg(long)]
-    pub fresh: bool,
     /// No progress bars.
     #[arg(long)]
     pub quiet: bool,
@@ -126,8 +140,8 @@ fn agents_help() -> String {
         names.collect::<Vec<_>>().join(", ")
     }
     format!(
-        "Agents (comma-separated); default {} (classic-control), {} (cartpole-protocol), {} (mazes), {} (atari)",
-        list(CLASSIC_CONTROL_AGENTS.iter().map(|a| a.as_str())),
+        "Agents (comma-separated); default {} (paper-table), {} (cartpole-protocol), {} (mazes), {} (atari)",
+        list(PAPER_AGENTS.iter().map(|a| a.as_str())),
         list(STUDY_AGENTS.iter().map(|a| a.as_str())),
         list(
             MazeEntrant::shipped(&ConfigDir::workspace())
@@ -151,7 +165,7 @@ fn sizes_help() -> String {
 /// `--seeds`' help, built from the defaults it names.
 fn seeds_help() -> String {
     format!(
-        "Seeds (`0..5`, `0,1,2`); default the configs' `seeds` (classic-control), {:?} (cartpole-protocol), {:?} (mazes), {:?} (atari)",
+        "Seeds (`0..5`, `0,1,2`); default 0..20 on CartPole-v0 and 0..10 on the others (paper-table), {:?} (cartpole-protocol), {:?} (mazes), {:?} (atari)",
         PROTOCOL_SEEDS, MAZE_SEEDS, ATARI_SEEDS
     )
 }
@@ -159,13 +173,28 @@ fn seeds_help() -> String {
 /// The command line that regenerates the report with these arguments.
 fn command_line(args: &Args) -> String {
     let mut cmd = String::from(match args.table {
-        Table::ClassicControl => "cargo xtask reproduce classic-control",
+        Table::Paper => "cargo xtask reproduce paper-table",
+        Table::Controls => "cargo xtask reproduce controls",
         Table::CartpoleProtocol => "cargo xtask reproduce cartpole-protocol",
         Table::Mazes => "cargo xtask reproduce mazes",
         Table::Atari => "cargo xtask reproduce atari",
     });
     if let Some(e) = &args.envs {
         let _ = write!(cmd, " --envs {}", e.join(","));
+    }
+    if args.table == Table::Controls {
+        let _ = write!(
+            cmd,
+            " --pretraining {} --score {}",
+            match args.pretraining {
+                PretrainingArg::None => "none",
+                PretrainingArg::Shared => "shared",
+            },
+            match args.score {
+                ScoreArg::Final => "final",
+                ScoreArg::BestReevaluated => "best-reevaluated",
+            }
+        );
     }
     if let Some(a) = &args.agents {
         let _ = write!(cmd, " --agents {}", a.join(","));
@@ -199,63 +228,116 @@ fn command_line(args: &Args) -> String {
 
 /// Runs `cargo xtask reproduce`.
 pub fn run(args: Args) -> anyhow::Result<()> {
+    if args.table != Table::Atari && (args.games.is_some() || args.threads.is_some()) {
+        anyhow::bail!("--games and --threads belong to `reproduce atari`");
+    }
+    if args.table != Table::Mazes && args.sizes.is_some() {
+        anyhow::bail!("--sizes belongs to `reproduce mazes`");
+    }
+    if !matches!(args.table, Table::Paper | Table::Controls) && args.envs.is_some() {
+        anyhow::bail!("--envs belongs to `reproduce paper-table` and `reproduce controls`");
+    }
     match args.table {
-        Table::CartpoleProtocol => return protocol(args),
-        Table::Mazes => return mazes(args),
-        Table::Atari => return atari(args),
-        Table::ClassicControl => {}
+        Table::Paper => table(args),
+        Table::Controls => controls(args),
+        Table::CartpoleProtocol => protocol(args),
+        Table::Mazes => mazes(args),
+        Table::Atari => atari(args),
     }
-    if args.plan.is_some()
-        || args.jobs.is_some()
-        || args.sizes.is_some()
-        || args.games.is_some()
-        || args.threads.is_some()
-    {
-        anyhow::bail!(
-            "--plan and --jobs belong to the many-run experiments (cartpole-protocol, mazes, atari), --sizes to `reproduce mazes`, --games and --threads to `reproduce atari`"
-        );
-    }
-    let root = workspace_root();
-    let out = args.out.clone().unwrap_or_else(|| root.join("runs"));
-    let opts = ReproduceOptions {
+}
+
+/// `cargo xtask reproduce paper-table`.
+fn table(args: Args) -> anyhow::Result<()> {
+    let opts = PaperTableOptions {
         envs: args
             .envs
             .clone()
-            .unwrap_or_else(|| CLASSIC_CONTROL_ENVS.iter().map(|s| s.to_string()).collect()),
+            .unwrap_or_else(|| PAPER_ENVS.iter().map(|s| s.to_string()).collect()),
         agents: match &args.agents {
             Some(a) => agent_kinds(a)?,
-            None => CLASSIC_CONTROL_AGENTS.to_vec(),
+            None => PAPER_AGENTS.to_vec(),
         },
         seeds: args.seeds.as_ref().map(|s| s.0.clone()),
-        overrides: args.set.clone(),
-        report: report_path(&args, &out.join("classic-control.md")),
-        command: command_line(&args),
-        run: RunOptions {
-            out_dir: out,
-            resume: !args.fresh,
-            overwrite: args.fresh,
-            progress: !args.quiet,
-            stop_after: None,
-            configs: ConfigDir::workspace(),
-            threads: 1,
-        },
-        report_only: args.report_only,
+        out: plan_out(&args, "paper-table")?,
+        overrides: args.set.iter().map(ToString::to_string).collect(),
+        configs: ConfigDir::workspace(),
     };
-    let report = reproduce_classic_control(&opts)?;
-    eprintln!("reproduce: wrote {}", report.report.display());
+    let report_path = report_path(&args, &opts.out.join("report.md"));
+    let plan = paper_table::table_plan(&opts)?;
+    if execute(&plan, &args)? {
+        return Ok(());
+    }
+    let provenance = xlvin_studies::run_record::provenance(&workspace_root());
+    let table = paper_table::table_report(&opts, &report_path, &provenance)?;
+    if table.records.is_empty() {
+        anyhow::bail!(
+            "no finished run of the table under {} and no record in {}: nothing to report, {} left as it is",
+            opts.out.display(),
+            paper_table::records_path(&report_path).display(),
+            report_path.display()
+        );
+    }
+    paper_table::write_table_markdown(&table, &report_path, &command_line(&args))?;
+    eprintln!("reproduce: wrote {}", report_path.display());
     if args.json {
-        print_json_line(&report)?;
+        print_json_line(&table.rows)?;
+    }
+    Ok(())
+}
+
+/// `cargo xtask reproduce controls`.
+fn controls(args: Args) -> anyhow::Result<()> {
+    use xlvin_studies::controls::{self, ControlsOptions, Score};
+    use xlvin_studies::study::Pretraining;
+    if args.agents.is_some() {
+        anyhow::bail!("--agents does not apply to `reproduce controls` (its cells are fixed)");
+    }
+    let opts = ControlsOptions {
+        table: PaperTableOptions {
+            envs: args
+                .envs
+                .clone()
+                .unwrap_or_else(|| vec!["CartPole-v0".to_string()]),
+            agents: vec![],
+            seeds: args.seeds.as_ref().map(|s| s.0.clone()),
+            out: plan_out(&args, "paper-table")?,
+            overrides: args.set.iter().map(ToString::to_string).collect(),
+            configs: ConfigDir::workspace(),
+        },
+        pretraining: match args.pretraining {
+            PretrainingArg::None => Pretraining::None,
+            PretrainingArg::Shared => Pretraining::Shared,
+        },
+        score: match args.score {
+            ScoreArg::Final => Score::Final,
+            ScoreArg::BestReevaluated => Score::BestReevaluated,
+        },
+    };
+    let report_path = report_path(&args, &opts.table.out.join("controls.md"));
+    let plan = controls::controls_plan(&opts)?;
+    if execute(&plan, &args)? {
+        return Ok(());
+    }
+    let provenance = xlvin_studies::run_record::provenance(&workspace_root());
+    let report = controls::controls_report(&opts, &report_path, &provenance)?;
+    if report.table.records.is_empty() {
+        anyhow::bail!(
+            "no finished run of the controls under {} and no record in {}: nothing to report, {} left as it is",
+            opts.table.out.display(),
+            paper_table::records_path(&report_path).display(),
+            report_path.display()
+        );
+    }
+    controls::write_controls_markdown(&report, &report_path, &command_line(&args))?;
+    eprintln!("reproduce: wrote {}", report_path.display());
+    if args.json {
+        print_json_line(&report.comparisons)?;
     }
     Ok(())
 }
 
 /// `cargo xtask reproduce cartpole-protocol`.
 fn protocol(args: Args) -> anyhow::Result<()> {
-    if args.envs.is_some() || args.fresh || args.sizes.is_some() {
-        anyhow::bail!(
-            "--envs, --sizes and --fresh do not apply to the protocol study (CartPole-v0; delete a run directory to redo it)"
-        );
-    }
     let out = plan_out(&args, "cartpole-protocol")?;
     let opts = StudyOptions {
         agents: match &args.agents {
@@ -379,11 +461,6 @@ fn execute<C>(plan: &StudyPlan<C>, args: &Args) -> anyhow::Result<bool> {
 
 /// `cargo xtask reproduce mazes`.
 fn mazes(args: Args) -> anyhow::Result<()> {
-    if args.envs.is_some() || args.fresh {
-        anyhow::bail!(
-            "--envs and --fresh do not apply to the maze experiment (--sizes picks the mazes; delete a run directory to redo it)"
-        );
-    }
     let opts = MazeStudyOptions {
         entrants: match &args.agents {
             Some(a) => a
@@ -424,11 +501,6 @@ fn mazes(args: Args) -> anyhow::Result<()> {
 
 /// `cargo xtask reproduce atari`.
 fn atari(args: Args) -> anyhow::Result<()> {
-    if args.envs.is_some() || args.fresh || args.sizes.is_some() {
-        anyhow::bail!(
-            "--envs, --sizes and --fresh do not apply to the Atari experiment (--games picks the games; delete a run directory to redo it)"
-        );
-    }
     let cores = xlvin_kernels::threads::available();
     let jobs = args.jobs.unwrap_or(1);
     let opts = AtariStudyOptions {

@@ -156,13 +156,13 @@ fn eval_executor_names_a_missing_graph_file_once() {
 }
 
 #[test]
-fn reproduce_classic_control_report_only_refuses_to_replace_a_report_with_an_empty_one() {
+fn reproduce_paper_table_report_only_refuses_to_replace_a_report_with_an_empty_one() {
     let dir = tmp("reproduce-cc");
     let report = dir.join("results.md");
     std::fs::write(&report, "results").unwrap();
     let err = fails(&[
         "reproduce",
-        "classic-control",
+        "paper-table",
         "--report-only",
         "--envs",
         "CartPole-v0",
@@ -174,8 +174,9 @@ fn reproduce_classic_control_report_only_refuses_to_replace_a_report_with_an_emp
     assert_eq!(
         last_line(&err),
         format!(
-            "error: no finished experiment of the table under {}: nothing to report, {} left as it is",
+            "error: no finished run of the table under {} and no record in {}: nothing to report, {} left as it is",
             dir.join("runs").display(),
+            dir.join("results").join("records.jsonl").display(),
             report.display()
         )
     );

@@ -11,7 +11,7 @@ use xlvin_transition::{LatentModelConfig, Negatives};
 use crate::error::AgentError;
 use crate::policy::XlvinPolicy;
 use crate::spec::defaults;
-use crate::wiring::{EdgeFeatures, HeadInit, Heads};
+use crate::wiring::{EdgeFeatures, ExecutorOutput, HeadInit, Heads};
 
 /// Largest executor depth accepted (the tree has `|A|^K` leaves; the paper uses 1 to 4 and
 /// finds no benefit past 4).
@@ -137,6 +137,10 @@ pub struct XlvinConfig {
     /// Head initialisation (default [`defaults::HEAD_INIT`], orthogonal).
     #[config(default = "defaults::HEAD_INIT")]
     pub head_init: HeadInit,
+    /// What the heads read of the planner (default [`defaults::EXECUTOR_OUTPUT`], the
+    /// executor's output; [`ExecutorOutput`] has the controls).
+    #[config(default = "defaults::EXECUTOR_OUTPUT")]
+    pub executor_output: ExecutorOutput,
     /// How the auxiliary loss pairs negatives within a minibatch.
     #[config(default = "Negatives::Roll(1)")]
     pub negatives: Negatives,
@@ -195,7 +199,7 @@ impl XlvinConfig {
             .init(device);
         let latent = model.latent();
         let actions = model.actions();
-        let (processor, adapter, edge_proj, head_in) = if self.planner {
+        let (processor, adapter, edge_proj, random_features, head_in) = if self.planner {
             let exec_latent = processor.latent();
             if self.edge_features == EdgeFeatures::Constant && processor.edge_dim() != 2 {
                 return Err(AgentError::Config(format!(
@@ -221,6 +225,17 @@ impl XlvinConfig {
                     edge_projection_seed(self.seed),
                 )
             });
+            // The random-features control's map: frozen, drawn from its own stream.
+            let random_features =
+                (self.executor_output == ExecutorOutput::RandomFeatures).then(|| {
+                    seeded(
+                        LinearConfig::new(exec_latent, exec_latent)
+                            .with_bias(false)
+                            .init(device),
+                        derive(self.seed, component::AGENT_RANDOM_FEATURES),
+                    )
+                    .no_grad()
+                });
             let processor = if self.fine_tune_executor {
                 processor
             } else {
@@ -230,9 +245,15 @@ impl XlvinConfig {
                 Heads::Root => latent + exec_latent,
                 Heads::PerAction => latent + exec_latent + actions * exec_latent,
             };
-            (Some(processor), adapter, edge_proj, head_in)
+            (
+                Some(processor),
+                adapter,
+                edge_proj,
+                random_features,
+                head_in,
+            )
         } else {
-            (None, None, None, latent)
+            (None, None, None, None, latent)
         };
         let (actor, critic) = match self.head_init {
             // CleanRL's: orthogonal weights, zero biases, gain 0.01 on the actor (the
@@ -267,7 +288,13 @@ impl XlvinConfig {
             }
         };
         Ok(XlvinPolicy::from_parts(
-            model, adapter, edge_proj, processor, actor, critic, self,
+            model,
+            adapter,
+            edge_proj,
+            processor,
+            random_features,
+            (actor, critic),
+            self,
         ))
     }
 
@@ -308,6 +335,11 @@ impl XlvinConfig {
                     "executor_steps must be at least 1".into(),
                 ));
             }
+        } else if self.executor_output != ExecutorOutput::Executed {
+            return Err(AgentError::Config(format!(
+                "executor_output = {:?} replaces the planner's output: the agent has no planner",
+                self.executor_output.name()
+            )));
         }
         if !(self.gamma.is_finite() && (0.0..=1.0).contains(&self.gamma)) {
             return Err(AgentError::Config(format!(

@@ -88,4 +88,4 @@ pub use config::{MAX_DEPTH, Variant, XlvinConfig};
 pub use error::AgentError;
 pub use policy::{PlanOutput, XlvinPolicy};
 pub use spec::{AgentSpec, MazeReadout, hidden_for};
-pub use wiring::{EdgeFeatures, HeadInit, Heads};
+pub use wiring::{EdgeFeatures, ExecutorOutput, HeadInit, Heads};

@@ -11,7 +11,7 @@ use xlvin_transition::{LatentModel, Negatives};
 
 use crate::config::XlvinConfig;
 use crate::error::AgentError;
-use crate::wiring::{EdgeFeatures, Heads};
+use crate::wiring::{EdgeFeatures, ExecutorOutput, Heads};
 
 /// The intermediate results of one forward pass (for inspection and tests).
 #[derive(Debug, Clone)]
@@ -55,6 +55,9 @@ pub struct XlvinPolicy {
     pub edge_proj: Option<Linear>,
     /// The executor's processor (`None` without a planner).
     pub processor: Option<Processor>,
+    /// The frozen random map `k_exec -> k_exec` of the `random-features` control
+    /// ([`ExecutorOutput::RandomFeatures`]; `None` otherwise).
+    pub random_features: Option<Linear>,
     /// Actor head: logits of the categorical policy.
     pub actor: Linear,
     /// Critic head: the state value.
@@ -69,16 +72,19 @@ pub struct XlvinPolicy {
     readd_latents: bool,
     #[module(skip)]
     heads: Heads,
+    #[module(skip)]
+    executor_output: ExecutorOutput,
 }
 
 impl XlvinPolicy {
+    /// The policy of `config` from its modules; `heads` is `(actor, critic)`.
     pub(crate) fn from_parts(
         model: LatentModel,
         adapter: Option<Linear>,
         edge_proj: Option<Linear>,
         processor: Option<Processor>,
-        actor: Linear,
-        critic: Linear,
+        random_features: Option<Linear>,
+        (actor, critic): (Linear, Linear),
         config: &XlvinConfig,
     ) -> Self {
         Self {
@@ -86,6 +92,7 @@ impl XlvinPolicy {
             adapter,
             edge_proj,
             processor,
+            random_features,
             actor,
             critic,
             depth: config.depth,
@@ -96,6 +103,7 @@ impl XlvinPolicy {
             edge_gamma: config.edge_gamma,
             readd_latents: config.readd_latents,
             heads: config.heads,
+            executor_output: config.executor_output,
         }
     }
 
@@ -231,13 +239,43 @@ impl XlvinPolicy {
     /// The executed levels the heads read from state embeddings `h` `[b, k]`: the roots
     /// `[b, k_exec]` (`root` heads) and, for `per-action` heads, their children
     /// `[b * A, k_exec]`; `None` without a planner. Equal to the same nodes of
-    /// [`XlvinPolicy::plan`], without updating the nodes they do not depend on.
+    /// [`XlvinPolicy::plan`], without updating the nodes they do not depend on; under a
+    /// control ([`ExecutorOutput`]) the same shapes with the control's values.
     pub fn plan_for_heads(&self, h: Tensor<2>) -> Option<Vec<Tensor<2>>> {
         let outputs = match self.heads {
             Heads::Root => 1,
             Heads::PerAction => 2,
         };
-        self.execute(self.expand_levels(h), outputs)
+        let levels = self.expand_levels(h);
+        match self.executor_output {
+            ExecutorOutput::Executed => self.execute(levels, outputs),
+            ExecutorOutput::Zeros => {
+                let ke = self.processor.as_ref()?.latent();
+                Some(
+                    levels[..outputs]
+                        .iter()
+                        .map(|l| Tensor::zeros([l.dims()[0], ke], &l.device()))
+                        .collect(),
+                )
+            }
+            ExecutorOutput::RandomFeatures => {
+                let map = self.random_features.as_ref()?;
+                let executed = self.execute(levels.clone(), outputs)?;
+                Some(
+                    executed
+                        .into_iter()
+                        .zip(levels)
+                        .map(|(real, level)| {
+                            let input = match &self.adapter {
+                                Some(adapter) => adapter.forward(level),
+                                None => level,
+                            };
+                            rescaled_like(map.forward(input), real.detach())
+                        })
+                        .collect(),
+                )
+            }
+        }
     }
 
     /// The forward pass with its intermediate results.
@@ -358,6 +396,25 @@ impl XlvinPolicy {
                 source,
             })
     }
+}
+
+/// `x` `[n, d]` standardised over all its entries and rescaled to the mean and standard
+/// deviation over all the entries of `like` `[n, d]` (the random-features control).
+fn rescaled_like(x: Tensor<2>, like: Tensor<2>) -> Tensor<2> {
+    const EPS: f64 = 1e-8;
+    let (x_mean, x_std) = mean_std(x.clone());
+    let (l_mean, l_std) = mean_std(like);
+    x.sub(x_mean)
+        .div(x_std.add_scalar(EPS))
+        .mul(l_std)
+        .add(l_mean) // [n, d]
+}
+
+/// The mean and population standard deviation over all entries of `x`, each `[1, 1]`.
+fn mean_std(x: Tensor<2>) -> (Tensor<2>, Tensor<2>) {
+    let mean = x.clone().mean().reshape([1, 1]);
+    let var = x.sub(mean.clone()).powi_scalar(2).mean().reshape([1, 1]);
+    (mean, var.sqrt())
 }
 
 impl ActorCritic for XlvinPolicy {

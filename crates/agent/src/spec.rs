@@ -11,12 +11,12 @@ use xlvin_transition::{CnnEncoderConfig, EncoderConfig, LatentModelConfig};
 
 use crate::config::{Variant, XlvinConfig};
 use crate::error::AgentError;
-use crate::wiring::{EdgeFeatures, HeadInit, Heads};
+use crate::wiring::{EdgeFeatures, ExecutorOutput, HeadInit, Heads};
 
 /// The defaults of the agent's settings, each with its source (see `docs/agent.md`).
 pub mod defaults {
     use super::MazeReadout;
-    use crate::wiring::{EdgeFeatures, HeadInit, Heads};
+    use crate::wiring::{EdgeFeatures, ExecutorOutput, HeadInit, Heads};
 
     /// Latent size `k` of the encoder and the executor (authors' code, unconfirmed by the
     /// paper).
@@ -54,6 +54,9 @@ pub mod defaults {
     /// Head initialisation: `orthogonal` (CleanRL's; the authors' heads are PyTorch's
     /// default `nn.Linear`, `pytorch`).
     pub const HEAD_INIT: HeadInit = HeadInit::Orthogonal;
+    /// What the heads read of the planner: the executor's output (`executed`, XLVIN);
+    /// `random-features` and `zeros` are the controls of `docs/results.md`.
+    pub const EXECUTOR_OUTPUT: ExecutorOutput = ExecutorOutput::Executed;
     /// The maze encoder's read-out: `flatten`, the paper's.
     pub const MAZE_READOUT: MazeReadout = MazeReadout::Flatten;
 }
@@ -116,6 +119,8 @@ pub struct AgentSpec {
     pub heads: Heads,
     /// Head initialisation: `"orthogonal"` or `"pytorch"`.
     pub head_init: HeadInit,
+    /// What the heads read of the planner: `"executed"`, `"random-features"` or `"zeros"`.
+    pub executor_output: ExecutorOutput,
     /// The maze encoder's read-out: `"flatten"` or `"agent-goal"` (mazes only).
     pub maze_readout: MazeReadout,
 }
@@ -136,6 +141,7 @@ impl Default for AgentSpec {
             readd_latents: defaults::READD_LATENTS,
             heads: defaults::HEADS,
             head_init: defaults::HEAD_INIT,
+            executor_output: defaults::EXECUTOR_OUTPUT,
             maze_readout: defaults::MAZE_READOUT,
         }
     }
@@ -238,6 +244,7 @@ impl AgentSpec {
             .with_readd_latents(self.readd_latents)
             .with_heads(self.heads)
             .with_head_init(self.head_init)
+            .with_executor_output(self.executor_output)
             .with_seed(seed);
         config.validate()?;
         Ok(config)

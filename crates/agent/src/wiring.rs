@@ -135,6 +135,51 @@ impl TryFrom<String> for HeadInit {
     }
 }
 
+/// What the heads read in place of the executor's output: the executor's output itself,
+/// or one of the controls that decide whether the gain comes from the executor's message
+/// passing (`[model] executor_output`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case", try_from = "String")]
+pub enum ExecutorOutput {
+    /// The executed tree's nodes (XLVIN).
+    #[default]
+    Executed,
+    /// Random features: a frozen random linear map of the nodes the executor reads (after
+    /// the adapter), standardised over the batch and rescaled to the executor output's
+    /// mean and standard deviation over the same batch (both detached): the executor
+    /// output's width and scale, none of its message passing.
+    RandomFeatures,
+    /// Zeros of the executor output's width.
+    Zeros,
+}
+
+impl ExecutorOutput {
+    /// Its name in config files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Executed => "executed",
+            Self::RandomFeatures => "random-features",
+            Self::Zeros => "zeros",
+        }
+    }
+}
+
+impl TryFrom<String> for ExecutorOutput {
+    type Error = String;
+
+    fn try_from(s: String) -> Result<Self, String> {
+        parse(
+            "executor_output",
+            &s,
+            &[
+                ("executed", Self::Executed),
+                ("random-features", Self::RandomFeatures),
+                ("zeros", Self::Zeros),
+            ],
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -89,6 +89,8 @@ pub mod component {
     pub const AGENT_PROCESSOR: u64 = 13;
     /// The actor and critic heads of an XLVIN agent.
     pub const AGENT_HEADS: u64 = 14;
+    /// The frozen random map of an XLVIN agent's random-features control.
+    pub const AGENT_RANDOM_FEATURES: u64 = 15;
     /// The encoder of an ATreeC agent (`xlvin-atreec`).
     pub const ATREEC_ENCODER: u64 = 21;
     /// The tree transition (`W_env`, `W_a`) of an ATreeC agent.

@@ -2,8 +2,11 @@
 //! studies, each a plan of independent, resumable run processes, reported from their run
 //! directories alone; and the probes of trained agents.
 //!
-//! - [`report`]: the paper's classic-control table (every agent on every environment
-//!   under the low-data layers), rebuilt from run directories.
+//! - [`paper_table`]: the paper's classic-control table (every agent on every
+//!   environment under the low-data layers, strict, best and pretrained), rebuilt from
+//!   run records ([`run_record`]: compact, committed beside the report); [`controls`]:
+//!   XLVIN-R's executor replaced (untrained, random features, zeros, another graph family),
+//!   compared with Holm–Bonferroni-corrected permutation tests.
 //! - [`plan`]: a study as a plan of independent commands ([`plan::StudyPlan`]: setup
 //!   commands and one command per run), run N at a time here or written out for GNU
 //!   parallel or a Slurm job array.
@@ -26,12 +29,14 @@
 #![deny(missing_docs)]
 
 pub mod atari_study;
+pub mod controls;
 pub mod eval_maze;
 pub mod maze_study;
+pub mod paper_table;
 pub mod plan;
 pub mod probe;
-pub mod report;
 pub mod report_file;
+pub mod run_record;
 pub mod study;
 #[cfg(feature = "atari")]
 pub mod world_model;

@@ -20,7 +20,9 @@
 //!   dataset, active dimensions) and linear probes (ridge regression, [`crate::probe`])
 //!   from the latents to the annotated RAM variables, fitted on the first 80% of the
 //!   records and scored (`R^2`) on the last 20% (a split by time, contiguous); and for a
-//!   VAE a PNG of frames above their reconstructions (the paper's Figure 10).
+//!   VAE a PNG of frames above their reconstructions (the paper's Figure 10); the same
+//!   measurements of the encoder of trained Atari agents (`xlvin-r`, `ppo-latent` runs),
+//!   whose latents were shaped by reward rather than by a world-model loss alone.
 
 use std::fs;
 use std::io::Write;
@@ -44,6 +46,7 @@ use xlvin_transition::{
 };
 
 use crate::probe::{LinearFit, ProbeError, r_squared};
+use xlvin_agent::XlvinPolicy;
 
 /// Which world model [`pretrain_world_model`] trains.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -751,6 +754,85 @@ fn encode_all(
     Ok((out, k))
 }
 
+/// The trained policy of the Atari run `run` (a finished `seed-N` directory of `xlvin-r`,
+/// `xlvin-cp` or `ppo-latent` on `env`), built as the trainer built it and loaded from its
+/// `model.bpk`; with the agent's name.
+fn trained_agent(run: &Path, env: &str, device: &Device) -> Result<(String, XlvinPolicy)> {
+    use xlvin_trainer::config::ConfigDir;
+    use xlvin_trainer::envs::EnvSource;
+    use xlvin_trainer::policy::PolicyUse;
+    use xlvin_trainer::run::RunOptions;
+    use xlvin_trainer::run_dir;
+
+    let (cfg, seed) = run_dir::read_config(run)
+        .with_context(|| format!("{} is not a run directory (seed-N)", run.display()))?;
+    if cfg.env != env {
+        bail!(
+            "{} trained {} on {}, the dataset is of {env}",
+            run.display(),
+            cfg.agent,
+            cfg.env
+        );
+    }
+    let weights = run.join(run_dir::MODEL);
+    if !weights.is_file() {
+        bail!(
+            "{} has no {}: the run has not finished",
+            run.display(),
+            run_dir::MODEL
+        );
+    }
+    let configs = ConfigDir::workspace();
+    let env_source = EnvSource::new(&cfg, &configs)?;
+    let opts = RunOptions {
+        out_dir: run
+            .parent()
+            .and_then(Path::parent)
+            .map_or_else(|| PathBuf::from("."), Path::to_path_buf),
+        progress: false,
+        configs,
+        ..RunOptions::default()
+    };
+    struct Load<'a> {
+        weights: &'a Path,
+        agent: &'a str,
+    }
+    impl PolicyUse for Load<'_> {
+        type Output = XlvinPolicy;
+        fn apply<M: xlvin_ppo::ActorCritic>(
+            self,
+            model: M,
+            _info: serde_json::Value,
+        ) -> Result<XlvinPolicy> {
+            let model = model
+                .try_load_file(self.weights)
+                .map_err(|e| anyhow!("loading {}: {e:?}", self.weights.display()))?;
+            let any: Box<dyn std::any::Any> = Box::new(model);
+            any.downcast::<XlvinPolicy>().map(|p| *p).map_err(|_| {
+                anyhow!(
+                    "agent {} has no XLVIN encoder to probe (xlvin-r, xlvin-cp or ppo-latent)",
+                    self.agent
+                )
+            })
+        }
+    }
+    let load = Load {
+        weights: &weights,
+        agent: cfg.agent.as_str(),
+    };
+    let policy = xlvin_trainer::agent::build_policy(
+        &cfg,
+        &env_source,
+        seed,
+        run,
+        device,
+        &opts,
+        false,
+        load,
+    )?;
+    Ok((cfg.agent.as_str().to_string(), policy))
+}
+
 /// The annotated RAM variables of every record, as probe targets (Freeway: `player_y`,
 /// the decoded score, `enemy_car_x_0..9`).
 pub fn ram_targets(data: &FrameDataset) -> Vec<(String, Vec<f64>)> {
@@ -837,6 +919,7 @@ pub fn write_reconstruction_png(
 pub fn probe_world_models(
     dataset: &Path,
     models: &[PathBuf],
+    agents: &[PathBuf],
     random_seed: u64,
     png: Option<&Path>,
     png_frames: usize,
@@ -920,6 +1003,17 @@ pub fn probe_world_models(
             write_reconstruction_png(&frames, &recons, path)?;
             written = Some(path.to_path_buf());
         }
+    }
+    for run in agents {
+        let (agent, policy) = trained_agent(run, &header.id, device)?;
+        let (latents, k) = encode_all(&data, &|obs| policy.model.encode(obs), device)?;
+        representations.push(RepresentationProbe {
+            kind: format!("{agent} (trained)"),
+            dir: Some(run.clone()),
+            latent: k,
+            collapse: collapse(&latents, k)?,
+            probes: linear_probes(&latents, k, &targets, TRAIN_FRACTION)?,
+        });
     }
     let random = EncoderConfig::Cnn(CnnEncoderConfig::atari(random_latent))
         .with_seed(random_seed)

@@ -155,6 +155,7 @@ fn resuming_after_an_epoch_gives_the_uninterrupted_log() {
     let probe = probe_world_models(
         &data,
         &[dir.join("vae-whole"), dir.join("transe-whole")],
+        &[],
         0,
         Some(&png),
         3,
@@ -189,7 +190,7 @@ fn bad_input_gets_clear_errors() {
     let c = tiny_config(WorldModelKind::Transe, pong.clone(), 1);
     let err = pretrain_world_model(&c, &dir.join("b"), quiet(), &device).unwrap_err();
     assert!(format!("{err:#}").contains("PongNoFrameskip-v4"), "{err:#}");
-    let err = probe_world_models(&pong, &[], 0, None, 1, &device).unwrap_err();
+    let err = probe_world_models(&pong, &[], &[], 0, None, 1, &device).unwrap_err();
     assert!(format!("{err:#}").contains("RAM annotation"), "{err:#}");
     // Latent width 0.
     let mut c = tiny_config(WorldModelKind::Vae, pong.clone(), 1);
@@ -234,5 +235,51 @@ fn ram_targets_decode_freeway() {
     assert_eq!(t.len(), 12);
     assert_eq!(t[0].0, "player_y");
     assert_eq!(t[0].1, vec![0.0, 7.0, 14.0, 21.0, 28.0]);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn a_trained_agents_encoder_is_probed_beside_the_random_network() {
+    use xlvin_trainer::{ExperimentConfig, RunOptions, run_experiment};
+    let dir = scratch_dir("world-model-agent");
+    // A few seconds of ppo-latent on Freeway (games cut at 200 frames, 256 steps).
+    let cfg = ExperimentConfig::from_toml_str(
+        "env = \"FreewayNoFrameskip-v4\"\nagent = \"ppo-latent\"\nseeds = [3]\n\
+         [model]\nlatent = 16\n[atari]\nmax_episode_frames = 200\n\
+         [ppo]\nupdate_epochs = 1\nnum_minibatches = 2\n\
+         [ppo.regime]\nkind = \"steps\"\nnum_envs = 2\nnum_steps = 32\ntotal_steps = 128\n\
+         [eval]\nepisodes = 2\nlanes = 2\nsampled = false\n",
+        &[],
+    )
+    .unwrap();
+    let summary = run_experiment(
+        &cfg,
+        &RunOptions {
+            out_dir: dir.join("runs"),
+            progress: false,
+            ..RunOptions::default()
+        },
+    )
+    .unwrap();
+    let run = PathBuf::from(&summary.runs[0].run_dir);
+    let data = dir.join("d.frames");
+    synthetic_dataset(&data, FREEWAY, 12);
+    let device = BackendChoice::Cpu.device().unwrap();
+    let probe =
+        probe_world_models(&data, &[], std::slice::from_ref(&run), 0, None, 1, &device).unwrap();
+    let kinds: Vec<&str> = probe
+        .representations
+        .iter()
+        .map(|r| r.kind.as_str())
+        .collect();
+    assert_eq!(kinds, ["ppo-latent (trained)", "random"]);
+    assert_eq!(probe.representations[0].latent, 16);
+    assert_eq!(probe.representations[0].probes.len(), 12);
+    // A directory that is no run.
+    let err = probe_world_models(&data, &[], &[dir.clone()], 0, None, 1, &device).unwrap_err();
+    assert!(
+        format!("{err:#}").contains("is not a run directory"),
+        "{err:#}"
+    );
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -1,0 +1,282 @@
+//! Compact run records: what a report reads of a finished run, small enough to commit.
+//!
+//! A run directory holds checkpoints, logs and weights (megabytes); a report needs a few
+//! numbers of it: the final greedy evaluation, the best per-update evaluation and its
+//! re-evaluation, the per-update evaluation curve, the environment steps and the seconds.
+//! [`RunRecord::read`] takes them from a finished run directory; a [`RecordFile`] (one JSON
+//! object per line, sorted by cell and seed) keeps them beside the report, so that
+//! `--report-only` on a fresh clone, where no run directory exists, rebuilds the report
+//! exactly from the committed file ([`gather`]).
+//!
+//! Floats are written by `serde_json` in their shortest round-trip form, so a record read
+//! back is bit-identical to the one written, and so is the report built from it.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use anyhow::Context;
+use serde::{Deserialize, Serialize};
+use xlvin_trainer::run_dir;
+
+/// The best per-update evaluation of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BestRecord {
+    /// The update it followed (0-based).
+    pub update: usize,
+    /// Its greedy mean on the run's evaluation seeds (the maximum over the evaluations).
+    pub mean: f64,
+    /// The same weights' greedy mean on fresh seeds.
+    pub reevaluated: f64,
+}
+
+/// What a report needs of one finished run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// The cell (the run directory's parent's name).
+    pub cell: String,
+    /// The run seed.
+    pub seed: u64,
+    /// The final policy's greedy mean return.
+    pub final_mean: Option<f64>,
+    /// The best per-update evaluation (runs with `eval.every > 0`).
+    pub best: Option<BestRecord>,
+    /// Environment steps of training.
+    pub env_steps: u64,
+    /// Environment steps of the pretraining the run used (TransE per seed, or the shared
+    /// random-policy pretraining, counted for every run that loads it).
+    pub pretrain_env_steps: u64,
+    /// Training seconds (collection and updates).
+    pub train_s: f64,
+    /// Seconds spent in the per-update evaluations.
+    pub eval_s: f64,
+    /// The per-update greedy evaluations: `[update (0-based), env steps, mean]`.
+    pub curve: Vec<(usize, u64, f64)>,
+    /// The checkout's commit when the record was taken from its run directory (`+dirty`
+    /// with uncommitted changes; `unknown` outside a git checkout).
+    pub commit: String,
+    /// The vector extensions of the CPU the record was taken on (`avx512f`, `avx2`, or
+    /// `none`; the runs of a plan run on the machine that reports them unless it was a
+    /// cluster's).
+    pub cpu: String,
+}
+
+impl RunRecord {
+    /// The record of the run in `dir` (`<root>/<cell>/seed-<seed>`), or `None` while it has
+    /// not finished. `provenance` is `(commit, cpu)`.
+    pub fn read(
+        dir: &Path,
+        cell: &str,
+        provenance: &(String, String),
+    ) -> anyhow::Result<Option<Self>> {
+        let Some(summary) = run_dir::read_finished(dir)? else {
+            return Ok(None);
+        };
+        let evals = run_dir::read_update_evals(dir)?;
+        Ok(Some(Self {
+            cell: cell.to_string(),
+            seed: summary.seed,
+            final_mean: summary.greedy.map(|g| g.mean),
+            best: summary.best.map(|b| BestRecord {
+                update: b.update,
+                mean: b.best.mean,
+                reevaluated: b.reevaluated.mean,
+            }),
+            env_steps: summary.env_steps,
+            pretrain_env_steps: run_dir::read_model_info(dir)?.pretrain_env_steps(),
+            train_s: summary.wall_s,
+            eval_s: evals.iter().map(|e| e.seconds).sum(),
+            curve: evals
+                .iter()
+                .map(|e| (e.update, e.env_steps, e.mean))
+                .collect(),
+            commit: provenance.0.clone(),
+            cpu: provenance.1.clone(),
+        }))
+    }
+
+    /// The mean over the per-update evaluations (the area under the evaluation curve per
+    /// evaluation), `None` without any.
+    pub fn curve_mean(&self) -> Option<f64> {
+        (!self.curve.is_empty())
+            .then(|| self.curve.iter().map(|c| c.2).sum::<f64>() / self.curve.len() as f64)
+    }
+}
+
+/// `(commit, cpu)` of this checkout and machine, for [`RunRecord::read`].
+pub fn provenance(workspace: &Path) -> (String, String) {
+    let git = |args: &[&str]| {
+        std::process::Command::new("git")
+            .args(args)
+            .current_dir(workspace)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    let commit = match git(&["rev-parse", "--short=12", "HEAD"]) {
+        Some(c) => match git(&["status", "--porcelain", "--untracked-files=no"]) {
+            Some(s) if !s.is_empty() => format!("{c}+dirty"),
+            _ => c,
+        },
+        None => "unknown".to_string(),
+    };
+    (commit, cpu_features().to_string())
+}
+
+/// The widest vector extension the fused kernels can use here.
+pub fn cpu_features() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            return "avx512f";
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            return "avx2";
+        }
+    }
+    "none"
+}
+
+/// A file of run records, one JSON object per line, sorted by cell and seed.
+#[derive(Debug)]
+pub struct RecordFile;
+
+impl RecordFile {
+    /// The records in `path` (none when it does not exist); a bad line is an error naming
+    /// the file and the line.
+    pub fn load(path: &Path) -> anyhow::Result<Vec<RunRecord>> {
+        if !path.exists() {
+            return Ok(Vec::new());
+        }
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        text.lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty())
+            .map(|(i, l)| {
+                serde_json::from_str(l)
+                    .with_context(|| format!("{} line {}: not a run record", path.display(), i + 1))
+            })
+            .collect()
+    }
+
+    /// Writes `records` to `path`, sorted by cell and seed.
+    pub fn save(path: &Path, records: &[RunRecord]) -> anyhow::Result<()> {
+        let mut sorted: Vec<&RunRecord> = records.iter().collect();
+        sorted.sort_by(|a, b| (&a.cell, a.seed).cmp(&(&b.cell, b.seed)));
+        let mut text = String::new();
+        for r in sorted {
+            text.push_str(&serde_json::to_string(r)?);
+            text.push('\n');
+        }
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent)
+                .with_context(|| format!("creating {}", parent.display()))?;
+        }
+        std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
+    }
+}
+
+/// The records of the planned `(cell, seed)` runs: from the run directory under `out` when
+/// it has finished (a fresh record), else from `kept` (the report's committed records),
+/// else left out. The result is keyed by `(cell, seed)`.
+pub fn gather(
+    out: &Path,
+    planned: &[(String, u64)],
+    kept: &[RunRecord],
+    provenance: &(String, String),
+) -> anyhow::Result<BTreeMap<(String, u64), RunRecord>> {
+    let kept: BTreeMap<(&str, u64), &RunRecord> = kept
+        .iter()
+        .map(|r| ((r.cell.as_str(), r.seed), r))
+        .collect();
+    let mut found = BTreeMap::new();
+    for (cell, seed) in planned {
+        let dir = run_dir::seed_dir(&out.join(cell), *seed);
+        let record = match RunRecord::read(&dir, cell, provenance)? {
+            Some(r) => Some(r),
+            None => kept.get(&(cell.as_str(), *seed)).map(|r| (*r).clone()),
+        };
+        if let Some(r) = record {
+            found.insert((cell.clone(), *seed), r);
+        }
+    }
+    Ok(found)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(cell: &str, seed: u64, mean: f64) -> RunRecord {
+        RunRecord {
+            cell: cell.into(),
+            seed,
+            final_mean: Some(mean),
+            best: Some(BestRecord {
+                update: 3,
+                mean: mean + 1.0,
+                reevaluated: mean + 0.5,
+            }),
+            env_steps: 220,
+            pretrain_env_steps: 0,
+            train_s: 1.5,
+            eval_s: 0.25,
+            curve: vec![(0, 220, 0.1 + 0.2), (1, 220, 1.0 / 3.0), (2, 220, mean)],
+            commit: "abc".into(),
+            cpu: "avx2".into(),
+        }
+    }
+
+    #[test]
+    fn a_record_file_round_trips_bit_for_bit_and_sorts_its_lines() {
+        let dir = xlvin_testkit::scratch_dir("run-record-file");
+        let path = dir.join("records.jsonl");
+        let records = vec![
+            record("b", 1, 7.25),
+            record("a", 2, 1e-17),
+            record("a", 0, 123.456),
+        ];
+        RecordFile::save(&path, &records).unwrap();
+        let back = RecordFile::load(&path).unwrap();
+        let keys: Vec<(&str, u64)> = back.iter().map(|r| (r.cell.as_str(), r.seed)).collect();
+        assert_eq!(keys, [("a", 0), ("a", 2), ("b", 1)]);
+        for r in &records {
+            let b = back
+                .iter()
+                .find(|b| b.cell == r.cell && b.seed == r.seed)
+                .unwrap();
+            assert_eq!(b, r);
+            assert_eq!(b.curve[0].2.to_bits(), r.curve[0].2.to_bits());
+        }
+        std::fs::write(&path, "{\"cell\": 3}\n").unwrap();
+        let e = RecordFile::load(&path).unwrap_err();
+        assert!(
+            format!("{e:#}").contains("line 1: not a run record"),
+            "{e:#}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_curve_mean_is_the_mean_of_the_evaluations() {
+        let r = record("a", 0, 3.0);
+        let want = ((0.1 + 0.2) + 1.0 / 3.0 + 3.0) / 3.0;
+        assert_eq!(r.curve_mean(), Some(want));
+        let empty = RunRecord { curve: vec![], ..r };
+        assert_eq!(empty.curve_mean(), None);
+    }
+
+    #[test]
+    fn gather_prefers_a_finished_run_directory_and_falls_back_to_the_kept_records() {
+        let out = xlvin_testkit::scratch_dir("run-record-gather");
+        let kept = vec![record("a", 0, 5.0), record("a", 9, 6.0)];
+        let planned = vec![("a".to_string(), 0), ("a".to_string(), 1)];
+        let found = gather(&out, &planned, &kept, &("c".into(), "none".into())).unwrap();
+        // No run directory: seed 0 comes from the kept records, seed 1 is missing and the
+        // kept seed 9 is not planned.
+        assert_eq!(found.len(), 1);
+        assert_eq!(found[&("a".to_string(), 0)], kept[0]);
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+}

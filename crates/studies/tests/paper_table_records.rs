@@ -1,0 +1,64 @@
+//! The committed classic-control table (`docs/results.md`) is rebuilt exactly, plots
+//! included, from the run records committed beside it (`docs/results/records.jsonl`), as
+//! `cargo xtask reproduce paper-table --report docs/results.md --report-only` rebuilds it on
+//! a fresh clone where no run directory exists.
+
+use std::path::Path;
+
+use xlvin_studies::paper_table::{
+    self, PAPER_AGENTS, PAPER_ENVS, PaperTableOptions, records_path, report_dir,
+};
+use xlvin_studies::report_file::ANALYSIS_MARKER;
+use xlvin_studies::run_record::RecordFile;
+use xlvin_trainer::config::ConfigDir;
+
+#[test]
+fn the_committed_table_is_rebuilt_exactly_from_its_committed_records() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let committed = root.join("docs/results.md");
+    let text = std::fs::read_to_string(&committed).unwrap();
+    let generated = &text[..text.find(ANALYSIS_MARKER).expect("the analysis marker")];
+    // The command the report names: the default table, written to docs/results.md.
+    let command = generated
+        .split('`')
+        .nth(1)
+        .expect("the report names its command");
+    assert!(
+        command.starts_with("cargo xtask reproduce paper-table --report docs/results.md"),
+        "{command}"
+    );
+    let records = RecordFile::load(&records_path(&committed)).unwrap();
+    assert!(!records.is_empty());
+    let opts = PaperTableOptions {
+        envs: PAPER_ENVS.iter().map(|s| s.to_string()).collect(),
+        agents: PAPER_AGENTS.to_vec(),
+        seeds: None,
+        out: root.join("runs/no-such-directory"),
+        overrides: vec![],
+        configs: ConfigDir::workspace(),
+    };
+    let table = paper_table::table_from_records(&opts, records.clone());
+    let scratch = xlvin_testkit::scratch_dir("paper-table-rebuild");
+    let rebuilt = scratch.join("results.md");
+    paper_table::write_table_markdown(&table, &rebuilt, command).unwrap();
+    let rebuilt_text = std::fs::read_to_string(&rebuilt).unwrap();
+    assert_eq!(
+        &rebuilt_text[..rebuilt_text.find(ANALYSIS_MARKER).unwrap()],
+        generated
+    );
+    // The records written back are the committed ones, and so are the plots.
+    assert_eq!(RecordFile::load(&records_path(&rebuilt)).unwrap(), records);
+    for entry in std::fs::read_dir(report_dir(&rebuilt)).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "svg") {
+            let name = path.file_name().unwrap();
+            assert_eq!(
+                std::fs::read(&path).unwrap(),
+                std::fs::read(report_dir(&committed).join(name)).unwrap(),
+                "{}",
+                name.to_string_lossy()
+            );
+        }
+    }
+    std::fs::remove_dir_all(&scratch).unwrap();
+}
