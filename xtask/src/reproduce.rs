@@ -358,8 +358,9 @@ fn protocol(args: Args) -> anyhow::Result<()> {
     if execute(&plan, &args)? {
         return Ok(());
     }
-    let report = study::study_report(&opts)?;
-    if report.cells.iter().all(|c| c.seeds.is_empty()) {
+    let provenance = xlvin_studies::run_record::provenance(&workspace_root());
+    let report = study::study_report(&opts, &report_path, &provenance)?;
+    if report.records.is_empty() {
         // An empty table would replace the report's results.
         anyhow::bail!(
             "no finished run of the study under {}: nothing to report, {} left as it is",

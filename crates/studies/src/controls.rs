@@ -34,7 +34,7 @@ use crate::paper_table::{
 };
 use crate::plan::StudyPlan;
 use crate::report_file::write_keeping_analysis;
-use crate::run_record::{RecordFile, RunRecord};
+use crate::run_record::{RecordFile, RunRecord, pm};
 use crate::study::Pretraining;
 
 /// The family-wise error rate of the report.
@@ -319,23 +319,18 @@ pub fn markdown(report: &ControlsReport, path: &Path, command: &str) -> String {
         "| cell | seeds | final | best, re-eval | AUC | PPO steps | pretraining steps |"
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|");
-    let pm = |x: Option<crate::paper_table::SeedStat>| match x {
-        Some(s) if s.se.is_finite() => format!("{:.1} ± {:.1}", s.mean, s.se),
-        Some(s) => format!("{:.1}", s.mean),
-        None => "-".into(),
-    };
     for r in &report.table.rows {
         let _ = writeln!(
             md,
             "| {} | {}/{} | {} | {} | {} | {:.0} | {:.0} |",
             label(&r.name),
-            r.seeds.len(),
-            r.seeds.len() + r.missing.len(),
-            pm(r.final_score),
-            pm(r.best_reevaluated),
-            pm(r.auc),
-            r.env_steps,
-            r.pretrain_env_steps
+            r.stats.seeds.len(),
+            r.stats.seeds.len() + r.stats.missing.len(),
+            pm(r.stats.final_score),
+            pm(r.stats.best_reevaluated),
+            pm(r.stats.auc),
+            r.stats.env_steps,
+            r.stats.pretrain_env_steps
         );
     }
     let _ = writeln!(md, "\n## Comparisons\n");

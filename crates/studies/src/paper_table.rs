@@ -31,8 +31,8 @@ use xlvin_graph::GraphFamily;
 
 use crate::plan::{PlanCommand, StudyPlan};
 use crate::report_file::write_keeping_analysis;
-use crate::run_record::{RecordFile, RunRecord, gather};
-use crate::study::{Pretraining, mean_se, thousands};
+use crate::run_record::{CellStats, RecordFile, RunRecord, gather, pm};
+use crate::study::{Pretraining, thousands};
 use xlvin_trainer::config::{AgentKind, ConfigDir};
 use xlvin_trainer::plot::{CurvePoint, plot_comparison};
 
@@ -386,28 +386,6 @@ pub(crate) fn plan_cells(
     Ok(StudyPlan { setup, runs })
 }
 
-/// Mean, standard error and standard deviation over seeds.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct SeedStat {
-    /// Mean over seeds.
-    pub mean: f64,
-    /// Standard error of the mean (NaN with one seed).
-    pub se: f64,
-    /// Sample standard deviation over seeds (NaN with one seed).
-    pub sd: f64,
-}
-
-impl SeedStat {
-    fn of(xs: &[f64]) -> Option<Self> {
-        let (mean, se) = mean_se(xs)?;
-        Some(Self {
-            mean,
-            se,
-            sd: se * (xs.len() as f64).sqrt(),
-        })
-    }
-}
-
 /// One cell's numbers over its recorded seeds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TableRow {
@@ -415,61 +393,15 @@ pub struct TableRow {
     pub cell: TableCell,
     /// Its name.
     pub name: String,
-    /// Seeds with a record.
-    pub seeds: Vec<u64>,
-    /// Seeds planned without one (not run, or not finished).
-    pub missing: Vec<u64>,
-    /// Final policy (greedy mean).
-    pub final_score: Option<SeedStat>,
-    /// Best per-update evaluation.
-    pub best: Option<SeedStat>,
-    /// The best update re-evaluated on fresh seeds.
-    pub best_reevaluated: Option<SeedStat>,
-    /// Mean over the per-update evaluations.
-    pub auc: Option<SeedStat>,
-    /// Per-update evaluations per run (mean).
-    pub evaluations: f64,
-    /// Mean best update (0-based).
-    pub best_update: Option<f64>,
-    /// PPO's environment transitions per seed (mean).
-    pub env_steps: f64,
-    /// Pretraining's environment transitions per seed (mean).
-    pub pretrain_env_steps: f64,
-    /// Mean training seconds per run.
-    pub train_s: f64,
-    /// Mean per-update evaluation seconds per run.
-    pub eval_s: f64,
-    /// Mean greedy evaluation after each update over seeds, `(update + 1, mean)`.
-    pub curve: Vec<CurvePoint>,
+    /// Its records' statistics.
+    #[serde(flatten)]
+    pub stats: CellStats,
     /// The paper's number.
     pub paper: Option<String>,
 }
 
 impl TableRow {
     fn from_records(cell: TableCell, planned: &[u64], records: &[&RunRecord]) -> Self {
-        let seeds: Vec<u64> = records.iter().map(|r| r.seed).collect();
-        let missing = planned
-            .iter()
-            .copied()
-            .filter(|s| !seeds.contains(s))
-            .collect();
-        let stat = |f: &dyn Fn(&RunRecord) -> Option<f64>| {
-            SeedStat::of(&records.iter().filter_map(|r| f(r)).collect::<Vec<_>>())
-        };
-        let n = records.len().max(1) as f64;
-        let mean_of = |f: &dyn Fn(&RunRecord) -> f64| records.iter().map(|r| f(r)).sum::<f64>() / n;
-        let mut curve: BTreeMap<usize, (f64, usize)> = BTreeMap::new();
-        for r in records {
-            for &(update, _, mean) in &r.curve {
-                let slot = curve.entry(update).or_insert((0.0, 0));
-                slot.0 += mean;
-                slot.1 += 1;
-            }
-        }
-        let best_updates: Vec<f64> = records
-            .iter()
-            .filter_map(|r| r.best.map(|b| b.update as f64))
-            .collect();
         Self {
             name: cell.name(),
             paper: match (cell.pretraining, cell.control) {
@@ -477,22 +409,7 @@ impl TableRow {
                 _ => None,
             },
             cell,
-            seeds,
-            missing,
-            final_score: stat(&|r| r.final_mean),
-            best: stat(&|r| r.best.map(|b| b.mean)),
-            best_reevaluated: stat(&|r| r.best.map(|b| b.reevaluated)),
-            auc: stat(&RunRecord::curve_mean),
-            evaluations: mean_of(&|r| r.curve.len() as f64),
-            best_update: mean_se(&best_updates).map(|(m, _)| m),
-            env_steps: mean_of(&|r| r.env_steps as f64),
-            pretrain_env_steps: mean_of(&|r| r.pretrain_env_steps as f64),
-            train_s: mean_of(&|r| r.train_s),
-            eval_s: mean_of(&|r| r.eval_s),
-            curve: curve
-                .into_iter()
-                .map(|(u, (s, k))| ((u + 1) as f64, s / k as f64))
-                .collect(),
+            stats: CellStats::of(planned, records),
         }
     }
 }
@@ -575,14 +492,6 @@ pub(crate) fn cells_from_records(
     PaperTable { rows, records }
 }
 
-fn pm(x: Option<SeedStat>) -> String {
-    match x {
-        Some(s) if s.se.is_finite() => format!("{:.1} ± {:.1}", s.mean, s.se),
-        Some(s) => format!("{:.1}", s.mean),
-        None => "-".into(),
-    }
-}
-
 fn pretraining_label(p: Pretraining) -> &'static str {
     match p {
         Pretraining::None => "none",
@@ -656,7 +565,11 @@ pub fn markdown(
         let pre = find(env, agent, Pretraining::Shared);
         let seeds = |r: Option<&TableRow>| {
             r.map_or("-".to_string(), |r| {
-                format!("{}/{}", r.seeds.len(), r.seeds.len() + r.missing.len())
+                format!(
+                    "{}/{}",
+                    r.stats.seeds.len(),
+                    r.stats.seeds.len() + r.stats.missing.len()
+                )
             })
         };
         let _ = writeln!(
@@ -664,13 +577,13 @@ pub fn markdown(
             "| {env} | {agent} | {}{} | {} | {} | {} | {} | {} | {} | {} |",
             seeds(strict),
             pre.map_or(String::new(), |p| format!(" + {}", seeds(Some(p)))),
-            pm(strict.and_then(|r| r.final_score)),
-            pm(strict.and_then(|r| r.best_reevaluated)),
-            pm(pre.and_then(|r| r.final_score)),
-            pm(pre.and_then(|r| r.best_reevaluated)),
-            strict.map_or("-".into(), |r| thousands(r.env_steps.round() as u64)),
+            pm(strict.and_then(|r| r.stats.final_score)),
+            pm(strict.and_then(|r| r.stats.best_reevaluated)),
+            pm(pre.and_then(|r| r.stats.final_score)),
+            pm(pre.and_then(|r| r.stats.best_reevaluated)),
+            strict.map_or("-".into(), |r| thousands(r.stats.env_steps.round() as u64)),
             pre.map_or("-".into(), |r| thousands(
-                r.pretrain_env_steps.round() as u64
+                r.stats.pretrain_env_steps.round() as u64
             )),
             strict
                 .and_then(|r| r.paper.clone())
@@ -697,21 +610,24 @@ pub fn markdown(
             md,
             "| `{}` | {}/{} | {} | {} | {} | {} | {} | {:.0} | {} | {:.0} | {:.0} | {:.1} | {:.1} |",
             r.name,
-            r.seeds.len(),
-            r.seeds.len() + r.missing.len(),
-            pm(r.final_score),
-            pm(r.best),
-            pm(r.best_reevaluated),
-            pm(r.auc),
-            r.final_score
+            r.stats.seeds.len(),
+            r.stats.seeds.len() + r.stats.missing.len(),
+            pm(r.stats.final_score),
+            pm(r.stats.best),
+            pm(r.stats.best_reevaluated),
+            pm(r.stats.auc),
+            r.stats
+                .final_score
                 .filter(|s| s.sd.is_finite())
                 .map_or("-".into(), |s| format!("{:.1}", s.sd)),
-            r.evaluations,
-            r.best_update.map_or("-".into(), |u| format!("{u:.0}")),
-            r.env_steps,
-            r.pretrain_env_steps,
-            r.train_s,
-            r.eval_s,
+            r.stats.evaluations,
+            r.stats
+                .best_update
+                .map_or("-".into(), |u| format!("{u:.0}")),
+            r.stats.env_steps,
+            r.stats.pretrain_env_steps,
+            r.stats.train_s,
+            r.stats.eval_s,
         );
     }
     let _ = writeln!(
@@ -750,7 +666,7 @@ pub fn write_table_markdown(table: &PaperTable, path: &Path, command: &str) -> a
         let series: Vec<(String, Vec<CurvePoint>)> = table
             .rows
             .iter()
-            .filter(|r| r.cell.env == env && !r.curve.is_empty())
+            .filter(|r| r.cell.env == env && !r.stats.curve.is_empty())
             .map(|r| {
                 (
                     format!(
@@ -758,7 +674,7 @@ pub fn write_table_markdown(table: &PaperTable, path: &Path, command: &str) -> a
                         r.cell.agent,
                         pretraining_label(r.cell.pretraining)
                     ),
-                    r.curve.clone(),
+                    r.stats.curve.clone(),
                 )
             })
             .collect();
@@ -893,16 +809,16 @@ mod tests {
             ],
         );
         let r = &table.rows[0];
-        assert_eq!(r.seeds, [0, 1]);
-        assert_eq!(r.missing, [2]);
-        let f = r.final_score.unwrap();
+        assert_eq!(r.stats.seeds, [0, 1]);
+        assert_eq!(r.stats.missing, [2]);
+        let f = r.stats.final_score.unwrap();
         // mean 150, sample sd 70.71, se 50.
         assert_eq!(f.mean, 150.0);
         assert!((f.se - 50.0).abs() < 1e-9 && (f.sd - 50.0 * 2f64.sqrt()).abs() < 1e-9);
-        assert_eq!(r.best_reevaluated.unwrap().mean, 158.0);
+        assert_eq!(r.stats.best_reevaluated.unwrap().mean, 158.0);
         // AUC: seed means 20 and 30.
-        assert_eq!(r.auc.unwrap().mean, 25.0);
-        assert_eq!(r.curve, [(1.0, 15.0), (2.0, 35.0)]);
+        assert_eq!(r.stats.auc.unwrap().mean, 25.0);
+        assert_eq!(r.stats.curve, [(1.0, 15.0), (2.0, 35.0)]);
         let md = markdown(
             &table,
             &[],

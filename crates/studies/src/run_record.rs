@@ -102,6 +102,119 @@ impl RunRecord {
     }
 }
 
+/// Mean, standard error and standard deviation over seeds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SeedStat {
+    /// Mean over seeds.
+    pub mean: f64,
+    /// Standard error of the mean (NaN with one seed).
+    pub se: f64,
+    /// Sample standard deviation over seeds (NaN with one seed).
+    pub sd: f64,
+}
+
+impl SeedStat {
+    /// The statistics of `xs` (`None` when empty).
+    pub fn of(xs: &[f64]) -> Option<Self> {
+        let (mean, se) = crate::study::mean_se(xs)?;
+        Some(Self {
+            mean,
+            se,
+            sd: se * (xs.len() as f64).sqrt(),
+        })
+    }
+}
+
+/// `mean ± se` with one decimal (the mean alone with one seed, `-` without any), as every
+/// report built on records prints a score.
+pub fn pm(x: Option<SeedStat>) -> String {
+    match x {
+        Some(s) if s.se.is_finite() => format!("{:.1} ± {:.1}", s.mean, s.se),
+        Some(s) => format!("{:.1}", s.mean),
+        None => "-".into(),
+    }
+}
+
+/// What a report says of one cell: its records' statistics over seeds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CellStats {
+    /// Seeds with a record.
+    pub seeds: Vec<u64>,
+    /// Seeds planned without one (not run, or not finished).
+    pub missing: Vec<u64>,
+    /// Final policy (greedy mean).
+    pub final_score: Option<SeedStat>,
+    /// Best per-update evaluation.
+    pub best: Option<SeedStat>,
+    /// The best update re-evaluated on fresh seeds.
+    pub best_reevaluated: Option<SeedStat>,
+    /// Mean over the per-update evaluations.
+    pub auc: Option<SeedStat>,
+    /// Per-update evaluations per run (mean).
+    pub evaluations: f64,
+    /// Mean best update (0-based).
+    pub best_update: Option<f64>,
+    /// PPO's environment transitions per seed (mean).
+    pub env_steps: f64,
+    /// Pretraining's environment transitions per seed (mean; a shared pretraining is
+    /// counted for every seed that loads it).
+    pub pretrain_env_steps: f64,
+    /// Mean training seconds per run (collection and updates).
+    pub train_s: f64,
+    /// Mean per-update evaluation seconds per run.
+    pub eval_s: f64,
+    /// Mean greedy evaluation after each update over seeds, `(update + 1, mean)`.
+    pub curve: Vec<(f64, f64)>,
+}
+
+impl CellStats {
+    /// The statistics of `records` (one cell's), with the `planned` seeds that have none
+    /// named as missing.
+    pub fn of(planned: &[u64], records: &[&RunRecord]) -> Self {
+        let seeds: Vec<u64> = records.iter().map(|r| r.seed).collect();
+        let missing = planned
+            .iter()
+            .copied()
+            .filter(|s| !seeds.contains(s))
+            .collect();
+        let stat = |f: &dyn Fn(&RunRecord) -> Option<f64>| {
+            SeedStat::of(&records.iter().filter_map(|r| f(r)).collect::<Vec<_>>())
+        };
+        let n = records.len().max(1) as f64;
+        let mean_of = |f: &dyn Fn(&RunRecord) -> f64| records.iter().map(|r| f(r)).sum::<f64>() / n;
+        let mut curve: BTreeMap<usize, (f64, usize)> = BTreeMap::new();
+        for r in records {
+            for &(update, _, mean) in &r.curve {
+                let slot = curve.entry(update).or_insert((0.0, 0));
+                slot.0 += mean;
+                slot.1 += 1;
+            }
+        }
+        let best_updates: Vec<f64> = records
+            .iter()
+            .filter_map(|r| r.best.map(|b| b.update as f64))
+            .collect();
+        Self {
+            seeds,
+            missing,
+            final_score: stat(&|r| r.final_mean),
+            best: stat(&|r| r.best.map(|b| b.mean)),
+            best_reevaluated: stat(&|r| r.best.map(|b| b.reevaluated)),
+            auc: stat(&RunRecord::curve_mean),
+            evaluations: mean_of(&|r| r.curve.len() as f64),
+            best_update: crate::study::mean_se(&best_updates).map(|(m, _)| m),
+            env_steps: mean_of(&|r| r.env_steps as f64),
+            pretrain_env_steps: mean_of(&|r| r.pretrain_env_steps as f64),
+            train_s: mean_of(&|r| r.train_s),
+            eval_s: mean_of(&|r| r.eval_s),
+            curve: curve
+                .into_iter()
+                .map(|(u, (s, k))| ((u + 1) as f64, s / k as f64))
+                .collect(),
+        }
+    }
+}
+
 /// `(commit, cpu)` of this checkout and machine, for [`RunRecord::read`].
 pub fn provenance(workspace: &Path) -> (String, String) {
     let git = |args: &[&str]| {

@@ -31,11 +31,12 @@ use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 use xlvin_graph::GraphFamily;
 
+use crate::paper_table::records_path;
 use crate::plan::{PlanCommand, StudyPlan};
 use crate::report_file::write_keeping_analysis;
+use crate::run_record::{CellStats, RecordFile, RunRecord, SeedStat, gather, pm};
 use xlvin_trainer::config::{AgentKind, ConfigDir};
 use xlvin_trainer::plot::{CurvePoint, plot_comparison};
-use xlvin_trainer::run_dir;
 
 /// The environment of the study.
 pub const STUDY_ENV: &str = "CartPole-v0";
@@ -308,90 +309,27 @@ pub fn mean_se(xs: &[f64]) -> Option<(f64, f64)> {
     Some((mean, (var / n as f64).sqrt()))
 }
 
-/// One cell's numbers over its finished seeds, rebuilt from the run directories.
+/// One cell's numbers over its finished seeds, rebuilt from its run records.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CellResult {
     /// The cell.
     pub cell: Cell,
     /// Its name.
     pub name: String,
-    /// Seeds whose runs finished.
-    pub seeds: Vec<u64>,
-    /// Seeds planned but not (yet) finished.
-    pub missing: Vec<u64>,
-    /// Final policy: mean over seeds of the greedy means, and its standard error.
-    pub final_mean_se: Option<(f64, f64)>,
-    /// Best per-update evaluation: mean over seeds and standard error.
-    pub best_mean_se: Option<(f64, f64)>,
-    /// The best update re-evaluated on fresh seeds: mean over seeds and standard error.
-    pub reeval_mean_se: Option<(f64, f64)>,
-    /// Mean best update (0-based).
-    pub best_update_mean: Option<f64>,
-    /// PPO's environment transitions per seed (mean).
-    pub env_steps_per_seed: f64,
-    /// Pretraining's environment transitions per seed (the shared file counted for
-    /// every seed that used it).
-    pub pretrain_env_steps: f64,
-    /// Mean training seconds per run (collection and updates).
-    pub train_s: f64,
-    /// Mean seconds per run spent in the per-update evaluations.
-    pub eval_s: f64,
-    /// Mean greedy evaluation after each update, over seeds (`(update + 1, mean)`).
-    pub curve: Vec<CurvePoint>,
+    /// Its records' statistics (final, best, re-evaluated; steps, seconds, curve).
+    #[serde(flatten)]
+    pub stats: CellStats,
 }
 
-/// Reads one cell's finished runs under `out`.
-pub fn cell_result(out: &Path, cell: Cell, seeds: &[u64]) -> anyhow::Result<CellResult> {
-    let root = out.join(cell.name());
-    let (mut done, mut missing) = (Vec::new(), Vec::new());
-    let (mut finals, mut bests, mut reevals, mut best_updates) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let (mut steps, mut pre, mut train_s, mut eval_s) = (0.0, 0.0, 0.0, 0.0);
-    let mut curve_sum: BTreeMap<usize, (f64, usize)> = BTreeMap::new();
-    for &seed in seeds {
-        let dir = run_dir::seed_dir(&root, seed);
-        let Some(summary) = run_dir::read_finished(&dir)? else {
-            missing.push(seed);
-            continue;
-        };
-        done.push(seed);
-        if let Some(g) = summary.greedy {
-            finals.push(g.mean);
-        }
-        if let Some(b) = summary.best {
-            bests.push(b.best.mean);
-            reevals.push(b.reevaluated.mean);
-            best_updates.push(b.update as f64);
-        }
-        steps += summary.env_steps as f64;
-        train_s += summary.wall_s;
-        pre += run_dir::read_model_info(&dir)?.pretrain_env_steps() as f64;
-        for e in run_dir::read_update_evals(&dir)? {
-            let slot = curve_sum.entry(e.update).or_insert((0.0, 0));
-            slot.0 += e.mean;
-            slot.1 += 1;
-            eval_s += e.seconds;
-        }
-    }
-    let n = done.len().max(1) as f64;
-    Ok(CellResult {
+/// One cell's result from `records` (the study's, any cell's).
+pub fn cell_result(cell: Cell, seeds: &[u64], records: &[RunRecord]) -> CellResult {
+    let name = cell.name();
+    let mine: Vec<&RunRecord> = records.iter().filter(|r| r.cell == name).collect();
+    CellResult {
         cell,
-        name: cell.name(),
-        seeds: done,
-        missing,
-        final_mean_se: mean_se(&finals),
-        best_mean_se: mean_se(&bests),
-        reeval_mean_se: mean_se(&reevals),
-        best_update_mean: mean_se(&best_updates).map(|(m, _)| m),
-        env_steps_per_seed: steps / n,
-        pretrain_env_steps: pre / n,
-        train_s: train_s / n,
-        eval_s: eval_s / n,
-        curve: curve_sum
-            .into_iter()
-            .map(|(u, (s, k))| ((u + 1) as f64, s / k as f64))
-            .collect(),
-    })
+        name,
+        stats: CellStats::of(seeds, &mine),
+    }
 }
 
 /// An XLVIN cell beside the `ppo-latent` cell of the same pretraining and PPO phase.
@@ -409,9 +347,9 @@ pub struct Comparison {
     pub reeval_diff: Option<(f64, f64)>,
 }
 
-fn diff(a: Option<(f64, f64)>, b: Option<(f64, f64)>) -> Option<(f64, f64)> {
-    let ((ma, sa), (mb, sb)) = (a?, b?);
-    Some((ma - mb, (sa * sa + sb * sb).sqrt()))
+fn diff(a: Option<SeedStat>, b: Option<SeedStat>) -> Option<(f64, f64)> {
+    let (a, b) = (a?, b?);
+    Some((a.mean - b.mean, (a.se * a.se + b.se * b.se).sqrt()))
 }
 
 /// Every XLVIN cell against its same-data `ppo-latent` cell.
@@ -428,9 +366,9 @@ pub fn comparisons(results: &[CellResult]) -> Vec<Comparison> {
         out.push(Comparison {
             xlvin: r.name.clone(),
             baseline: base.name.clone(),
-            final_diff: diff(r.final_mean_se, base.final_mean_se),
-            best_diff: diff(r.best_mean_se, base.best_mean_se),
-            reeval_diff: diff(r.reeval_mean_se, base.reeval_mean_se),
+            final_diff: diff(r.stats.final_score, base.stats.final_score),
+            best_diff: diff(r.stats.best, base.stats.best),
+            reeval_diff: diff(r.stats.best_reevaluated, base.stats.best_reevaluated),
         });
     }
     out
@@ -443,23 +381,41 @@ pub struct StudyReport {
     pub cells: Vec<CellResult>,
     /// XLVIN against the same-encoder baseline.
     pub comparisons: Vec<Comparison>,
+    /// The records behind the cells.
+    pub records: Vec<RunRecord>,
 }
 
-/// Rebuilds the report of the plan's cells from the run directories under `opts.out`.
-pub fn study_report(opts: &StudyOptions) -> anyhow::Result<StudyReport> {
-    let cells = Cell::all(&opts.agents)
+/// Rebuilds the report of the plan's cells from the run directories under `opts.out` and,
+/// for runs without one, the records kept beside `report` ([`crate::run_record::gather`]).
+pub fn study_report(
+    opts: &StudyOptions,
+    report: &Path,
+    provenance: &(String, String),
+) -> anyhow::Result<StudyReport> {
+    let cells = Cell::all(&opts.agents);
+    let kept = RecordFile::load(&records_path(report))?;
+    let planned: Vec<(String, u64)> = opts
+        .seeds
+        .iter()
+        .flat_map(|&s| cells.iter().map(move |c| (c.name(), s)))
+        .collect();
+    let records: Vec<RunRecord> = gather(&opts.out, &planned, &kept, provenance)?
+        .into_values()
+        .collect();
+    Ok(report_from_records(opts, records))
+}
+
+/// The report of the plan's cells from `records` alone.
+pub fn report_from_records(opts: &StudyOptions, records: Vec<RunRecord>) -> StudyReport {
+    let cells: Vec<CellResult> = Cell::all(&opts.agents)
         .into_iter()
-        .map(|c| cell_result(&opts.out, c, &opts.seeds))
-        .collect::<anyhow::Result<Vec<_>>>()?;
+        .map(|c| cell_result(c, &opts.seeds, &records))
+        .collect();
     let comparisons = comparisons(&cells);
-    Ok(StudyReport { cells, comparisons })
-}
-
-fn pm(x: Option<(f64, f64)>) -> String {
-    match x {
-        Some((m, s)) if s.is_finite() => format!("{m:.1} ± {s:.1}"),
-        Some((m, _)) => format!("{m:.1}"),
-        None => "-".into(),
+    StudyReport {
+        cells,
+        comparisons,
+        records,
     }
 }
 
@@ -474,7 +430,9 @@ fn flag(d: Option<(f64, f64)>) -> String {
 }
 
 /// Writes the markdown report (keeping everything from [`crate::report_file::ANALYSIS_MARKER`] on in an
-/// existing file) and its plots in `results/` beside it.
+/// existing file), its plots in `results/` beside it and its run records in
+/// [`records_path`] (`<stem>/records.jsonl`), from which `--report-only` rebuilds it where
+/// the run directories are gone.
 pub fn write_study_markdown(
     report: &StudyReport,
     path: &Path,
@@ -488,7 +446,8 @@ pub fn write_study_markdown(
     let _ = writeln!(md, "# The CartPole-v0 protocol study\n");
     let _ = writeln!(
         md,
-        "Generated by `{command}` from the run directories alone (`--report-only` rebuilds it).\n\
+        "Generated by `{command}` from its run records (`--report-only` rebuilds it: from the run\n\
+         directories, else from the records written beside this report).\n\
          Every cell: {} seeds planned; greedy policy; 100 evaluation episodes per evaluation,\n\
          after every PPO update. **final**: the policy after the last update; **best**: the\n\
          maximum over the per-update evaluations (the authors' \"largest average reward\");\n\
@@ -516,20 +475,22 @@ pub fn write_study_markdown(
             kebab(r.cell.pretraining),
             kebab(r.cell.phase),
             r.cell.wiring.map_or("-".into(), kebab),
-            r.seeds.len(),
-            if r.missing.is_empty() {
+            r.stats.seeds.len(),
+            if r.stats.missing.is_empty() {
                 String::new()
             } else {
-                format!(" ({} missing)", r.missing.len())
+                format!(" ({} missing)", r.stats.missing.len())
             },
-            pm(r.final_mean_se),
-            pm(r.best_mean_se),
-            pm(r.reeval_mean_se),
-            r.best_update_mean.map_or("-".into(), |u| format!("{u:.0}")),
-            r.env_steps_per_seed,
-            r.pretrain_env_steps,
-            r.train_s,
-            r.eval_s
+            pm(r.stats.final_score),
+            pm(r.stats.best),
+            pm(r.stats.best_reevaluated),
+            r.stats
+                .best_update
+                .map_or("-".into(), |u| format!("{u:.0}")),
+            r.stats.env_steps,
+            r.stats.pretrain_env_steps,
+            r.stats.train_s,
+            r.stats.eval_s
         );
     }
     let _ = writeln!(
@@ -565,14 +526,14 @@ pub fn write_study_markdown(
                 .filter(|r| {
                     r.cell.phase == phase
                         && (r.cell.pretraining == pre || r.cell.agent == AgentKind::Ppo)
-                        && !r.curve.is_empty()
+                        && !r.stats.curve.is_empty()
                 })
                 .map(|r| {
                     let label = match r.cell.wiring {
                         Some(w) => format!("{} ({} wiring)", r.cell.agent, kebab(w)),
                         None => r.cell.agent.to_string(),
                     };
-                    (label, r.curve.clone())
+                    (label, r.stats.curve.clone())
                 })
                 .collect();
             if series.is_empty() {
@@ -605,6 +566,7 @@ pub fn write_study_markdown(
             );
         }
     }
+    RecordFile::save(&records_path(path), &report.records)?;
     write_keeping_analysis(path, &(md + "\n"))
 }
 
@@ -668,12 +630,66 @@ mod tests {
     }
 
     #[test]
+    fn the_report_rebuilds_from_the_records_written_beside_it() {
+        let dir = xlvin_testkit::scratch_dir("study-records");
+        let opts = StudyOptions {
+            agents: vec![AgentKind::Ppo],
+            seeds: vec![0, 1, 2],
+            out: dir.join("no-runs"),
+            overrides: vec![],
+            configs: ConfigDir::workspace(),
+        };
+        let record = |seed: u64, mean: f64| RunRecord {
+            cell: "ppo.pre-none.ppo-ours".into(),
+            seed,
+            final_mean: Some(mean),
+            best: None,
+            env_steps: 230,
+            pretrain_env_steps: 0,
+            train_s: 1.0,
+            eval_s: 0.5,
+            curve: vec![(0, 230, mean / 2.0), (1, 230, mean)],
+            commit: "c".into(),
+            cpu: "none".into(),
+        };
+        let report = report_from_records(&opts, vec![record(0, 100.0), record(2, 150.5)]);
+        let r = &report.cells[0];
+        assert_eq!(
+            (r.stats.seeds.clone(), r.stats.missing.clone()),
+            (vec![0, 2], vec![1])
+        );
+        let path = dir.join("report.md");
+        write_study_markdown(
+            &report,
+            &path,
+            "cargo xtask reproduce cartpole-protocol",
+            &opts.seeds,
+        )
+        .unwrap();
+        let rebuilt = study_report(&opts, &path, &("x".into(), "none".into())).unwrap();
+        assert_eq!(rebuilt, report);
+        let md = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            md.contains(
+                "| `ppo.pre-none.ppo-ours` | ppo | none | ours | - | 2 (1 missing) | 125.2 ± 25.2 |"
+            ),
+            "{md}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
     fn standard_errors_and_differences_are_the_textbook_ones() {
         let (m, se) = mean_se(&[1.0, 2.0, 3.0, 4.0]).unwrap();
         assert!((m - 2.5).abs() < 1e-12);
         // sample variance 5/3, se = sqrt(5/3 / 4)
         assert!((se - (5.0f64 / 12.0).sqrt()).abs() < 1e-12);
-        let (d, s) = diff(Some((10.0, 3.0)), Some((4.0, 4.0))).unwrap();
+        let stat = |mean, se| SeedStat {
+            mean,
+            se,
+            sd: f64::NAN,
+        };
+        let (d, s) = diff(Some(stat(10.0, 3.0)), Some(stat(4.0, 4.0))).unwrap();
         assert_eq!((d, s), (6.0, 5.0));
         assert_eq!(flag(Some((11.0, 5.0))), "**+11.0 ± 5.0**");
         assert_eq!(flag(Some((9.0, 5.0))), "+9.0 ± 5.0");

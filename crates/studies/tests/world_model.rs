@@ -276,7 +276,8 @@ fn a_trained_agents_encoder_is_probed_beside_the_random_network() {
     assert_eq!(probe.representations[0].latent, 16);
     assert_eq!(probe.representations[0].probes.len(), 12);
     // A directory that is no run.
-    let err = probe_world_models(&data, &[], &[dir.clone()], 0, None, 1, &device).unwrap_err();
+    let err = probe_world_models(&data, &[], std::slice::from_ref(&dir), 0, None, 1, &device)
+        .unwrap_err();
     assert!(
         format!("{err:#}").contains("is not a run directory"),
         "{err:#}"
