@@ -20,6 +20,8 @@ mod pretrain_world_model;
 mod probe_maze;
 #[cfg(feature = "atari")]
 mod probe_world_model;
+#[cfg(feature = "atari")]
+mod record_frames;
 mod replay;
 mod reproduce;
 mod train;
@@ -49,6 +51,9 @@ enum Command {
     /// Collapse and RAM probes of world models' latents beside a random network; Figure 10's PNG.
     #[cfg(feature = "atari")]
     ProbeWorldModel(probe_world_model::Args),
+    /// Record an Atari frame dataset (frames, actions, rewards, RAM) played by a random or a trained policy.
+    #[cfg(feature = "atari")]
+    RecordFrames(record_frames::Args),
     /// Evaluate a pretrained executor on MDPs from a JSON file against exact value iteration.
     EvalExecutor(eval_executor::Args),
     /// Evaluate a trained maze agent on the mazes of a dataset file (success per difficulty).
@@ -80,6 +85,8 @@ fn main() {
         Command::PretrainWorldModel(args) => pretrain_world_model::run(args),
         #[cfg(feature = "atari")]
         Command::ProbeWorldModel(args) => probe_world_model::run(args),
+        #[cfg(feature = "atari")]
+        Command::RecordFrames(args) => record_frames::run(args),
         Command::Reproduce(args) => reproduce::run(args),
         Command::EvalExecutor(args) => eval_executor::run(args),
         Command::EvalMaze(args) => eval_maze::run(args),

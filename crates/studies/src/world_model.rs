@@ -47,6 +47,8 @@ use xlvin_transition::{
 
 use crate::probe::{LinearFit, ProbeError, r_squared};
 use xlvin_agent::XlvinPolicy;
+use xlvin_ppo::ActorCritic;
+use xlvin_trainer::policy::PolicyUse;
 
 /// Which world model [`pretrain_world_model`] trains.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -253,23 +255,61 @@ pub struct RunControl {
     pub progress: bool,
 }
 
-/// Records `steps` agent steps of `env` played by [`RandomPolicy`] (seeded with `seed`,
-/// the first reset too) at `path`, unless a file is there; then checks the file's game.
+/// Who plays the game a frame dataset records.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FramePolicy {
+    /// A uniformly random policy ([`RandomPolicy`], seeded with the dataset's seed).
+    Random,
+    /// The greedy policy of a trained agent: its finished `seed-N` run directory (any
+    /// agent the trainer trains on the game).
+    Trained(PathBuf),
+}
+
+/// Records `steps` agent steps of `env` played by `policy` at `path` (the first reset
+/// seeded with `seed`; environment defaults: frame skip 4, no-op starts, no training
+/// wrappers), unless a file is there; then checks the file's game and step count.
 ///
 /// # Errors
 /// An id without a RAM annotation, an existing file of another game or of another step
-/// count, or any error of the emulator or of the file.
-pub fn ensure_dataset(env: &str, steps: usize, seed: u64, path: &Path) -> Result<FrameDataset> {
+/// count, a trained run of another game, or any error of the emulator or of the file.
+pub fn record_dataset(
+    env: &str,
+    steps: usize,
+    seed: u64,
+    policy: &FramePolicy,
+    path: &Path,
+    device: &Device,
+) -> Result<FrameDataset> {
     ram_annotation(env).map_err(|e| anyhow!("{env}: {e}"))?;
     if !path.exists() {
         if let Some(parent) = path.parent() {
             fs::create_dir_all(parent).with_context(|| format!("creating {}", parent.display()))?;
         }
         let mut atari = AtariEnv::new(env, AtariOptions::default())?;
-        let mut policy = RandomPolicy::new(atari.action_set().len(), seed)?;
         let partial = path.with_extension("partial");
-        record(&mut atari, &mut policy, steps, seed, &partial)
-            .with_context(|| format!("recording {env} into {}", partial.display()))?;
+        match policy {
+            FramePolicy::Random => {
+                let mut random = RandomPolicy::new(atari.action_set().len(), seed)?;
+                record(&mut atari, &mut random, steps, seed, &partial)
+                    .map(drop)
+                    .with_context(|| format!("recording {env} into {}", partial.display()))?;
+            }
+            FramePolicy::Trained(run) => {
+                with_trained(
+                    run,
+                    env,
+                    device,
+                    RecordGreedy {
+                        atari: &mut atari,
+                        steps,
+                        seed,
+                        path: &partial,
+                        device,
+                    },
+                )?
+                .with_context(|| format!("recording {env} into {}", partial.display()))?;
+            }
+        }
         fs::rename(&partial, path).with_context(|| format!("renaming to {}", path.display()))?;
     }
     let data =
@@ -282,6 +322,58 @@ pub fn ensure_dataset(env: &str, steps: usize, seed: u64, path: &Path) -> Result
         );
     }
     Ok(data)
+}
+
+/// [`record_dataset`] played by [`FramePolicy::Random`].
+///
+/// # Errors
+/// As [`record_dataset`].
+pub fn ensure_dataset(env: &str, steps: usize, seed: u64, path: &Path) -> Result<FrameDataset> {
+    record_dataset(
+        env,
+        steps,
+        seed,
+        &FramePolicy::Random,
+        path,
+        &Device::default(),
+    )
+}
+
+/// Plays `steps` steps greedily with a trained policy into a dataset file.
+struct RecordGreedy<'a> {
+    atari: &'a mut AtariEnv,
+    steps: usize,
+    seed: u64,
+    path: &'a Path,
+    device: &'a Device,
+}
+
+impl PolicyUse for RecordGreedy<'_> {
+    type Output = Result<()>;
+    fn apply<M: ActorCritic>(self, model: M, _info: serde_json::Value) -> Result<Result<()>> {
+        let device = self.device.clone();
+        let mut greedy = |obs: &[f32]| -> usize {
+            let x = Tensor::<2>::from_data(TensorData::new(obs.to_vec(), [1, obs.len()]), &device);
+            let logits = model.forward(x).logits; // [1, A]
+            let values: Vec<f32> = logits
+                .into_data()
+                .try_into_vec_as::<f32>()
+                .unwrap_or_default();
+            // The first largest logit (an empty read gives action 0).
+            values
+                .iter()
+                .enumerate()
+                .fold((0, f32::NEG_INFINITY), |best, (i, &v)| {
+                    if v > best.1 { (i, v) } else { best }
+                })
+                .0
+        };
+        Ok(
+            record(self.atari, &mut greedy, self.steps, self.seed, self.path)
+                .map(drop)
+                .map_err(anyhow::Error::from),
+        )
+    }
 }
 
 // One model at a time, moved through every optimizer step: the size difference is moot.
@@ -754,13 +846,16 @@ fn encode_all(
     Ok((out, k))
 }
 
-/// The trained policy of the Atari run `run` (a finished `seed-N` directory of `xlvin-r`,
-/// `xlvin-cp` or `ppo-latent` on `env`), built as the trainer built it and loaded from its
-/// `model.bpk`; with the agent's name.
-fn trained_agent(run: &Path, env: &str, device: &Device) -> Result<(String, XlvinPolicy)> {
+/// Builds the trained policy of the Atari run `run` (a finished `seed-N` directory on
+/// `env`) as the trainer built it, loads its `model.bpk` and hands it to `use_`.
+fn with_trained<U: PolicyUse>(
+    run: &Path,
+    env: &str,
+    device: &Device,
+    use_: U,
+) -> Result<U::Output> {
     use xlvin_trainer::config::ConfigDir;
     use xlvin_trainer::envs::EnvSource;
-    use xlvin_trainer::policy::PolicyUse;
     use xlvin_trainer::run::RunOptions;
     use xlvin_trainer::run_dir;
 
@@ -793,44 +888,47 @@ fn trained_agent(run: &Path, env: &str, device: &Device) -> Result<(String, Xlvi
         configs,
         ..RunOptions::default()
     };
-    struct Load<'a> {
+    struct Loaded<'a, U> {
         weights: &'a Path,
-        agent: &'a str,
+        inner: U,
     }
-    impl PolicyUse for Load<'_> {
-        type Output = XlvinPolicy;
-        fn apply<M: xlvin_ppo::ActorCritic>(
-            self,
-            model: M,
-            _info: serde_json::Value,
-        ) -> Result<XlvinPolicy> {
+    impl<U: PolicyUse> PolicyUse for Loaded<'_, U> {
+        type Output = U::Output;
+        fn apply<M: ActorCritic>(self, model: M, info: serde_json::Value) -> Result<U::Output> {
             let model = model
                 .try_load_file(self.weights)
                 .map_err(|e| anyhow!("loading {}: {e:?}", self.weights.display()))?;
-            let any: Box<dyn std::any::Any> = Box::new(model);
-            any.downcast::<XlvinPolicy>().map(|p| *p).map_err(|_| {
-                anyhow!(
-                    "agent {} has no XLVIN encoder to probe (xlvin-r, xlvin-cp or ppo-latent)",
-                    self.agent
-                )
-            })
+            self.inner.apply(model, info)
         }
     }
-    let load = Load {
+    let load = Loaded {
         weights: &weights,
-        agent: cfg.agent.as_str(),
+        inner: use_,
     };
-    let policy = xlvin_trainer::agent::build_policy(
-        &cfg,
-        &env_source,
-        seed,
-        run,
-        device,
-        &opts,
-        false,
-        load,
-    )?;
-    Ok((cfg.agent.as_str().to_string(), policy))
+    xlvin_trainer::agent::build_policy(&cfg, &env_source, seed, run, device, &opts, false, load)
+}
+
+/// The trained XLVIN policy of the Atari run `run` (`xlvin-r`, `xlvin-cp` or
+/// `ppo-latent`), with the agent's name.
+fn trained_agent(run: &Path, env: &str, device: &Device) -> Result<(String, XlvinPolicy)> {
+    struct Xlvin;
+    impl PolicyUse for Xlvin {
+        type Output = Option<XlvinPolicy>;
+        fn apply<M: ActorCritic>(self, model: M, _info: serde_json::Value) -> Result<Self::Output> {
+            let any: Box<dyn std::any::Any> = Box::new(model);
+            Ok(any.downcast::<XlvinPolicy>().ok().map(|p| *p))
+        }
+    }
+    let agent = xlvin_trainer::run_dir::read_config(run)
+        .map(|(cfg, _)| cfg.agent.as_str().to_string())
+        .unwrap_or_default();
+    match with_trained(run, env, device, Xlvin)? {
+        Some(policy) => Ok((agent, policy)),
+        None => bail!(
+            "agent {agent} of {} has no XLVIN encoder to probe (xlvin-r, xlvin-cp or ppo-latent)",
+            run.display()
+        ),
+    }
 }
 
 /// The annotated RAM variables of every record, as probe targets (Freeway: `player_y`,

@@ -8,8 +8,9 @@ use std::path::{Path, PathBuf};
 use xlvin_atari::dataset::{DatasetWriter, Record};
 use xlvin_atari::{FreewayRam, RAM_SIZE};
 use xlvin_studies::world_model::{
-    EpochLog, RunControl, WorldModelConfig, WorldModelKind, collapse, linear_probes,
-    pretrain_world_model, probe_world_models, ram_targets, write_reconstruction_png,
+    EpochLog, FramePolicy, RunControl, WorldModelConfig, WorldModelKind, collapse, linear_probes,
+    pretrain_world_model, probe_world_models, ram_targets, record_dataset,
+    write_reconstruction_png,
 };
 use xlvin_testkit::{Lcg, scratch_dir};
 use xlvin_trainer::BackendChoice;
@@ -275,6 +276,21 @@ fn a_trained_agents_encoder_is_probed_beside_the_random_network() {
     assert_eq!(kinds, ["ppo-latent (trained)", "random"]);
     assert_eq!(probe.representations[0].latent, 16);
     assert_eq!(probe.representations[0].probes.len(), 12);
+    // The trained policy plays a dataset: every step recorded, the file reread with its
+    // RAM, and kept (not re-recorded) when asked again.
+    let played = dir.join("played.frames");
+    let policy = FramePolicy::Trained(run.clone());
+    let d = record_dataset(FREEWAY, 40, 1, &policy, &played, &device).unwrap();
+    assert_eq!(d.transitions().count(), 40);
+    assert_eq!(d.len(), 41);
+    let modified = std::fs::metadata(&played).unwrap().modified().unwrap();
+    record_dataset(FREEWAY, 40, 1, &policy, &played, &device).unwrap();
+    assert_eq!(
+        std::fs::metadata(&played).unwrap().modified().unwrap(),
+        modified
+    );
+    let err = record_dataset(FREEWAY, 41, 1, &policy, &played, &device).unwrap_err();
+    assert!(format!("{err:#}").contains("40 steps"), "{err:#}");
     // A directory that is no run.
     let err = probe_world_models(&data, &[], std::slice::from_ref(&dir), 0, None, 1, &device)
         .unwrap_err();
