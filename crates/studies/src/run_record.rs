@@ -250,6 +250,22 @@ pub fn cpu_features() -> &'static str {
     "none"
 }
 
+/// Where `records` were made: `"N at commit `C` on a CPU with F"` for each distinct
+/// (commit, CPU), joined by commas (`"none yet"` without records).
+pub fn provenance_line(records: &[RunRecord]) -> String {
+    let mut made: BTreeMap<(&str, &str), usize> = BTreeMap::new();
+    for r in records {
+        *made.entry((r.commit.as_str(), r.cpu.as_str())).or_default() += 1;
+    }
+    if made.is_empty() {
+        return "none yet".to_string();
+    }
+    made.iter()
+        .map(|((c, cpu), n)| format!("{n} at commit `{c}` on a CPU with {cpu}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// A file of run records, one JSON object per line, sorted by cell and seed.
 #[derive(Debug)]
 pub struct RecordFile;

@@ -1,15 +1,17 @@
 //! The committed classic-control table (`docs/results.md`) is rebuilt exactly, plots
 //! included, from the run records committed beside it (`docs/results/records.jsonl`), as
 //! `cargo xtask reproduce paper-table --report docs/results.md --report-only` rebuilds it on
-//! a fresh clone where no run directory exists.
+//! a fresh clone where no run directory exists; so are the controls (`docs/controls.md`).
 
 use std::path::Path;
 
+use xlvin_studies::controls::{self, ControlsOptions, Score};
 use xlvin_studies::paper_table::{
     self, PAPER_AGENTS, PAPER_ENVS, PaperTableOptions, records_path, report_dir,
 };
 use xlvin_studies::report_file::ANALYSIS_MARKER;
 use xlvin_studies::run_record::RecordFile;
+use xlvin_studies::study::Pretraining;
 use xlvin_trainer::config::ConfigDir;
 
 #[test]
@@ -61,4 +63,38 @@ fn the_committed_table_is_rebuilt_exactly_from_its_committed_records() {
         }
     }
     std::fs::remove_dir_all(&scratch).unwrap();
+}
+
+#[test]
+fn the_committed_controls_are_rebuilt_exactly_from_their_committed_records() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let committed = root.join("docs/controls.md");
+    let text = std::fs::read_to_string(&committed).unwrap();
+    let generated = &text[..text.find(ANALYSIS_MARKER).expect("the analysis marker")];
+    let command = generated
+        .split('`')
+        .nth(1)
+        .expect("the report names its command");
+    assert_eq!(
+        command,
+        "cargo xtask reproduce controls --envs CartPole-v0,LunarLander-v3 --pretraining none --score best-reevaluated --report docs/controls.md"
+    );
+    let records = RecordFile::load(&records_path(&committed)).unwrap();
+    let opts = ControlsOptions {
+        table: PaperTableOptions {
+            envs: vec!["CartPole-v0".into(), "LunarLander-v3".into()],
+            agents: vec![],
+            seeds: None,
+            out: root.join("runs/no-such-directory"),
+            overrides: vec![],
+            configs: ConfigDir::workspace(),
+        },
+        pretraining: Pretraining::None,
+        score: Score::BestReevaluated,
+    };
+    let report = controls::controls_from_records(&opts, records);
+    assert_eq!(
+        controls::markdown(&report, &committed, command) + "\n",
+        generated
+    );
 }
