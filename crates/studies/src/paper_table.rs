@@ -618,9 +618,10 @@ pub fn markdown(
     }
     let _ = writeln!(
         md,
-        "\nPretraining: `{}` none, `{}` random-policy episodes.\n",
-        pretraining_label(Pretraining::None),
-        pretraining_label(Pretraining::Shared)
+        "\nCells: `pre-none`, no pretraining (strict and best); `pre-shared`, the shared\n\
+         random-policy pretraining (pretrained). \"best\": the largest per-update evaluation on the\n\
+         evaluation seeds; \"best, re-eval\": its weights on fresh seeds, the number the first\n\
+         table quotes. \"sd of final\": the standard deviation over seeds.\n"
     );
     if !plots.is_empty() {
         let _ = writeln!(
