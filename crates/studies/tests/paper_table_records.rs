@@ -3,7 +3,7 @@
 //! `cargo xtask reproduce paper-table --report docs/results.md --report-only` rebuilds it on
 //! a fresh clone where no run directory exists; so are the controls (`docs/controls.md`).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use xlvin_studies::controls::{self, ControlsOptions, Score};
 use xlvin_studies::paper_table::{
@@ -14,17 +14,28 @@ use xlvin_studies::run_record::RecordFile;
 use xlvin_studies::study::Pretraining;
 use xlvin_trainer::config::ConfigDir;
 
-#[test]
-fn the_committed_table_is_rebuilt_exactly_from_its_committed_records() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let committed = root.join("docs/results.md");
-    let text = std::fs::read_to_string(&committed).unwrap();
-    let generated = &text[..text.find(ANALYSIS_MARKER).expect("the analysis marker")];
-    // The command the report names: the default table, written to docs/results.md.
+/// The committed report `docs/<name>`: its path, its generated part (before the analysis
+/// marker) and the command it names (its first code span).
+fn committed(name: &str) -> (PathBuf, String, String) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../docs")
+        .join(name);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let generated = text[..text.find(ANALYSIS_MARKER).expect("the analysis marker")].to_string();
     let command = generated
         .split('`')
         .nth(1)
-        .expect("the report names its command");
+        .expect("the report names its command")
+        .to_string();
+    (path, generated, command)
+}
+
+#[test]
+fn the_committed_table_is_rebuilt_exactly_from_its_committed_records() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let (committed, generated, command) = committed("results.md");
+    let (generated, command) = (generated.as_str(), command.as_str());
+    // The command the report names: the default table, written to docs/results.md.
     assert!(
         command.starts_with("cargo xtask reproduce paper-table --report docs/results.md"),
         "{command}"
@@ -68,13 +79,8 @@ fn the_committed_table_is_rebuilt_exactly_from_its_committed_records() {
 #[test]
 fn the_committed_controls_are_rebuilt_exactly_from_their_committed_records() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let committed = root.join("docs/controls.md");
-    let text = std::fs::read_to_string(&committed).unwrap();
-    let generated = &text[..text.find(ANALYSIS_MARKER).expect("the analysis marker")];
-    let command = generated
-        .split('`')
-        .nth(1)
-        .expect("the report names its command");
+    let (committed, generated, command) = committed("controls.md");
+    let command = command.as_str();
     assert_eq!(
         command,
         "cargo xtask reproduce controls --envs CartPole-v0,LunarLander-v3 --pretraining none --score best-reevaluated --report docs/controls.md"
