@@ -104,3 +104,43 @@ fn the_committed_controls_are_rebuilt_exactly_from_their_committed_records() {
         generated
     );
 }
+
+#[test]
+fn the_committed_protocol_study_is_rebuilt_exactly_from_its_committed_records() {
+    use xlvin_studies::study::{self, DEFAULT_SEEDS, STUDY_AGENTS, StudyOptions};
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let (committed, generated, command) = committed("protocol-study.md");
+    assert_eq!(
+        command,
+        "cargo xtask reproduce cartpole-protocol --report docs/protocol-study.md"
+    );
+    let records = RecordFile::load(&records_path(&committed)).unwrap();
+    let opts = StudyOptions {
+        agents: STUDY_AGENTS.to_vec(),
+        seeds: DEFAULT_SEEDS.collect(),
+        out: root.join("runs/no-such-directory"),
+        overrides: vec![],
+        configs: ConfigDir::workspace(),
+    };
+    let report = study::report_from_records(&opts, records);
+    let scratch = xlvin_testkit::scratch_dir("protocol-study-rebuild");
+    let rebuilt = scratch.join("protocol-study.md");
+    study::write_study_markdown(&report, &rebuilt, &command, &opts.seeds).unwrap();
+    let text = std::fs::read_to_string(&rebuilt).unwrap();
+    assert_eq!(&text[..text.find(ANALYSIS_MARKER).unwrap()], generated);
+    // Its plots (`docs/results/protocol-*.svg`, beside the table's) too.
+    let mut plots = 0;
+    for entry in std::fs::read_dir(scratch.join("results")).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_owned();
+        assert_eq!(
+            std::fs::read(&path).unwrap(),
+            std::fs::read(committed.with_file_name("results").join(&name)).unwrap(),
+            "{}",
+            name.to_string_lossy()
+        );
+        plots += 1;
+    }
+    assert_eq!(plots, 4);
+    std::fs::remove_dir_all(&scratch).unwrap();
+}
