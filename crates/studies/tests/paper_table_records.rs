@@ -76,32 +76,45 @@ fn the_committed_table_is_rebuilt_exactly_from_its_committed_records() {
     std::fs::remove_dir_all(&scratch).unwrap();
 }
 
-#[test]
-fn the_committed_controls_are_rebuilt_exactly_from_their_committed_records() {
+/// The committed controls report `docs/<name>`, made by `command` over `envs` under
+/// `pretraining`, rebuilt from its committed records.
+fn check_controls(name: &str, expected_command: &str, envs: &[&str], pretraining: Pretraining) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let (committed, generated, command) = committed("controls.md");
-    let command = command.as_str();
-    assert_eq!(
-        command,
-        "cargo xtask reproduce controls --envs CartPole-v0,LunarLander-v3 --pretraining none --score best-reevaluated --report docs/controls.md"
-    );
+    let (committed, generated, command) = committed(name);
+    assert_eq!(command, expected_command);
     let records = RecordFile::load(&records_path(&committed)).unwrap();
     let opts = ControlsOptions {
         table: PaperTableOptions {
-            envs: vec!["CartPole-v0".into(), "LunarLander-v3".into()],
+            envs: envs.iter().map(|e| e.to_string()).collect(),
             agents: vec![],
             seeds: None,
             out: root.join("runs/no-such-directory"),
             overrides: vec![],
             configs: ConfigDir::workspace(),
         },
-        pretraining: Pretraining::None,
+        pretraining,
         score: Score::BestReevaluated,
     };
     let report = controls::controls_from_records(&opts, records);
     assert_eq!(
-        controls::markdown(&report, &committed, command) + "\n",
+        controls::markdown(&report, &committed, &command) + "\n",
         generated
+    );
+}
+
+#[test]
+fn the_committed_controls_are_rebuilt_exactly_from_their_committed_records() {
+    check_controls(
+        "controls.md",
+        "cargo xtask reproduce controls --envs CartPole-v0,LunarLander-v3 --pretraining none --score best-reevaluated --report docs/controls.md",
+        &["CartPole-v0", "LunarLander-v3"],
+        Pretraining::None,
+    );
+    check_controls(
+        "controls-pretrained.md",
+        "cargo xtask reproduce controls --pretraining shared --score best-reevaluated --report docs/controls-pretrained.md",
+        &["CartPole-v0"],
+        Pretraining::Shared,
     );
 }
 
