@@ -1,7 +1,10 @@
-//! The committed classic-control table (`docs/results.md`) is rebuilt exactly, plots
-//! included, from the run records committed beside it (`docs/results/records.jsonl`), as
-//! `cargo xtask reproduce paper-table --report docs/results.md --report-only` rebuilds it on
-//! a fresh clone where no run directory exists; so are the controls (`docs/controls.md`).
+//! The committed classic-control table (`docs/results.md`) is rebuilt exactly from the run
+//! records committed beside it (`docs/results/records.jsonl`), as `cargo xtask reproduce
+//! paper-table --report docs/results.md --report-only` rebuilds it on a fresh clone where no
+//! run directory exists; so are the controls (`docs/controls.md`,
+//! `docs/controls-pretrained.md`) and the protocol study (`docs/protocol-study.md`). The
+//! markdown is compared byte for byte; the plots are redrawn and checked by name (their
+//! bytes depend on the fonts the machine has, which place the labels).
 
 use std::path::{Path, PathBuf};
 
@@ -13,6 +16,24 @@ use xlvin_studies::report_file::ANALYSIS_MARKER;
 use xlvin_studies::run_record::RecordFile;
 use xlvin_studies::study::Pretraining;
 use xlvin_trainer::config::ConfigDir;
+
+/// The names of the SVG files in `dir`, sorted, without those starting with `skip` (when
+/// not empty); each must be a non-empty SVG document.
+fn svgs(dir: &Path, skip: &str) -> Vec<String> {
+    let mut names = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        if !name.ends_with(".svg") || (!skip.is_empty() && name.starts_with(skip)) {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(text.starts_with("<svg") && text.len() > 1000, "{name}");
+        names.push(name);
+    }
+    names.sort();
+    names
+}
 
 /// The committed report `docs/<name>`: its path, its generated part (before the analysis
 /// marker) and the command it names (its first code span).
@@ -59,20 +80,12 @@ fn the_committed_table_is_rebuilt_exactly_from_its_committed_records() {
         &rebuilt_text[..rebuilt_text.find(ANALYSIS_MARKER).unwrap()],
         generated
     );
-    // The records written back are the committed ones, and so are the plots.
+    // The records written back are the committed ones; the plots are the committed ones.
     assert_eq!(RecordFile::load(&records_path(&rebuilt)).unwrap(), records);
-    for entry in std::fs::read_dir(report_dir(&rebuilt)).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "svg") {
-            let name = path.file_name().unwrap();
-            assert_eq!(
-                std::fs::read(&path).unwrap(),
-                std::fs::read(report_dir(&committed).join(name)).unwrap(),
-                "{}",
-                name.to_string_lossy()
-            );
-        }
-    }
+    assert_eq!(
+        svgs(&report_dir(&rebuilt), ""),
+        svgs(&report_dir(&committed), "protocol-")
+    );
     std::fs::remove_dir_all(&scratch).unwrap();
 }
 
@@ -141,19 +154,17 @@ fn the_committed_protocol_study_is_rebuilt_exactly_from_its_committed_records() 
     study::write_study_markdown(&report, &rebuilt, &command, &opts.seeds).unwrap();
     let text = std::fs::read_to_string(&rebuilt).unwrap();
     assert_eq!(&text[..text.find(ANALYSIS_MARKER).unwrap()], generated);
-    // Its plots (`docs/results/protocol-*.svg`, beside the table's) too.
-    let mut plots = 0;
-    for entry in std::fs::read_dir(scratch.join("results")).unwrap() {
-        let path = entry.unwrap().path();
-        let name = path.file_name().unwrap().to_owned();
-        assert_eq!(
-            std::fs::read(&path).unwrap(),
-            std::fs::read(committed.with_file_name("results").join(&name)).unwrap(),
-            "{}",
-            name.to_string_lossy()
-        );
-        plots += 1;
-    }
-    assert_eq!(plots, 4);
+    // Its four plots (`docs/results/protocol-*.svg`, beside the table's).
+    let drawn = svgs(&scratch.join("results"), "");
+    assert_eq!(drawn.len(), 4);
+    assert!(
+        drawn.iter().all(|n| n.starts_with("protocol-")),
+        "{drawn:?}"
+    );
+    let committed_plots: Vec<String> = svgs(&committed.with_file_name("results"), "")
+        .into_iter()
+        .filter(|n| n.starts_with("protocol-"))
+        .collect();
+    assert_eq!(drawn, committed_plots);
     std::fs::remove_dir_all(&scratch).unwrap();
 }
