@@ -73,7 +73,8 @@ pub struct Args {
     /// The table.
     #[arg(value_enum)]
     pub table: Table,
-    /// Environments (comma-separated Gymnasium ids); default all four.
+    /// paper-table, controls: environments (comma-separated Gymnasium ids); default all four
+    /// (paper-table), CartPole-v0 (controls).
     #[arg(long, value_delimiter = ',')]
     pub envs: Option<Vec<String>>,
     /// Agents (comma-separated); the defaults of each table are listed by `--help`
