@@ -26,7 +26,7 @@ use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use crate::plan::{PlanCommand, StudyPlan};
+use crate::plan::{PlanCommand, StudyPlan, executor_sets, named_executor};
 use crate::report_file::write_keeping_analysis;
 use crate::study::thousands;
 use xlvin_trainer::config::{AgentKind, ConfigDir, ExperimentConfig, Override};
@@ -217,15 +217,9 @@ pub fn atari_plan(opts: &AtariStudyOptions) -> anyhow::Result<StudyPlan<AtariCel
         .iter()
         .map(|&c| load_cell(opts, c))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    let get = |cfg: &ExperimentConfig, k: &str| {
-        cfg.model
-            .get(k)
-            .and_then(|v| v.as_str())
-            .map(|p| opts.configs.resolve(Path::new(p)))
-    };
     let executors: BTreeMap<PathBuf, PathBuf> = loaded
         .iter()
-        .filter_map(|cfg| Some((get(cfg, "executor_dir")?, get(cfg, "executor_config")?)))
+        .filter_map(|cfg| named_executor(cfg, &opts.configs))
         .collect();
     let setup = executors
         .iter()
@@ -236,11 +230,8 @@ pub fn atari_plan(opts: &AtariStudyOptions) -> anyhow::Result<StudyPlan<AtariCel
         for (cell, cfg) in cells.iter().zip(&loaded) {
             let mut sets: Vec<String> = opts.overrides.iter().map(ToString::to_string).collect();
             // The executor the config names, where the setup pretrains it.
-            if let (Some(dir), Some(config)) =
-                (get(cfg, "executor_dir"), get(cfg, "executor_config"))
-            {
-                sets.push(format!("model.executor_dir=\"{}\"", dir.display()));
-                sets.push(format!("model.executor_config=\"{}\"", config.display()));
+            if let Some((dir, config)) = named_executor(cfg, &opts.configs) {
+                sets.extend(executor_sets(&dir, &config));
             }
             let mut cmd = PlanCommand::train(
                 &[opts.configs.path().join(cell.config())],

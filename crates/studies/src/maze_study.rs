@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 use xlvin_maze::LevelOutcome;
 use xlvin_ppo::Regime;
 
-use crate::plan::{PlanCommand, StudyPlan};
+use crate::plan::{PlanCommand, StudyPlan, named_executor};
 use crate::report_file::write_keeping_analysis;
 use crate::study::{mean_se, thousands};
 use xlvin_trainer::config::{ConfigDir, ExperimentConfig, Override};
@@ -174,15 +174,6 @@ fn load_cell(opts: &MazeStudyOptions, cell: &MazeCell) -> anyhow::Result<Experim
         );
     }
     Ok(cfg)
-}
-
-/// The executor a config names (`model.executor_dir`, `model.executor_config`), resolved.
-fn named_executor(cfg: &ExperimentConfig, configs: &ConfigDir) -> Option<(PathBuf, PathBuf)> {
-    let get = |k: &str| cfg.model.get(k).and_then(|v| v.as_str()).map(PathBuf::from);
-    Some((
-        configs.resolve(&get("executor_dir")?),
-        configs.resolve(&get("executor_config")?),
-    ))
 }
 
 /// The plan: the executor pretrainings, then one `train` command per (cell, seed),

@@ -29,7 +29,7 @@ use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 use xlvin_graph::GraphFamily;
 
-use crate::plan::{PlanCommand, StudyPlan};
+use crate::plan::{PlanCommand, StudyPlan, executor_sets};
 use crate::report_file::write_keeping_analysis;
 use crate::run_record::{CellStats, RecordFile, RunRecord, gather, pm, provenance_line};
 use crate::study::{Pretraining, thousands};
@@ -363,11 +363,7 @@ pub(crate) fn plan_cells(
             "eval.sampled=false".to_string(),
         ];
         if let Some((dir, config, _)) = c.executor(&opts.out) {
-            sets.push(format!("model.executor_dir=\"{}\"", dir.display()));
-            sets.push(format!(
-                "model.executor_config=\"{}\"",
-                opts.configs.resolve(&config).display()
-            ));
+            sets.extend(executor_sets(&dir, &opts.configs.resolve(&config)));
         }
         if let Some(output) = c.executor_output() {
             sets.push(format!("model.executor_output=\"{output}\""));

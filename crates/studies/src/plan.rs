@@ -8,6 +8,7 @@ use std::process::{Command, Stdio};
 
 use anyhow::Context;
 use serde::{Deserialize, Serialize};
+use xlvin_trainer::config::{ConfigDir, ExperimentConfig};
 use xlvin_trainer::run_dir;
 
 /// One command of a plan: its arguments after `cargo xtask`, and the file whose presence
@@ -102,6 +103,25 @@ impl PlanCommand {
             None => cmd.join(" "),
         }
     }
+}
+
+/// The `--set` overrides that point a run at the executor in `dir`, pretrained with the
+/// config `config` (`model.executor_dir`, `model.executor_config`).
+pub fn executor_sets(dir: &Path, config: &Path) -> [String; 2] {
+    [
+        format!("model.executor_dir=\"{}\"", dir.display()),
+        format!("model.executor_config=\"{}\"", config.display()),
+    ]
+}
+
+/// The executor a config names (`model.executor_dir`, `model.executor_config`), resolved
+/// against `configs`; `None` unless it names both.
+pub fn named_executor(cfg: &ExperimentConfig, configs: &ConfigDir) -> Option<(PathBuf, PathBuf)> {
+    let get = |k: &str| cfg.model.get(k).and_then(|v| v.as_str()).map(PathBuf::from);
+    Some((
+        configs.resolve(&get("executor_dir")?),
+        configs.resolve(&get("executor_config")?),
+    ))
 }
 
 /// Everything a many-run experiment runs: setup commands (run once, in order) and the

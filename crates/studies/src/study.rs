@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 use xlvin_graph::GraphFamily;
 
 use crate::paper_table::records_path;
-use crate::plan::{PlanCommand, StudyPlan};
+use crate::plan::{PlanCommand, StudyPlan, executor_sets};
 use crate::report_file::write_keeping_analysis;
 use crate::run_record::{CellStats, RecordFile, RunRecord, SeedStat, gather, pm};
 use xlvin_trainer::config::{AgentKind, ConfigDir};
@@ -261,11 +261,7 @@ pub fn study_plan(opts: &StudyOptions) -> StudyPlan<Cell> {
             let mut sets: Vec<String> = vec![format!("name=\"{}\"", c.name())];
             sets.extend(STUDY_SETTINGS.iter().map(|s| s.to_string()));
             if let Some((dir, config)) = c.executor(&opts.out) {
-                sets.push(format!("model.executor_dir=\"{}\"", dir.display()));
-                sets.push(format!(
-                    "model.executor_config=\"{}\"",
-                    opts.configs.resolve(&config).display()
-                ));
+                sets.extend(executor_sets(&dir, &opts.configs.resolve(&config)));
             }
             if c.pretraining == Pretraining::Shared {
                 sets.push(format!(
