@@ -293,16 +293,11 @@ impl RecordFile {
     pub fn save(path: &Path, records: &[RunRecord]) -> anyhow::Result<()> {
         let mut sorted: Vec<&RunRecord> = records.iter().collect();
         sorted.sort_by(|a, b| (&a.cell, a.seed).cmp(&(&b.cell, b.seed)));
-        let mut text = String::new();
-        for r in sorted {
-            text.push_str(&serde_json::to_string(r)?);
-            text.push('\n');
-        }
         if let Some(parent) = path.parent() {
             std::fs::create_dir_all(parent)
                 .with_context(|| format!("creating {}", parent.display()))?;
         }
-        std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
+        run_dir::write_jsonl(path, sorted)
     }
 }
 

@@ -449,26 +449,6 @@ fn write_json<T: Serialize>(path: &Path, value: &T) -> Result<()> {
     fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))
 }
 
-fn read_log(path: &Path) -> Result<Vec<EpochLog>> {
-    if !path.exists() {
-        return Ok(Vec::new());
-    }
-    let text = fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    text.lines()
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| serde_json::from_str(l).with_context(|| format!("parsing {}", path.display())))
-        .collect()
-}
-
-fn write_log(path: &Path, log: &[EpochLog]) -> Result<()> {
-    let mut text = String::new();
-    for line in log {
-        text.push_str(&serde_json::to_string(line)?);
-        text.push('\n');
-    }
-    fs::write(path, text).with_context(|| format!("writing {}", path.display()))
-}
-
 /// Trains the world model `config` describes in `out` on the dataset at
 /// `config.dataset` (recorded first when missing, [`ensure_dataset`]); see the module
 /// docs. `device` must be an autodiff device.
@@ -540,7 +520,7 @@ pub fn pretrain_world_model(
     let (mut model, mut adam, mut log) = if start > 0 {
         let model = Model::load(config, actions, &ckpt.join("model.bpk"), device)?;
         let adam = Adam::load(&ckpt.join("adam.json"), device)?;
-        let mut log = read_log(&log_path)?;
+        let mut log: Vec<EpochLog> = xlvin_trainer::run_dir::read_jsonl(&log_path)?;
         if log.len() < start {
             bail!(
                 "{} has {} epochs, the checkpoint {start}",
@@ -557,7 +537,7 @@ pub fn pretrain_world_model(
             Vec::new(),
         )
     };
-    write_log(&log_path, &log)?;
+    xlvin_trainer::run_dir::write_jsonl(&log_path, &log)?;
 
     let batches = transitions.len().div_ceil(config.batch_size);
     let remaining = config.epochs.saturating_sub(start);

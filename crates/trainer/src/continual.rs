@@ -361,12 +361,7 @@ impl<M: ActorCritic> Protocol<M> for Continual {
         self.level_start_s = saved.level_start_s;
         self.lines = saved.lines;
         // The log as the checkpoint knew it (lines written after it are replayed).
-        let mut text = String::new();
-        for line in &self.lines {
-            text.push_str(&serde_json::to_string(line)?);
-            text.push('\n');
-        }
-        fs::write(&self.log, text).with_context(|| format!("writing {}", self.log.display()))
+        crate::run_dir::write_jsonl(&self.log, &self.lines)
     }
 
     fn after_iteration(

@@ -88,8 +88,22 @@ pub fn read_update_evals(dir: &Path) -> anyhow::Result<Vec<UpdateEvalLine>> {
 
 /// Every line of a JSON-lines file as a `T`, in file order (empty when the file does not
 /// exist yet); a bad line is an error naming the file and the line number.
-fn read_jsonl<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
+pub fn read_jsonl<T: for<'de> Deserialize<'de>>(path: &Path) -> anyhow::Result<Vec<T>> {
     parse_jsonl(path, false)
+}
+
+/// Writes `items` to `path` as JSON lines, one object per line in order, replacing the
+/// file ([`read_jsonl`] reads it back).
+pub fn write_jsonl<'a, T: Serialize + 'a>(
+    path: &Path,
+    items: impl IntoIterator<Item = &'a T>,
+) -> anyhow::Result<()> {
+    let mut text = String::new();
+    for item in items {
+        text.push_str(&serde_json::to_string(item)?);
+        text.push('\n');
+    }
+    fs::write(path, text).with_context(|| format!("writing {}", path.display()))
 }
 
 /// [`read_jsonl`] of a log that a killed process may have cut: a last line that does not
