@@ -53,13 +53,47 @@ pub struct MazeRun {
     pub opts: RunOptions,
 }
 
+/// The config and seed of the run directory `run` (`seed-N`), an error saying it is none.
+pub(crate) fn read_run(run: &Path) -> anyhow::Result<(ExperimentConfig, u64)> {
+    run_dir::read_config(run)
+        .with_context(|| format!("{} is not a run directory (seed-N)", run.display()))
+}
+
+/// The trained weights of the run directory `run` (`model.bpk`), an error saying the run
+/// has not finished when they are missing.
+pub(crate) fn trained_weights(run: &Path) -> anyhow::Result<PathBuf> {
+    let weights = run.join(run_dir::MODEL);
+    if !weights.is_file() {
+        anyhow::bail!(
+            "{} has no {}: the run has not finished",
+            run.display(),
+            run_dir::MODEL
+        );
+    }
+    Ok(weights)
+}
+
+/// Options that rebuild the policy of the run directory `run` as it was trained: its
+/// pretrained parts found under its output directory (`run`'s grandparent), `configs`, no
+/// progress bars.
+pub(crate) fn reading_options(run: &Path, configs: &ConfigDir) -> RunOptions {
+    RunOptions {
+        out_dir: run
+            .parent()
+            .and_then(Path::parent)
+            .map_or_else(|| PathBuf::from("."), Path::to_path_buf),
+        progress: false,
+        configs: configs.clone(),
+        ..RunOptions::default()
+    }
+}
+
 /// Opens the finished maze run `run` (a `seed-N` directory: `config.json`, `model.bpk`)
 /// and the dataset file `mazes` (`cargo xtask mazes` format), checking that the run trained
 /// on a maze of the file's size and moves. Config files and pretrained executors are found
 /// as for training (`configs`; executors under the run's output directory).
 pub fn open_maze_run(run: &Path, mazes: &Path, configs: &ConfigDir) -> anyhow::Result<MazeRun> {
-    let (cfg, seed) = run_dir::read_config(run)
-        .with_context(|| format!("{} is not a run directory (seed-N)", run.display()))?;
+    let (cfg, seed) = read_run(run)?;
     let env = EnvSource::new(&cfg, configs)?;
     let Some(trained) = env.maze().cloned() else {
         anyhow::bail!(
@@ -69,14 +103,7 @@ pub fn open_maze_run(run: &Path, mazes: &Path, configs: &ConfigDir) -> anyhow::R
             cfg.env
         );
     };
-    let weights = run.join(run_dir::MODEL);
-    if !weights.is_file() {
-        anyhow::bail!(
-            "{} has no {}: the run has not finished",
-            run.display(),
-            run_dir::MODEL
-        );
-    }
+    let weights = trained_weights(run)?;
     let dataset = load_dataset(mazes)?;
     if dataset.is_empty() {
         anyhow::bail!("{}: the file holds no mazes", mazes.display());
@@ -92,16 +119,7 @@ pub fn open_maze_run(run: &Path, mazes: &Path, configs: &ConfigDir) -> anyhow::R
             n = trained.size
         );
     }
-    let out_dir = run
-        .parent()
-        .and_then(Path::parent)
-        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-    let opts = RunOptions {
-        out_dir,
-        progress: false,
-        configs: configs.clone(),
-        ..RunOptions::default()
-    };
+    let opts = reading_options(run, configs);
     Ok(MazeRun {
         cfg,
         seed,

@@ -48,6 +48,7 @@ use xlvin_transition::{
 use crate::probe::{LinearFit, ProbeError, r_squared};
 use xlvin_agent::XlvinPolicy;
 use xlvin_ppo::ActorCritic;
+use xlvin_trainer::config::AgentKind;
 use xlvin_trainer::policy::PolicyUse;
 
 /// Which world model [`pretrain_world_model`] trains.
@@ -307,6 +308,7 @@ pub fn record_dataset(
                         device,
                     },
                 )?
+                .1
                 .with_context(|| format!("recording {env} into {}", partial.display()))?;
             }
         }
@@ -827,20 +829,19 @@ fn encode_all(
 }
 
 /// Builds the trained policy of the Atari run `run` (a finished `seed-N` directory on
-/// `env`) as the trainer built it, loads its `model.bpk` and hands it to `use_`.
+/// `env`) as the trainer built it, loads its `model.bpk` and hands it to `use_`; returns
+/// the run's agent beside what `use_` gave.
 fn with_trained<U: PolicyUse>(
     run: &Path,
     env: &str,
     device: &Device,
     use_: U,
-) -> Result<U::Output> {
+) -> Result<(AgentKind, U::Output)> {
+    use crate::eval_maze::{read_run, reading_options, trained_weights};
     use xlvin_trainer::config::ConfigDir;
     use xlvin_trainer::envs::EnvSource;
-    use xlvin_trainer::run::RunOptions;
-    use xlvin_trainer::run_dir;
 
-    let (cfg, seed) = run_dir::read_config(run)
-        .with_context(|| format!("{} is not a run directory (seed-N)", run.display()))?;
+    let (cfg, seed) = read_run(run)?;
     if cfg.env != env {
         bail!(
             "{} trained {} on {}, the dataset is of {env}",
@@ -849,25 +850,10 @@ fn with_trained<U: PolicyUse>(
             cfg.env
         );
     }
-    let weights = run.join(run_dir::MODEL);
-    if !weights.is_file() {
-        bail!(
-            "{} has no {}: the run has not finished",
-            run.display(),
-            run_dir::MODEL
-        );
-    }
+    let weights = trained_weights(run)?;
     let configs = ConfigDir::workspace();
     let env_source = EnvSource::new(&cfg, &configs)?;
-    let opts = RunOptions {
-        out_dir: run
-            .parent()
-            .and_then(Path::parent)
-            .map_or_else(|| PathBuf::from("."), Path::to_path_buf),
-        progress: false,
-        configs,
-        ..RunOptions::default()
-    };
+    let opts = reading_options(run, &configs);
     struct Loaded<'a, U> {
         weights: &'a Path,
         inner: U,
@@ -885,7 +871,17 @@ fn with_trained<U: PolicyUse>(
         weights: &weights,
         inner: use_,
     };
-    xlvin_trainer::agent::build_policy(&cfg, &env_source, seed, run, device, &opts, false, load)
+    let output = xlvin_trainer::agent::build_policy(
+        &cfg,
+        &env_source,
+        seed,
+        run,
+        device,
+        &opts,
+        false,
+        load,
+    )?;
+    Ok((cfg.agent, output))
 }
 
 /// The trained XLVIN policy of the Atari run `run` (`xlvin-r`, `xlvin-cp` or
@@ -899,12 +895,9 @@ fn trained_agent(run: &Path, env: &str, device: &Device) -> Result<(String, Xlvi
             Ok(any.downcast::<XlvinPolicy>().ok().map(|p| *p))
         }
     }
-    let agent = xlvin_trainer::run_dir::read_config(run)
-        .map(|(cfg, _)| cfg.agent.as_str().to_string())
-        .unwrap_or_default();
     match with_trained(run, env, device, Xlvin)? {
-        Some(policy) => Ok((agent, policy)),
-        None => bail!(
+        (agent, Some(policy)) => Ok((agent.as_str().to_string(), policy)),
+        (agent, None) => bail!(
             "agent {agent} of {} has no XLVIN encoder to probe (xlvin-r, xlvin-cp or ppo-latent)",
             run.display()
         ),
